@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.25)
+project(swarmtrack VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SWARMTRACK_WERROR "Treat warnings as errors" ON)
+option(SWARMTRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWARMTRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SWARMTRACK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# The interpreter for plots and oracle tests: Debian's, which sees Debian's numpy/scipy/sklearn.
+set(SWARMTRACK_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with numpy, scipy, scikit-learn, matplotlib")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(ompl QUIET)
+
+add_library(swarmtrack_warnings INTERFACE)
+target_compile_options(swarmtrack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC PR 105329).
+  -Wno-restrict)
+if(SWARMTRACK_WERROR)
+  target_compile_options(swarmtrack_warnings INTERFACE -Werror)
+endif()
+# errno is never read; letting the compiler drop it allows vectorised log/exp (libmvec).
+add_compile_options(-fno-math-errno)
+if(SWARMTRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# One library; each module is a folder. CONFIGURE_DEPENDS picks up a new variant's file.
+file(GLOB_RECURSE SWARMTRACK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(swarmtrack_lib STATIC ${SWARMTRACK_SOURCES})
+set_target_properties(swarmtrack_lib PROPERTIES OUTPUT_NAME swarmtrack)
+add_library(swarmtrack::swarmtrack ALIAS swarmtrack_lib)
+target_include_directories(swarmtrack_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(swarmtrack_lib
+  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  PRIVATE swarmtrack_warnings)
+if(ompl_FOUND OR OMPL_FOUND)
+  target_include_directories(swarmtrack_lib SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(swarmtrack_lib PRIVATE ${OMPL_LIBRARIES})
+  target_compile_definitions(swarmtrack_lib PUBLIC SWARMTRACK_HAVE_OMPL=1)
+endif()
+target_compile_definitions(swarmtrack_lib PUBLIC
+  SWARMTRACK_PYTHON="${SWARMTRACK_PYTHON}"
+  SWARMTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The CLI and the experiment drivers (one file per reproduction target, SPEC §7).
+file(GLOB SWARMTRACK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/experiments/*.cpp)
+add_executable(swarmtrack ${SWARMTRACK_APP_SOURCES})
+target_include_directories(swarmtrack PRIVATE ${PROJECT_SOURCE_DIR}/apps ${PROJECT_SOURCE_DIR}/experiments)
+target_link_libraries(swarmtrack PRIVATE swarmtrack_lib CLI11::CLI11 swarmtrack_warnings)
+
+if(SWARMTRACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SWARMTRACK_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# The vector-maths kernels only: fast-math is what makes glibc declare its SIMD log.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/vector_math.cpp ${PROJECT_SOURCE_DIR}/src/channel/gain_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math")

@@ -1,0 +1,45 @@
+# swarmtrack: the two commands of the README, plus bench and format.
+#   make demo   install missing dependencies, build, run the paper's scenario, write results and plots
+#   make test   install missing dependencies, build Release and ASan+UBSan, run every test in both
+JOBS    ?= $(shell nproc)
+RELEASE := build/release
+ASAN    := build/asan
+PYTHON  := /usr/bin/python3
+DEMO_OUT ?= results/demo
+
+.PHONY: all deps build build-asan demo test bench format clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(RELEASE)/CMakeCache.txt: | deps
+	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DSWARMTRACK_WERROR=ON
+
+$(ASAN)/CMakeCache.txt: | deps
+	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DSWARMTRACK_WERROR=ON -DSWARMTRACK_SANITIZE=ON -DSWARMTRACK_BUILD_BENCH=OFF
+
+build: deps $(RELEASE)/CMakeCache.txt
+	cmake --build $(RELEASE) -j $(JOBS)
+
+build-asan: deps $(ASAN)/CMakeCache.txt
+	cmake --build $(ASAN) -j $(JOBS)
+
+demo: build
+	@bash scripts/demo.sh $(RELEASE)/swarmtrack $(DEMO_OUT)
+
+test: build build-asan
+	@echo "== Release tests =="
+	cd $(RELEASE) && ctest --output-on-failure -j $(JOBS)
+	@echo "== AddressSanitizer + UndefinedBehaviorSanitizer tests =="
+	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@bash scripts/bench.sh $(RELEASE)
+
+format:
+	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+
+clean:
+	rm -rf build

@@ -1,0 +1,26 @@
+#pragma once
+// Subcommands of the swarmtrack CLI. Each lives in its own file and adds
+// itself to the app; its callback runs the command and sets the exit code.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace swarmtrack::cli {
+
+/// Exit codes: 0 success, 1 runtime failure, 2 bad input (config or flags).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+/// What a command's parse step leaves for main to run.
+struct Invocation {
+  std::function<int()> run;
+};
+
+void addConfigCommand(CLI::App& app, Invocation& invocation);
+void addScenarioCommand(CLI::App& app, Invocation& invocation);
+/// `swarmtrack repro <target>`: every reproduction target of SPEC §7.
+void addReproCommand(CLI::App& app, Invocation& invocation);
+
+}  // namespace swarmtrack::cli

@@ -1,0 +1,41 @@
+// swarmtrack: command-line front end.
+#include "commands.hpp"
+
+#include "swarmtrack/core/config/archive.hpp"
+
+#include <exception>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  using namespace swarmtrack;
+  CLI::App app{"swarmtrack: UAV swarms tracking moving targets under jamming (simulator and paper reproduction)"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Print help for every command");
+  cli::Invocation invocation;
+  cli::addConfigCommand(app, invocation);
+  cli::addScenarioCommand(app, invocation);
+  cli::addReproCommand(app, invocation);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return cli::kExitBadInput;
+  }
+  if (!invocation.run) return cli::kExitBadInput;
+  try {
+    return invocation.run();
+  } catch (const config::ConfigError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return cli::kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return cli::kExitFailure;
+  }
+}

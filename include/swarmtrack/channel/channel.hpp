@@ -1,0 +1,102 @@
+#pragma once
+// Links, SINR and swarm metrics of one step (SPEC §2, eq. 1).
+//
+// Each UAV i transmits to its nearest UAV i' on the same channel. The receiver
+// hears every other transmitter on that channel (inter-UAV interference I^U)
+// and every jammer (jamming I^J; jammers jam all channels).
+
+#include "swarmtrack/channel/gain.hpp"
+#include "swarmtrack/core/distributions.hpp"
+#include "swarmtrack/core/rng.hpp"
+#include "swarmtrack/core/types.hpp"
+
+#include <span>
+#include <vector>
+
+namespace swarmtrack {
+
+/// Per-link quantities of one step; index = transmitter i.
+struct LinkState {
+  std::vector<Index> receiver;          ///< i' (kNoIndex: no UAV on i's channel)
+  std::vector<double> distance;         ///< d(i, i'), m
+  std::vector<double> meanGain;         ///< Omega · path gain of i → i' (no fading)
+  std::vector<double> gain;             ///< g_{i,i'} with this step's fading
+  std::vector<double> power;            ///< p_i, W
+  std::vector<double> signal;           ///< p_i g_{i,i'}, W
+  std::vector<double> interferenceUav;  ///< I^U at i' excluding i, W
+  std::vector<double> jamming;          ///< I^J at i', W
+  std::vector<double> sinr;             ///< linear SINR (0 when silent or without receiver)
+
+  [[nodiscard]] std::size_t size() const { return receiver.size(); }
+  void resize(std::size_t n);
+};
+
+/// Swarm metrics of one step (SPEC §2).
+struct SwarmMetrics {
+  double meanInterference = 0.0;     ///< mean over links of I^U + I^J, W
+  double meanInterferenceDbm = 0.0;  ///< the same in dBm
+  double meanInterferenceUav = 0.0;  ///< mean I^U, W
+  double meanJamming = 0.0;          ///< mean I^J, W
+  double meanSinrDb = 0.0;           ///< mean over transmitting links of SINR in dB
+  double meanSinrLinear = 0.0;       ///< mean over transmitting links of linear SINR
+  double silentFraction = 0.0;       ///< UAVs with p = 0
+  double outageFraction = 0.0;       ///< SINR < gamma_th (silent and receiver-less links count)
+  int transmitting = 0;              ///< links with p > 0 and a receiver
+};
+
+/// Channel label of each UAV under the configured plan: all 0 when shared,
+/// the sub-swarm label when per_subswarm.
+std::vector<int> channelLabels(const ChannelParams& params, std::span<const int> subswarm, std::size_t uavCount);
+
+/// The nearest UAV on the same channel for every UAV (KD-tree per channel).
+void findReceivers(const Points& uavs, std::span<const int> channel, std::vector<Index>& receiver);
+
+/// Evaluates every link. Keeps its buffers between calls: no allocation once
+/// sizes are stable.
+class ChannelModel {
+ public:
+  explicit ChannelModel(const ChannelParams& params);
+
+  [[nodiscard]] const ChannelParams& params() const { return params_; }
+
+  /// Computes receivers, gains (fading drawn from `rng` when on), I^U, I^J and
+  /// SINR for powers `power` (W). `channel` is the label per UAV (see
+  /// channelLabels). Fading is drawn per receiver row in index order, so the
+  /// numbers depend only on the stream.
+  void evaluate(const Points& uavs, const Points& jammers, std::span<const double> power, std::span<const int> channel,
+                Rng& rng, LinkState& links);
+
+  /// Same, with receivers already known (e.g. fixed for a probe sequence).
+  void evaluateWithReceivers(const Points& uavs, const Points& jammers, std::span<const double> power,
+                             std::span<const int> channel, Rng& rng, LinkState& links);
+
+ private:
+  struct ChannelMembers {
+    std::vector<Index> members;          // UAV indices on this channel, ascending
+    std::vector<double> x, y, z, power;  // their positions and powers (SoA)
+  };
+  void gather(const Points& uavs, std::span<const double> power, std::span<const int> channel);
+
+  ChannelParams params_;
+  GammaSampler fadingSampler_;
+  std::vector<ChannelMembers> channels_;
+  std::vector<int> slotInChannel_;   // position of UAV i in its channel's arrays
+  std::vector<double> fadingRow_;    // h for one receiver row
+  std::vector<double> jammerX_, jammerY_, jammerZ_, jammerPower_, jammerFading_;
+  std::vector<double> receivedTotal_;  // R_j: power from all on j's channel but j
+  std::vector<double> receivedJamming_;
+  std::vector<int> linksStart_;        // CSR: links ending at j are linksByReceiver_[start[j], start[j+1])
+  std::vector<Index> linksByReceiver_;
+  std::vector<int> fillCursor_;
+};
+
+/// Swarm metrics from a LinkState.
+SwarmMetrics summarize(const LinkState& links, double sinrThreshold);
+
+/// Watts to dBm; zero power maps to the floor of 1e-30 W (-270 dBm), so
+/// outputs never hold an infinity.
+inline double wattsToDbm(double watts) { return 10.0 * std::log10(std::fmax(watts, 1e-30)) + 30.0; }
+/// Linear ratio to dB.
+inline double toDb(double ratio) { return 10.0 * std::log10(ratio); }
+
+}  // namespace swarmtrack

@@ -1,0 +1,49 @@
+#pragma once
+// Path gain of eq. (1) and the vectorised received-power kernel.
+
+#include "swarmtrack/core/config/channel.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+namespace swarmtrack {
+
+/// Channel constants taken from the config once (no string compares in loops).
+struct ChannelParams {
+  double alpha = 4.0;          ///< path loss exponent
+  double dRef = 1.0;           ///< clamp distance, m
+  bool fading = true;          ///< Nakagami-m fading on
+  double nakagamiM = 2.0;      ///< shape m
+  double nakagamiOmega = 1.0;  ///< spread Omega = E[h]
+  double noise = 1e-8;         ///< sigma^2, W
+  double sinrThreshold = 1.9952623149688795;  ///< gamma_th, linear
+  double pMax = 0.1;           ///< W
+  double jammerPower = 0.4;    ///< W
+  bool perSubswarm = false;    ///< channel plan
+
+  static ChannelParams fromConfig(const config::ChannelConfig& channel);
+};
+
+/// Path gain max(d, d_ref)^(-alpha) (eq. 1 without fading).
+inline double pathGain(double distance, double alpha, double dRef) {
+  return std::pow(std::fmax(distance, dRef), -alpha);
+}
+
+/// The same from a squared distance; alpha = 4 needs no root and no pow.
+inline double pathGainFromSquared(double squaredDistance, double alpha, double dRef) {
+  const double clamped = std::fmax(squaredDistance, dRef * dRef);
+  if (alpha == 4.0) {
+    const double inverse = 1.0 / clamped;
+    return inverse * inverse;
+  }
+  return std::pow(clamped, -0.5 * alpha);
+}
+
+/// Sum over k < count of power[k] · fading[k] · pathGain(|source_k − receiver|)
+/// for sources in structure-of-arrays form. `fading` may be null (h = 1).
+/// This is the hot loop of every run: vectorised, no allocation.
+double sumReceivedPower(const double* x, const double* y, const double* z, const double* power, const double* fading,
+                        std::size_t count, double receiverX, double receiverY, double receiverZ, double alpha,
+                        double dRef);
+
+}  // namespace swarmtrack

@@ -1,0 +1,290 @@
+#pragma once
+// One description of each config struct serves reading, writing and listing.
+//
+// A config struct is a plain struct with defaults as member initialisers and
+//   template <class Archive> void visit(Archive& a) {
+//     a.field("uavs", uavs, "number of UAVs N", config::atLeast(2));
+//     a.choice("fading", fading, {"nakagami", "none"}, "small-scale fading");
+//   }
+// and optionally `void validate(const config::Scope& scope) const` for checks
+// that involve several fields (scope.fail("targets", M, "must not exceed N")).
+// YamlReader fills a struct from YAML, rejecting unknown keys, wrong types and
+// invalid values with the file, line, field path and value; YamlWriter prints
+// the fully resolved struct, which reads back to an equal struct.
+
+#include "swarmtrack/core/types.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace swarmtrack::config {
+
+/// A bad config value. `what()` is the full message for the user:
+/// "FILE:LINE: field.path = value: reason".
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Thrown by validate(); the reader adds file and line.
+struct FieldError {
+  std::string path;
+  std::string value;
+  std::string reason;
+};
+
+/// Bounds on a numeric field. NaN is always rejected for doubles.
+struct Check {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool minExclusive = false;
+  bool allowInfinite = false;
+};
+inline Check atLeast(double v) { return Check{.min = v}; }
+inline Check greaterThan(double v) { return Check{.min = v, .minExclusive = true}; }
+inline Check between(double lo, double hi) { return Check{.min = lo, .max = hi}; }
+inline Check nonNegative() { return atLeast(0.0); }
+inline Check positive() { return greaterThan(0.0); }
+
+/// Formats a number the shortest way that reads back exactly.
+std::string formatNumber(double value);
+std::string formatValue(const Vec3& value);
+
+/// Where a struct sits in the file; passed to validate().
+class Scope {
+ public:
+  explicit Scope(std::string prefix) : prefix_(std::move(prefix)) {}
+  [[noreturn]] void fail(std::string_view field, const std::string& value, std::string_view reason) const {
+    throw FieldError{join(field), value, std::string(reason)};
+  }
+  [[noreturn]] void fail(std::string_view field, double value, std::string_view reason) const {
+    fail(field, formatNumber(value), reason);
+  }
+  [[nodiscard]] std::string join(std::string_view field) const {
+    return prefix_.empty() ? std::string(field) : prefix_ + "." + std::string(field);
+  }
+
+ private:
+  std::string prefix_;
+};
+
+template <class T, class Archive>
+concept Visitable = requires(T& t, Archive& a) { t.visit(a); };
+
+template <class T>
+concept Validatable = requires(const T& t, const Scope& s) { t.validate(s); };
+
+template <class T>
+struct IsVector : std::false_type {};
+template <class T>
+struct IsVector<std::vector<T>> : std::true_type {};
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+
+/// Shared state of one read: the file name and where each field was.
+struct ReadContext {
+  std::string file;
+  std::map<std::string, YAML::Mark> marks;
+};
+
+class YamlReader {
+ public:
+  YamlReader(YAML::Node node, std::string path, ReadContext& context);
+
+  template <class T>
+  void field(const char* key, T& value, const char* /*doc*/, Check check = {}) {
+    std::optional<YAML::Node> child = lookup(key);
+    if (!child) return;
+    read(*child, join(key), value, check);
+  }
+
+  void choice(const char* key, std::string& value, std::initializer_list<const char*> allowed, const char* doc);
+
+  /// Rejects keys no field claimed. Called after visit().
+  void finish() const;
+
+  /// Reads a whole struct from `node`: visit, unknown keys, validate.
+  template <class T>
+  static void readStruct(YAML::Node node, const std::string& path, ReadContext& context, T& value) {
+    YamlReader reader(node, path, context);
+    value.visit(reader);
+    reader.finish();
+    if constexpr (Validatable<T>) {
+      try {
+        value.validate(Scope(path));
+      } catch (const FieldError& error) {
+        throw reader.errorAt(error.path, error.value, error.reason);
+      }
+    }
+  }
+
+  [[nodiscard]] ConfigError errorAt(const std::string& path, const std::string& value, const std::string& reason) const;
+
+ private:
+  /// The value under `key`, or nothing when the key is absent (default kept).
+  std::optional<YAML::Node> lookup(const char* key);
+  [[nodiscard]] std::string join(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[nodiscard]] ConfigError errorAtNode(const YAML::Node& node, const std::string& path, const std::string& reason) const;
+
+  void read(const YAML::Node& node, const std::string& path, double& value, Check check);
+  void read(const YAML::Node& node, const std::string& path, int& value, Check check);
+  void read(const YAML::Node& node, const std::string& path, bool& value, Check check);
+  void read(const YAML::Node& node, const std::string& path, std::string& value, Check check);
+  void read(const YAML::Node& node, const std::string& path, Vec3& value, Check check);
+  void read(const YAML::Node& node, const std::string& path, std::uint64_t& value, Check check);
+
+  template <class T>
+  void read(const YAML::Node& node, const std::string& path, std::optional<T>& value, Check check) {
+    if (node.IsScalar() && node.Scalar() == "none") {
+      value.reset();
+      return;
+    }
+    T inner{};
+    read(node, path, inner, check);
+    value = inner;
+  }
+
+  template <class T>
+  void read(const YAML::Node& node, const std::string& path, std::vector<T>& value, Check check) {
+    if (!node.IsSequence()) throw errorAtNode(node, path, "expected a list");
+    value.clear();
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      T element{};
+      read(node[i], path + "[" + std::to_string(i) + "]", element, check);
+      value.push_back(std::move(element));
+    }
+  }
+
+  template <class T>
+    requires Visitable<T, YamlReader>
+  void read(const YAML::Node& node, const std::string& path, T& value, Check /*check*/) {
+    context_.marks[path] = node.Mark();
+    readStruct(node, path, context_, value);
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  ReadContext& context_;
+  std::vector<std::string> claimed_;
+};
+
+class YamlWriter {
+ public:
+  explicit YamlWriter(YAML::Emitter& out) : out_(out) {}
+
+  template <class T>
+  void field(const char* key, const T& value, const char* doc, Check /*check*/ = {}) {
+    out_ << YAML::Key << key << YAML::Value;
+    write(value);
+    if (doc != nullptr && *doc != '\0' && !isBlock<T>()) out_ << YAML::Comment(doc);
+  }
+  void choice(const char* key, const std::string& value, std::initializer_list<const char*> allowed, const char* doc);
+
+  template <class T>
+  static void writeStruct(YAML::Emitter& out, const T& value) {
+    YamlWriter writer(out);
+    out << YAML::BeginMap;
+    // visit() is non-const so that one description serves reading too.
+    const_cast<T&>(value).visit(writer);
+    out << YAML::EndMap;
+  }
+
+ private:
+  template <class T>
+  static constexpr bool isBlock() {
+    if constexpr (IsVector<T>::value) {
+      return Visitable<typename T::value_type, YamlWriter>;
+    } else {
+      return Visitable<T, YamlWriter>;
+    }
+  }
+  void write(double value);
+  void write(int value);
+  void write(std::uint64_t value);
+  void write(bool value);
+  void write(const std::string& value);
+  void write(const Vec3& value);
+  template <class T>
+  void write(const std::optional<T>& value) {
+    if (value) {
+      write(*value);
+    } else {
+      out_ << "none";
+    }
+  }
+  template <class T>
+  void write(const std::vector<T>& value) {
+    if constexpr (Visitable<T, YamlWriter>) {
+      out_ << YAML::BeginSeq;
+    } else {
+      out_ << YAML::Flow << YAML::BeginSeq;
+    }
+    for (const auto& element : value) write(element);
+    out_ << YAML::EndSeq;
+  }
+  template <class T>
+    requires Visitable<T, YamlWriter>
+  void write(const T& value) {
+    writeStruct(out_, value);
+  }
+
+  YAML::Emitter& out_;
+};
+
+/// Reads a config struct from a YAML file. Throws ConfigError.
+template <class T>
+T loadFile(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(file + ": cannot open file");
+  } catch (const YAML::ParserException& error) {
+    throw ConfigError(file + ":" + std::to_string(error.mark.line + 1) + ": YAML syntax error: " + error.msg);
+  }
+  ReadContext context{file, {}};
+  T value{};
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  YamlReader::readStruct(root, "", context, value);
+  return value;
+}
+
+/// Reads a config struct from YAML text (`name` stands in for the file name).
+template <class T>
+T loadString(const std::string& text, const std::string& name = "<string>") {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    throw ConfigError(name + ":" + std::to_string(error.mark.line + 1) + ": YAML syntax error: " + error.msg);
+  }
+  ReadContext context{name, {}};
+  T value{};
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  YamlReader::readStruct(root, "", context, value);
+  return value;
+}
+
+/// The fully resolved config as YAML text.
+template <class T>
+std::string toYaml(const T& value) {
+  YAML::Emitter out;
+  out.SetIndent(2);
+  YamlWriter::writeStruct(out, value);
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace swarmtrack::config

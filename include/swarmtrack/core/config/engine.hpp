@@ -1,0 +1,33 @@
+#pragma once
+// Dynamic collaboration engine parameters (SPEC §6, Algorithm 4).
+
+#include "swarmtrack/core/config/archive.hpp"
+
+#include <optional>
+#include <string>
+
+namespace swarmtrack::config {
+
+struct EngineConfig {
+  std::string info = "perfect";                 ///< perfect | stale_on_outage
+  double sense_radius = 30.0;                   ///< stale_on_outage: a UAV senses its target within this, m
+  bool adapt_gains = true;                      ///< eqs. (31)-(33) gain adaptation
+  double interference_threshold_uav = 1e-3;     ///< I_th^U, W
+  double interference_threshold_jam = 1e-3;     ///< I_th^J, W
+  std::optional<double> k_max = 50.0;           ///< cap on k_rep, k_jam (none: eq. 32 literally)
+  int trajectory_decimation = 10;               ///< record every n-th step of UAV trajectories
+
+  template <class A>
+  void visit(A& a) {
+    a.choice("info", info, {"perfect", "stale_on_outage"}, "target knowledge");
+    a.field("sense_radius", sense_radius, "target sensing radius, m", nonNegative());
+    a.field("adapt_gains", adapt_gains, "adapt k_rep, k_jam each slot (eqs. 31-33)");
+    a.field("interference_threshold_uav", interference_threshold_uav, "I_th^U, W", positive());
+    a.field("interference_threshold_jam", interference_threshold_jam, "I_th^J, W", positive());
+    a.field("k_max", k_max, "cap on adapted gains (none: uncapped)", positive());
+    a.field("trajectory_decimation", trajectory_decimation, "record every n-th step", atLeast(1));
+  }
+  bool operator==(const EngineConfig&) const = default;
+};
+
+}  // namespace swarmtrack::config

@@ -1,0 +1,55 @@
+#pragma once
+// The whole scenario: every parameter of SPEC §1-§6 with its default.
+
+#include "swarmtrack/core/config/association.hpp"
+#include "swarmtrack/core/config/channel.hpp"
+#include "swarmtrack/core/config/engine.hpp"
+#include "swarmtrack/core/config/planning.hpp"
+#include "swarmtrack/core/config/power.hpp"
+#include "swarmtrack/core/config/world.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace swarmtrack::config {
+
+struct ScenarioConfig {
+  std::string name = "paper";    ///< label written into every output
+  std::uint64_t seed = 1;        ///< default seed (the CLI's --seed overrides it)
+  WorldConfig world;
+  TimeConfig time;
+  ChannelConfig channel;
+  AssociationConfig association;
+  PlanningConfig planning;
+  PowerConfig power;
+  EngineConfig engine;
+
+  template <class A>
+  void visit(A& a) {
+    a.field("name", name, "scenario label");
+    a.field("seed", seed, "default seed");
+    a.field("world", world, "");
+    a.field("time", time, "");
+    a.field("channel", channel, "");
+    a.field("association", association, "");
+    a.field("planning", planning, "");
+    a.field("power", power, "");
+    a.field("engine", engine, "");
+  }
+  void validate(const Scope& scope) const {
+    const double speed = world.step_length / time.stepDuration();
+    if (speed > world.v_max * (1.0 + 1e-12)) {
+      scope.fail("world.step_length", world.step_length,
+                 "L / dt = " + formatNumber(speed) + " m/s exceeds v_max = " + formatNumber(world.v_max) + " m/s (P1g)");
+    }
+    if (world.deployment.kind == "clustered" && world.deployment.groups > world.uavs) {
+      scope.fail("world.deployment.groups", std::to_string(world.deployment.groups), "more groups than UAVs");
+    }
+  }
+  bool operator==(const ScenarioConfig&) const = default;
+};
+
+/// Reads and validates a scenario file. Throws ConfigError.
+ScenarioConfig loadScenario(const std::string& file);
+
+}  // namespace swarmtrack::config

@@ -1,0 +1,157 @@
+#pragma once
+// World and time parameters (SPEC §1). Units: metres, seconds.
+
+#include "swarmtrack/core/config/archive.hpp"
+
+#include <string>
+#include <vector>
+
+namespace swarmtrack::config {
+
+/// An axis-aligned box obstacle; a point obstacle has min == max.
+struct BoxConfig {
+  Vec3 min = Vec3::Zero();  ///< lower corner, m
+  Vec3 max = Vec3::Zero();  ///< upper corner, m
+
+  template <class A>
+  void visit(A& a) {
+    a.field("min", min, "lower corner [x, y, z], m");
+    a.field("max", max, "upper corner [x, y, z], m");
+  }
+  void validate(const Scope& scope) const {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (min[axis] > max[axis]) {
+        scope.fail("min", formatValue(min) + " (max " + formatValue(max) + ")",
+                   "box has min > max on axis " + std::string(1, "xyz"[axis]));
+      }
+    }
+  }
+  bool operator==(const BoxConfig&) const = default;
+};
+
+/// A target given explicitly (overrides the ring when the list is non-empty).
+struct TargetSpec {
+  Vec3 position = Vec3::Zero();  ///< start position, m
+  Vec3 velocity = Vec3::Zero();  ///< constant velocity, m/s
+
+  template <class A>
+  void visit(A& a) {
+    a.field("position", position, "start position, m");
+    a.field("velocity", velocity, "constant velocity, m/s");
+  }
+  bool operator==(const TargetSpec&) const = default;
+};
+
+struct DeploymentConfig {
+  std::string kind = "clustered";        ///< clustered | uniform
+  int groups = 5;                        ///< clustered: number of launch groups
+  double launch_square = 121.1;          ///< clustered: side of the square of launch points, m
+  Vec3 launch_center{0.0, 0.0, 40.0};    ///< clustered: centre of that square (z = altitude), m
+  double sigma = 5.72;                   ///< clustered: isotropic Gaussian spread per axis, m
+  Vec3 box_min{-60.0, -60.0, 30.0};      ///< uniform: lower corner of the deployment box, m
+  Vec3 box_max{60.0, 60.0, 50.0};        ///< uniform: upper corner, m
+
+  template <class A>
+  void visit(A& a) {
+    a.choice("kind", kind, {"clustered", "uniform"}, "initial UAV placement");
+    a.field("groups", groups, "clustered: number of launch groups", atLeast(1));
+    a.field("launch_square", launch_square, "clustered: side of the launch square, m", nonNegative());
+    a.field("launch_center", launch_center, "clustered: centre of the launch square, m");
+    a.field("sigma", sigma, "clustered: Gaussian spread per axis, m", nonNegative());
+    a.field("box_min", box_min, "uniform: lower corner, m");
+    a.field("box_max", box_max, "uniform: upper corner, m");
+  }
+  void validate(const Scope& scope) const {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (box_min[axis] > box_max[axis]) scope.fail("box_min", formatValue(box_min), "box has min > max");
+    }
+  }
+  bool operator==(const DeploymentConfig&) const = default;
+};
+
+struct TargetsConfig {
+  double ring_radius = 350.0;  ///< targets start on a ring of this radius around the origin, m
+  double altitude = 30.0;      ///< target altitude, m
+  double speed = 3.0;          ///< v_tar, m/s (same for all)
+  std::string heading = "random";  ///< random (uniform per seed) | outward (radial)
+  std::vector<TargetSpec> list;    ///< explicit targets; when non-empty, overrides the ring
+
+  template <class A>
+  void visit(A& a) {
+    a.field("ring_radius", ring_radius, "start ring radius, m", nonNegative());
+    a.field("altitude", altitude, "altitude, m");
+    a.field("speed", speed, "v_tar, m/s", nonNegative());
+    a.choice("heading", heading, {"random", "outward"}, "ring targets' headings");
+    a.field("list", list, "explicit targets (position, velocity); overrides the ring");
+  }
+  bool operator==(const TargetsConfig&) const = default;
+};
+
+/// Jammer m keeps a fixed offset from target m, in the target's heading frame.
+struct JammerConfig {
+  double offset_left = 6.0;     ///< horizontal offset to the left of the heading, m
+  double offset_up = 3.0;       ///< vertical offset, m
+  double offset_forward = 0.0;  ///< offset along the heading, m
+
+  template <class A>
+  void visit(A& a) {
+    a.field("offset_left", offset_left, "offset left of the target's heading, m");
+    a.field("offset_up", offset_up, "offset up, m");
+    a.field("offset_forward", offset_forward, "offset along the heading, m");
+  }
+  bool operator==(const JammerConfig&) const = default;
+};
+
+struct WorldConfig {
+  int uavs = 100;               ///< N
+  int targets = 5;              ///< M (also the number of jammers)
+  double step_length = 0.5;     ///< L, m per step
+  double v_max = 20.0;          ///< V_max, m/s (P1g)
+  double d_max = 10.0;          ///< completion radius (P1e), m
+  double r_collide = 0.5;       ///< collision distance UAV–UAV and UAV–jammer, m
+  DeploymentConfig deployment;
+  TargetsConfig target;
+  JammerConfig jammer;
+  std::vector<BoxConfig> obstacles;  ///< K boxes
+
+  template <class A>
+  void visit(A& a) {
+    a.field("uavs", uavs, "N, number of UAVs", atLeast(2));
+    a.field("targets", targets, "M, number of targets (and jammers)", atLeast(1));
+    a.field("step_length", step_length, "L, UAV step length per step, m", positive());
+    a.field("v_max", v_max, "V_max, maximum UAV speed, m/s", positive());
+    a.field("d_max", d_max, "completion radius around the associated target, m", positive());
+    a.field("r_collide", r_collide, "collision distance, m", nonNegative());
+    a.field("deployment", deployment, "");
+    a.field("target", target, "");
+    a.field("jammer", jammer, "");
+    a.field("obstacles", obstacles, "axis-aligned boxes (min, max); a point obstacle has min == max");
+  }
+  void validate(const Scope& scope) const {
+    if (targets > uavs) scope.fail("targets", std::to_string(targets), "M must not exceed N = " + std::to_string(uavs));
+    if (!target.list.empty() && static_cast<int>(target.list.size()) != targets) {
+      scope.fail("target.list", std::to_string(target.list.size()) + " entries",
+                 "must list exactly M = " + std::to_string(targets) + " targets");
+    }
+  }
+  bool operator==(const WorldConfig&) const = default;
+};
+
+struct TimeConfig {
+  double slot_duration = 10.0;  ///< T, s
+  int subslots = 100;           ///< Y, steps per slot (Δt = T/Y)
+  int slots = 15;               ///< Λ, nominal horizon in slots
+  int max_steps = 6000;         ///< a run stops here if not complete
+
+  template <class A>
+  void visit(A& a) {
+    a.field("slot_duration", slot_duration, "T, slot length, s", positive());
+    a.field("subslots", subslots, "Y, sub-slots (steps) per slot", atLeast(1));
+    a.field("slots", slots, "Lambda, nominal number of slots", atLeast(1));
+    a.field("max_steps", max_steps, "a run stops after this many steps", atLeast(1));
+  }
+  [[nodiscard]] double stepDuration() const { return slot_duration / subslots; }
+  bool operator==(const TimeConfig&) const = default;
+};
+
+}  // namespace swarmtrack::config

@@ -1,0 +1,306 @@
+#include "swarmtrack/channel/channel.hpp"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace swarmtrack {
+
+ChannelParams ChannelParams::fromConfig(const config::ChannelConfig& channel) {
+  ChannelParams params;
+  params.alpha = channel.path_loss_exponent;
+  params.dRef = channel.d_ref;
+  params.fading = channel.fading == "nakagami";
+  params.nakagamiM = channel.nakagami_m;
+  params.nakagamiOmega = channel.nakagami_omega;
+  params.noise = channel.noise_power;
+  params.sinrThreshold = channel.sinrThresholdLinear();
+  params.pMax = channel.p_max;
+  params.jammerPower = channel.jammer_power;
+  params.perSubswarm = channel.plan == "per_subswarm";
+  return params;
+}
+
+void LinkState::resize(std::size_t n) {
+  receiver.assign(n, kNoIndex);
+  distance.assign(n, 0.0);
+  meanGain.assign(n, 0.0);
+  gain.assign(n, 0.0);
+  power.assign(n, 0.0);
+  signal.assign(n, 0.0);
+  interferenceUav.assign(n, 0.0);
+  jamming.assign(n, 0.0);
+  sinr.assign(n, 0.0);
+}
+
+std::vector<int> channelLabels(const ChannelParams& params, std::span<const int> subswarm, std::size_t uavCount) {
+  if (!params.perSubswarm) return std::vector<int>(uavCount, 0);
+  if (subswarm.size() != uavCount) {
+    throw std::invalid_argument("channel plan per_subswarm needs a sub-swarm label for every UAV");
+  }
+  return std::vector<int>(subswarm.begin(), subswarm.end());
+}
+
+namespace {
+
+// nanoflann adaptor over a subset of rows of a Points matrix.
+struct SubsetCloud {
+  const Points* points;
+  const std::vector<Index>* rows;
+  [[nodiscard]] std::size_t kdtree_get_point_count() const { return rows->size(); }
+  [[nodiscard]] double kdtree_get_pt(std::size_t idx, std::size_t dim) const {
+    return (*points)((*rows)[idx], static_cast<Eigen::Index>(dim));
+  }
+  template <class Box>
+  bool kdtree_get_bbox(Box& /*bb*/) const {
+    return false;
+  }
+};
+
+using SubsetTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SubsetCloud>, SubsetCloud,
+                                                       3, std::size_t>;
+
+// Below this many members a brute-force scan beats building a tree.
+constexpr std::size_t kTreeThreshold = 64;
+
+void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::vector<Index>& receiver) {
+  const std::size_t count = members.size();
+  if (count < 2) {
+    for (Index i : members) receiver[static_cast<std::size_t>(i)] = kNoIndex;
+    return;
+  }
+  if (count < kTreeThreshold) {
+    for (std::size_t a = 0; a < count; ++a) {
+      const Index i = members[a];
+      double best = std::numeric_limits<double>::infinity();
+      Index bestIndex = kNoIndex;
+      for (std::size_t b = 0; b < count; ++b) {
+        if (b == a) continue;
+        const double d2 = (uavs.row(i) - uavs.row(members[b])).squaredNorm();
+        if (d2 < best) {
+          best = d2;
+          bestIndex = members[b];
+        }
+      }
+      receiver[static_cast<std::size_t>(i)] = bestIndex;
+    }
+    return;
+  }
+  SubsetCloud cloud{&uavs, &members};
+  SubsetTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  tree.buildIndex();
+  std::size_t found[3];
+  double distances[3];
+  for (std::size_t a = 0; a < count; ++a) {
+    const Index i = members[a];
+    const double query[3] = {uavs(i, 0), uavs(i, 1), uavs(i, 2)};
+    const std::size_t hits = tree.knnSearch(query, 3, found, distances);
+    // The query point itself is among the hits (distance 0); take the nearest
+    // other, lowest index on a tie so the choice does not depend on the tree.
+    Index bestIndex = kNoIndex;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t h = 0; h < hits; ++h) {
+      if (found[h] == a) continue;
+      const Index candidate = members[found[h]];
+      if (distances[h] < best || (distances[h] == best && candidate < bestIndex)) {
+        best = distances[h];
+        bestIndex = candidate;
+      }
+    }
+    receiver[static_cast<std::size_t>(i)] = bestIndex;
+  }
+}
+
+}  // namespace
+
+void findReceivers(const Points& uavs, std::span<const int> channel, std::vector<Index>& receiver) {
+  const auto n = static_cast<std::size_t>(uavs.rows());
+  if (channel.size() != n) throw std::invalid_argument("findReceivers: one channel label per UAV needed");
+  receiver.assign(n, kNoIndex);
+  const int channels = n == 0 ? 0 : *std::max_element(channel.begin(), channel.end()) + 1;
+  std::vector<std::vector<Index>> members(static_cast<std::size_t>(std::max(channels, 0)));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (channel[i] < 0) throw std::invalid_argument("findReceivers: negative channel label");
+    members[static_cast<std::size_t>(channel[i])].push_back(static_cast<Index>(i));
+  }
+  for (const auto& group : members) nearestWithin(uavs, group, receiver);
+}
+
+ChannelModel::ChannelModel(const ChannelParams& params)
+    : params_(params), fadingSampler_(params.nakagamiM, params.nakagamiOmega / params.nakagamiM) {}
+
+void ChannelModel::gather(const Points& uavs, std::span<const double> power, std::span<const int> channel) {
+  const auto n = static_cast<std::size_t>(uavs.rows());
+  const int count = n == 0 ? 0 : *std::max_element(channel.begin(), channel.end()) + 1;
+  channels_.resize(static_cast<std::size_t>(count));
+  for (auto& c : channels_) {
+    c.members.clear();
+    c.x.clear();
+    c.y.clear();
+    c.z.clear();
+    c.power.clear();
+  }
+  slotInChannel_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& c = channels_[static_cast<std::size_t>(channel[i])];
+    slotInChannel_[i] = static_cast<int>(c.members.size());
+    c.members.push_back(static_cast<Index>(i));
+    c.x.push_back(uavs(static_cast<Eigen::Index>(i), 0));
+    c.y.push_back(uavs(static_cast<Eigen::Index>(i), 1));
+    c.z.push_back(uavs(static_cast<Eigen::Index>(i), 2));
+    c.power.push_back(power[i]);
+  }
+}
+
+void ChannelModel::evaluate(const Points& uavs, const Points& jammers, std::span<const double> power,
+                            std::span<const int> channel, Rng& rng, LinkState& links) {
+  const auto n = static_cast<std::size_t>(uavs.rows());
+  if (links.size() != n) links.resize(n);
+  findReceivers(uavs, channel, links.receiver);
+  evaluateWithReceivers(uavs, jammers, power, channel, rng, links);
+}
+
+void ChannelModel::evaluateWithReceivers(const Points& uavs, const Points& jammers, std::span<const double> power,
+                                         std::span<const int> channel, Rng& rng, LinkState& links) {
+  const auto n = static_cast<std::size_t>(uavs.rows());
+  if (power.size() != n || channel.size() != n) {
+    throw std::invalid_argument("ChannelModel: one power and one channel label per UAV needed");
+  }
+  if (links.receiver.size() != n) throw std::invalid_argument("ChannelModel: receivers not set");
+  if (links.distance.size() != n) {  // allocate only when N changes; keep the receivers
+    std::vector<Index> receivers = std::move(links.receiver);
+    links.resize(n);
+    links.receiver = std::move(receivers);
+  }
+  gather(uavs, power, channel);
+
+  const auto m = static_cast<std::size_t>(jammers.rows());
+  jammerX_.assign(jammers.col(0).data(), jammers.col(0).data() + m);
+  jammerY_.assign(jammers.col(1).data(), jammers.col(1).data() + m);
+  jammerZ_.assign(jammers.col(2).data(), jammers.col(2).data() + m);
+  jammerPower_.assign(m, params_.jammerPower);
+  jammerFading_.resize(m);
+
+  // Links grouped by receiver (counting sort), so each receiver row is visited once.
+  linksStart_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (links.receiver[i] != kNoIndex) ++linksStart_[static_cast<std::size_t>(links.receiver[i]) + 1];
+  }
+  for (std::size_t j = 0; j < n; ++j) linksStart_[j + 1] += linksStart_[j];
+  linksByReceiver_.resize(static_cast<std::size_t>(linksStart_[n]));
+  fillCursor_.assign(linksStart_.begin(), linksStart_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (links.receiver[i] == kNoIndex) continue;
+    linksByReceiver_[static_cast<std::size_t>(fillCursor_[static_cast<std::size_t>(links.receiver[i])]++)] =
+        static_cast<Index>(i);
+  }
+  receivedTotal_.assign(n, 0.0);
+  receivedJamming_.assign(n, 0.0);
+
+  // Signal gains need the receiver row's fading, so keep the row per receiver:
+  // link i's h is fadingRow_[slot of i] while row j is current.
+  std::vector<double>& row = fadingRow_;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (linksStart_[j] == linksStart_[j + 1]) continue;
+    const auto& c = channels_[static_cast<std::size_t>(channel[j])];
+    const std::size_t count = c.members.size();
+    const auto self = static_cast<std::size_t>(slotInChannel_[j]);
+    const double rx = uavs(static_cast<Eigen::Index>(j), 0);
+    const double ry = uavs(static_cast<Eigen::Index>(j), 1);
+    const double rz = uavs(static_cast<Eigen::Index>(j), 2);
+    const double* fading = nullptr;
+    if (params_.fading) {
+      row.resize(count);
+      fadingSampler_.fill(rng, row);
+      fading = row.data();
+      jammerFading_.resize(m);
+      fadingSampler_.fill(rng, jammerFading_);
+    }
+    // Everyone on the channel but j itself: the ranges before and after j.
+    double total = sumReceivedPower(c.x.data(), c.y.data(), c.z.data(), c.power.data(), fading, self, rx, ry, rz,
+                                    params_.alpha, params_.dRef);
+    total += sumReceivedPower(c.x.data() + self + 1, c.y.data() + self + 1, c.z.data() + self + 1,
+                              c.power.data() + self + 1, fading == nullptr ? nullptr : fading + self + 1,
+                              count - self - 1, rx, ry, rz, params_.alpha, params_.dRef);
+    receivedTotal_[j] = total * (params_.fading ? 1.0 : params_.nakagamiOmega);
+    const double jam = sumReceivedPower(jammerX_.data(), jammerY_.data(), jammerZ_.data(), jammerPower_.data(),
+                                        params_.fading ? jammerFading_.data() : nullptr, m, rx, ry, rz, params_.alpha,
+                                        params_.dRef);
+    receivedJamming_[j] = jam * (params_.fading ? 1.0 : params_.nakagamiOmega);
+    // Links ending at j: their own gain uses this row's fading.
+    for (int k = linksStart_[j]; k < linksStart_[j + 1]; ++k) {
+      const Index i = linksByReceiver_[static_cast<std::size_t>(k)];
+      const auto ti = static_cast<std::size_t>(i);
+      const double d = (uavs.row(i) - uavs.row(static_cast<Eigen::Index>(j))).norm();
+      const double mean = params_.nakagamiOmega * pathGain(d, params_.alpha, params_.dRef);
+      const double h = params_.fading ? row[static_cast<std::size_t>(slotInChannel_[ti])] / params_.nakagamiOmega : 1.0;
+      links.distance[ti] = d;
+      links.meanGain[ti] = mean;
+      links.gain[ti] = mean * h;
+    }
+  }
+
+  for (std::size_t i = 0; i < n; ++i) {
+    links.power[i] = power[i];
+    const Index j = links.receiver[i];
+    if (j == kNoIndex) {
+      links.distance[i] = links.meanGain[i] = links.gain[i] = 0.0;
+      links.signal[i] = links.interferenceUav[i] = links.jamming[i] = links.sinr[i] = 0.0;
+      continue;
+    }
+    const auto tj = static_cast<std::size_t>(j);
+    links.signal[i] = power[i] * links.gain[i];
+    links.interferenceUav[i] = std::max(0.0, receivedTotal_[tj] - links.signal[i]);
+    links.jamming[i] = receivedJamming_[tj];
+    links.sinr[i] = links.signal[i] / (links.interferenceUav[i] + links.jamming[i] + params_.noise);
+  }
+}
+
+SwarmMetrics summarize(const LinkState& links, double sinrThreshold) {
+  SwarmMetrics metrics;
+  const std::size_t n = links.size();
+  if (n == 0) return metrics;
+  int withReceiver = 0;
+  int silent = 0;
+  int outage = 0;
+  double sumInterference = 0.0;
+  double sumUav = 0.0;
+  double sumJam = 0.0;
+  double sumSinrDb = 0.0;
+  double sumSinr = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool isSilent = !(links.power[i] > 0.0);
+    if (isSilent) ++silent;
+    if (links.receiver[i] == kNoIndex) {
+      ++outage;
+      continue;
+    }
+    ++withReceiver;
+    sumUav += links.interferenceUav[i];
+    sumJam += links.jamming[i];
+    sumInterference += links.interferenceUav[i] + links.jamming[i];
+    if (isSilent || links.sinr[i] < sinrThreshold) ++outage;
+    if (!isSilent) {
+      ++metrics.transmitting;
+      sumSinr += links.sinr[i];
+      sumSinrDb += toDb(links.sinr[i]);
+    }
+  }
+  if (withReceiver > 0) {
+    metrics.meanInterference = sumInterference / withReceiver;
+    metrics.meanInterferenceUav = sumUav / withReceiver;
+    metrics.meanJamming = sumJam / withReceiver;
+  }
+  metrics.meanInterferenceDbm = wattsToDbm(metrics.meanInterference);
+  if (metrics.transmitting > 0) {
+    metrics.meanSinrDb = sumSinrDb / metrics.transmitting;
+    metrics.meanSinrLinear = sumSinr / metrics.transmitting;
+  }
+  metrics.silentFraction = static_cast<double>(silent) / static_cast<double>(n);
+  metrics.outageFraction = static_cast<double>(outage) / static_cast<double>(n);
+  return metrics;
+}
+
+}  // namespace swarmtrack

@@ -1,0 +1,101 @@
+#include "swarmtrack/world/world.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace swarmtrack {
+
+Scenario::Scenario(config::ScenarioConfig cfg) : config(std::move(cfg)) {
+  obstacles.reserve(config.world.obstacles.size());
+  for (const auto& box : config.world.obstacles) obstacles.push_back(Box{box.min, box.max});
+}
+
+void WorldState::advanceTargets(double dt) {
+  targets += targetVelocities * dt;
+  jammers = targets + jammerOffsets;
+  ++step;
+}
+
+void WorldState::predictTargets(int steps, double dt, Points& targetsOut, Points& jammersOut) const {
+  targetsOut = targets + targetVelocities * (dt * steps);
+  jammersOut = targetsOut + jammerOffsets;
+}
+
+Points deployUavs(const config::WorldConfig& world, Rng& rng) {
+  const auto& deployment = world.deployment;
+  const int n = world.uavs;
+  Points uavs(n, 3);
+  if (deployment.kind == "uniform") {
+    for (int i = 0; i < n; ++i) {
+      for (int axis = 0; axis < 3; ++axis) {
+        uavs(i, axis) = rng.uniform(deployment.box_min[axis], deployment.box_max[axis]);
+      }
+    }
+    return uavs;
+  }
+  // clustered: launch points uniform in the square, then N(0, sigma^2 I) per UAV.
+  // Groups get floor(N/G) UAVs each; the first N mod G groups one more.
+  const int groups = deployment.groups;
+  const double half = 0.5 * deployment.launch_square;
+  std::vector<Vec3> launch(static_cast<std::size_t>(groups));
+  for (auto& point : launch) {
+    point = Vec3(deployment.launch_center.x() + rng.uniform(-half, half),
+                 deployment.launch_center.y() + rng.uniform(-half, half), deployment.launch_center.z());
+  }
+  int row = 0;
+  for (int g = 0; g < groups; ++g) {
+    const int members = n / groups + (g < n % groups ? 1 : 0);
+    for (int k = 0; k < members; ++k, ++row) {
+      for (int axis = 0; axis < 3; ++axis) {
+        uavs(row, axis) = launch[static_cast<std::size_t>(g)][axis] + deployment.sigma * rng.normal();
+      }
+    }
+  }
+  return uavs;
+}
+
+Vec3 jammerOffset(const config::JammerConfig& jammer, const Vec3& velocity) {
+  Vec3 forward(velocity.x(), velocity.y(), 0.0);
+  if (forward.norm() < 1e-12) {
+    forward = Vec3::UnitX();  // a target at rest: "heading" is +x by convention
+  } else {
+    forward.normalize();
+  }
+  const Vec3 left(-forward.y(), forward.x(), 0.0);
+  return jammer.offset_left * left + jammer.offset_up * Vec3::UnitZ() + jammer.offset_forward * forward;
+}
+
+WorldState makeInitialState(const Scenario& scenario, std::uint64_t seed, std::uint64_t run) {
+  const auto& world = scenario.config.world;
+  WorldState state;
+  Rng deploymentRng = Rng::stream(seed, run, "deployment");
+  state.uavs = deployUavs(world, deploymentRng);
+
+  const int m = world.targets;
+  state.targets.resize(m, 3);
+  state.targetVelocities.resize(m, 3);
+  state.jammerOffsets.resize(m, 3);
+  if (!world.target.list.empty()) {
+    for (int k = 0; k < m; ++k) {
+      state.targets.row(k) = world.target.list[static_cast<std::size_t>(k)].position.transpose();
+      state.targetVelocities.row(k) = world.target.list[static_cast<std::size_t>(k)].velocity.transpose();
+    }
+  } else {
+    Rng headingRng = Rng::stream(seed, run, "targets");
+    for (int k = 0; k < m; ++k) {
+      const double angle = 2.0 * std::numbers::pi * k / m;
+      state.targets.row(k) << world.target.ring_radius * std::cos(angle), world.target.ring_radius * std::sin(angle),
+          world.target.altitude;
+      const double heading = world.target.heading == "random" ? headingRng.uniform(0.0, 2.0 * std::numbers::pi) : angle;
+      state.targetVelocities.row(k) << world.target.speed * std::cos(heading), world.target.speed * std::sin(heading),
+          0.0;
+    }
+  }
+  for (int k = 0; k < m; ++k) {
+    state.jammerOffsets.row(k) = jammerOffset(world.jammer, state.targetVelocities.row(k).transpose()).transpose();
+  }
+  state.jammers = state.targets + state.jammerOffsets;
+  return state;
+}
+
+}  // namespace swarmtrack

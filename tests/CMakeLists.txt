@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per module folder, so a module's tests build and run on their own.
+file(GLOB SWARMTRACK_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${SWARMTRACK_TEST_DIRS})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(module ${dir} NAME)
+    file(GLOB test_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(test_sources)
+      add_executable(test_${module} ${test_sources})
+      target_link_libraries(test_${module} PRIVATE swarmtrack_lib GTest::gtest GTest::gtest_main swarmtrack_warnings)
+      target_compile_definitions(test_${module} PRIVATE
+        SWARMTRACK_CLI="$<TARGET_FILE:swarmtrack>"
+        SWARMTRACK_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+      add_dependencies(test_${module} swarmtrack)
+      gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    endif()
+  endif()
+endforeach()
