@@ -1,0 +1,57 @@
+#pragma once
+// Trajectory planning (SPEC §4, Algorithm 2): one interface per family.
+// CONTRACT used by the engine (issue 6); variants may add members, not change these.
+
+#include "swarmtrack/core/config/planning.hpp"
+#include "swarmtrack/core/rng.hpp"
+#include "swarmtrack/core/types.hpp"
+#include "swarmtrack/world/box.hpp"
+
+#include <memory>
+#include <string_view>
+#include <vector>
+
+namespace swarmtrack {
+
+/// Per-slot gains the engine adapts (eqs. 32-33); the planner reads them.
+struct PlannerGains {
+  double kRep = 10.0;  ///< UAV repulsion gain k_rep(lambda)
+  double kJam = 10.0;  ///< jammer repulsion gain k_jam(lambda)
+};
+
+/// What a planner sees at one step. Spans/refs stay valid for the call only.
+struct PlanningInput {
+  const Points* uavs = nullptr;        ///< N x 3 current positions
+  const Points* goals = nullptr;       ///< N x 3 goal of every UAV (its target, or its estimate of it)
+  const Points* jammers = nullptr;     ///< M x 3 jammer positions
+  const std::vector<Box>* obstacles = nullptr;
+  PlannerGains gains;
+  double stepLength = 0.5;             ///< L, m
+  double holdRadius = 10.0;            ///< a UAV within this of its goal holds position (d_max)
+};
+
+/// Everything a planner remembers between steps, as a plain copyable value,
+/// so the engine can dry-run a slot (predict) from a copy and throw it away.
+struct PlannerMemory {
+  Points previousDirection;                    ///< N x 3 unit direction of the last move (0: none yet)
+  std::vector<std::vector<Vec3>> recent;       ///< last W positions of each moving UAV (balance detection)
+  std::vector<int> balanceEvents;              ///< per UAV: balance points detected
+  std::vector<std::vector<Vec3>> paths;        ///< sampling planners: the planned path per UAV
+  std::vector<int> pathCursor;                 ///< sampling planners: next waypoint per UAV
+};
+
+/// Moves every UAV at most L per step.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  /// Fresh memory for N UAVs.
+  [[nodiscard]] virtual PlannerMemory initialMemory(int uavCount) const = 0;
+  /// Writes the next position of every UAV into `next` (N x 3).
+  virtual void step(const PlanningInput& input, PlannerMemory& memory, Points& next, Rng& rng) const = 0;
+};
+
+/// The planner named by `planning.planner`.
+std::unique_ptr<Planner> makePlanner(const config::PlanningConfig& config);
+
+}  // namespace swarmtrack

@@ -1,0 +1,54 @@
+#pragma once
+// Power control (SPEC §5, Algorithm 3): one interface per family.
+// CONTRACT used by the engine (issue 6); variants may add members, not change these.
+
+#include "swarmtrack/core/config/channel.hpp"
+#include "swarmtrack/core/config/power.hpp"
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace swarmtrack {
+
+/// Representative geometry of one slot for one channel, per sub-slot y = 0..Y-1
+/// (from the predicted trajectory, SPEC §6); the solver knows no positions.
+struct SlotGeometry {
+  std::vector<double> linkGain;        ///< representative g (median mean own-link gain)
+  std::vector<double> meanGainUav;     ///< g-bar^U
+  std::vector<double> meanGainJammer;  ///< g-bar^J
+  int population = 0;                  ///< N_c, UAVs on the channel
+  int jammers = 0;                     ///< M
+  double stepDuration = 0.1;           ///< dt, s
+};
+
+/// What a slot's solve reports (written per slot by the engine).
+struct SlotReport {
+  double kappa = 0.0;           ///< feasibility number (SPEC §5), slot mean
+  int iterations = 0;           ///< fixed-point iterations
+  double residual = 0.0;        ///< final policy change, W
+  double massError = 0.0;       ///< max |mass - 1|
+  bool converged = true;
+  std::string note;             ///< e.g. "no interior equilibrium (kappa >= 1)"
+};
+
+/// Turns (slot geometry, a UAV's energy, its link gain, measured interference)
+/// into a transmit power. One instance per channel per run: it may keep the
+/// previous slot's solution for a warm start.
+class PowerPolicy {
+ public:
+  virtual ~PowerPolicy() = default;
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  /// Prepares the slot (solves the MFG for the MFG variants). `energies` are
+  /// the channel's UAV energies at the slot start (the initial distribution).
+  virtual SlotReport planSlot(const SlotGeometry& geometry, const std::vector<double>& energies) = 0;
+  /// Power of one UAV at sub-slot y: its energy e (J), own link gain g_{i,i'},
+  /// measured interference I (W, I^U + I^J). Clipped to [0, min(p_max, e/dt)].
+  [[nodiscard]] virtual double power(int subslot, double energy, double linkGain, double interference) const = 0;
+};
+
+/// The policy named by `power.policy`.
+std::unique_ptr<PowerPolicy> makePowerPolicy(const config::PowerConfig& power, const config::ChannelConfig& channel);
+
+}  // namespace swarmtrack
