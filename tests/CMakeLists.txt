@@ -10,6 +10,7 @@ foreach(dir ${SWARMTRACK_TEST_DIRS})
     if(test_sources)
       add_executable(test_${module} ${test_sources})
       target_link_libraries(test_${module} PRIVATE swarmtrack_lib GTest::gtest GTest::gtest_main swarmtrack_warnings)
+      target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
       target_compile_definitions(test_${module} PRIVATE
         SWARMTRACK_CLI="$<TARGET_FILE:swarmtrack>"
         SWARMTRACK_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

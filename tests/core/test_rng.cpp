@@ -1,0 +1,140 @@
+#include "swarmtrack/core/distributions.hpp"
+#include "swarmtrack/core/rng.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using swarmtrack::GammaSampler;
+using swarmtrack::Rng;
+
+TEST(Rng, SameStreamSameNumbers) {
+  Rng a = Rng::stream(42, 3, "fading");
+  Rng b = Rng::stream(42, 3, "fading");
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(a(), b());
+}
+
+TEST(Rng, StreamsDifferByRunAndPurpose) {
+  Rng base = Rng::stream(42, 3, "fading");
+  Rng otherRun = Rng::stream(42, 4, "fading");
+  Rng otherPurpose = Rng::stream(42, 3, "deployment");
+  Rng otherSeed = Rng::stream(43, 3, "fading");
+  const auto first = base();
+  EXPECT_NE(first, otherRun());
+  EXPECT_NE(first, otherPurpose());
+  EXPECT_NE(first, otherSeed());
+}
+
+TEST(Rng, UniformRanges) {
+  Rng rng(7);
+  double minimum = 1.0;
+  double maximum = 0.0;
+  for (int i = 0; i < 100000; ++i) {
+    const double u = rng.uniform01();
+    const double v = rng.uniformPositive();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    ASSERT_GT(v, 0.0);
+    ASSERT_LE(v, 1.0);
+    minimum = std::min(minimum, u);
+    maximum = std::max(maximum, u);
+  }
+  EXPECT_LT(minimum, 1e-3);
+  EXPECT_GT(maximum, 1.0 - 1e-3);
+}
+
+TEST(Rng, UniformIndexIsUnbiased) {
+  Rng rng(11);
+  std::vector<int> counts(7, 0);
+  const int draws = 70000;
+  for (int i = 0; i < draws; ++i) ++counts[rng.uniformIndex(7)];
+  // Each count ~ Binomial(70000, 1/7): sd ~ 92.6; 5 sd bound.
+  for (int c : counts) EXPECT_NEAR(c, draws / 7.0, 5 * 92.6);
+}
+
+TEST(Rng, NormalMoments) {
+  Rng rng(5);
+  const int n = 200000;
+  double sum = 0.0;
+  double sumSquares = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double x = rng.normal();
+    sum += x;
+    sumSquares += x * x;
+  }
+  const double mean = sum / n;
+  const double variance = sumSquares / n - mean * mean;
+  EXPECT_NEAR(mean, 0.0, 5.0 / std::sqrt(n));
+  EXPECT_NEAR(variance, 1.0, 5.0 * std::sqrt(2.0 / n));
+}
+
+// Nakagami-m power gain h ~ Gamma(m, Omega/m): E[h] = Omega, Var[h] = Omega^2/m.
+// Bounds: 5 standard errors; the variance's standard error uses the gamma
+// kurtosis (excess 6/m): SE = sigma^2 sqrt((2 + 6/m)/n).
+class NakagamiMoments : public ::testing::TestWithParam<double> {};
+
+TEST_P(NakagamiMoments, MeanAndVarianceWithinStatisticalBound) {
+  const double m = GetParam();
+  const double omega = 1.0;
+  const GammaSampler sampler(m, omega / m);
+  Rng rng = Rng::stream(2024, 0, "nakagami-test");
+  const int n = 400000;
+  std::vector<double> draws(n);
+  sampler.fill(rng, draws);
+  double sum = 0.0;
+  for (double h : draws) {
+    ASSERT_GT(h, 0.0);
+    sum += h;
+  }
+  const double mean = sum / n;
+  double squares = 0.0;
+  for (double h : draws) squares += (h - mean) * (h - mean);
+  const double variance = squares / (n - 1);
+  const double expectedVariance = omega * omega / m;
+  EXPECT_NEAR(mean, omega, 5.0 * std::sqrt(expectedVariance / n)) << "m = " << m;
+  EXPECT_NEAR(variance, expectedVariance, 5.0 * expectedVariance * std::sqrt((2.0 + 6.0 / m) / n)) << "m = " << m;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, NakagamiMoments, ::testing::Values(0.5, 1.0, 2.0, 5.0, 2.5));
+
+TEST(GammaSampler, IntegerShapeUsesProductMethod) {
+  EXPECT_TRUE(GammaSampler(2.0, 0.5).usesProductMethod());
+  EXPECT_TRUE(GammaSampler(5.0, 0.2).usesProductMethod());
+  EXPECT_FALSE(GammaSampler(0.5, 2.0).usesProductMethod());
+  EXPECT_FALSE(GammaSampler(2.5, 0.4).usesProductMethod());
+}
+
+TEST(GammaSampler, FillMatchesSequentialDraws) {
+  for (double shape : {2.0, 0.5}) {
+    const GammaSampler sampler(shape, 1.0 / shape);
+    Rng a(99);
+    Rng b(99);
+    std::vector<double> filled(257);
+    sampler.fill(a, filled);
+    for (double value : filled) EXPECT_NEAR(value, sampler(b), 1e-12 * std::max(1.0, value)) << "shape " << shape;
+  }
+}
+
+TEST(GammaSampler, GeneralMethodAgreesInDistributionForIntegerShape) {
+  const GammaSampler sampler(2.0, 0.5);
+  Rng rng(123);
+  const int n = 200000;
+  double sum = 0.0;
+  double sumSquares = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double h = sampler.drawGeneral(rng);
+    sum += h;
+    sumSquares += h * h;
+  }
+  const double mean = sum / n;
+  const double variance = sumSquares / n - mean * mean;
+  EXPECT_NEAR(mean, 1.0, 5.0 * std::sqrt(0.5 / n));
+  EXPECT_NEAR(variance, 0.5, 5.0 * 0.5 * std::sqrt(5.0 / n));
+}
+
+TEST(GammaSampler, RejectsBadParameters) {
+  EXPECT_THROW(GammaSampler(0.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(GammaSampler(1.0, -1.0), std::invalid_argument);
+  EXPECT_THROW(GammaSampler(std::nan(""), 1.0), std::invalid_argument);
+}
