@@ -4,7 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace swarmtrack::cli {
 
@@ -20,6 +23,10 @@ struct Invocation {
 
 void addConfigCommand(CLI::App& app, Invocation& invocation);
 void addScenarioCommand(CLI::App& app, Invocation& invocation);
+void addRunCommand(CLI::App& app, Invocation& invocation);
+void addSweepCommand(CLI::App& app, Invocation& invocation);
+/// "A..B" (inclusive) or one seed; std::invalid_argument naming the flag otherwise.
+std::vector<std::uint64_t> parseSeedRange(const std::string& text);
 /// `swarmtrack repro <target>`: every reproduction target of SPEC §7.
 void addReproCommand(CLI::App& app, Invocation& invocation);
 

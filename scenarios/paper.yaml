@@ -42,3 +42,11 @@ channel:
   p_max: 0.1
   jammer_power: 0.4
   plan: shared
+association:
+  clusterer: ceta     # CETA (Algorithm 1)
+planning:
+  planner: jssct      # JSSCT-APF (Algorithm 2)
+power:
+  policy: jamfg       # JA-MFG (Algorithm 3)
+engine:
+  adapt_gains: true   # k_rep, k_jam adaptation (eqs. 31-33)

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# The main job: the paper's scenario with defaults. Grows with the engine
-# (SPEC §6); today it writes the initial world, a channel snapshot and a plot.
+# The main job: the paper's scenario with defaults (dynamic collaboration,
+# SPEC §6), then its plots and a one-page summary.
 set -euo pipefail
 cli=$1
 out=$2
 mkdir -p "$out"
-"$cli" scenario scenarios/paper.yaml --out "$out/scenario"
-/usr/bin/python3 python/plot_scenario.py "$out/scenario" "$out/scenario/world.png"
-echo "demo: results in $out/ (scenario/world.json, scenario/channel.json, scenario/world.png)"
+"$cli" scenario scenarios/paper.yaml --out "$out/scenario" > /dev/null
+/usr/bin/python3 python/plot_scenario.py "$out/scenario" "$out/scenario/world.png" > /dev/null
+"$cli" run scenarios/paper.yaml --out "$out/run"
+/usr/bin/python3 python/plot_run.py "$out/run"
+echo "demo: results in $out/run/ (summary.md, summary.json, steps.csv, slots.csv, trajectories.csv,"
+echo "      timeseries.png, trajectories.png); the initial world in $out/scenario/ (world.png)"

@@ -1,0 +1,73 @@
+// `swarmtrack run FILE --seed S --out DIR`: one run of the engine.
+#include "commands.hpp"
+
+#include "swarmtrack/engine/engine.hpp"
+#include "swarmtrack/engine/run_output.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace swarmtrack::cli {
+
+namespace {
+
+int runOnce(const std::string& file, std::optional<std::uint64_t> seedOption, const std::string& out, bool quiet,
+            bool noTrajectories) {
+  Scenario scenario(config::loadScenario(file));
+  const std::uint64_t seed = seedOption.value_or(scenario.config.seed);
+  const Engine engine(std::move(scenario));
+  RunOptions options;
+  options.seed = seed;
+  options.recordTrajectories = !noTrajectories;
+  if (!quiet) {
+    options.progress = [](int step, int maxSteps) {
+      std::fprintf(stderr, "\rrun: step %d (max %d)", step, maxSteps);
+      std::fflush(stderr);
+    };
+  }
+  const RunResult result = engine.run(options);
+  if (!quiet) std::fprintf(stderr, "\n");
+  const std::filesystem::path directory(out);
+  writeRun(directory, result);
+  io::writeFileAtomically(directory / "config.yaml", config::toYaml(engine.scenario().config));
+
+  const auto& s = result.summary;
+  const auto& cfg = engine.scenario().config;
+  std::cout << "swarmtrack run: scenario '" << s.scenario << "', seed " << s.seed << "\n"
+            << "  algorithms      " << cfg.association.clusterer << " + " << cfg.planning.planner << " + "
+            << cfg.power.policy << (cfg.engine.adapt_gains ? " + gain adaptation" : "") << ", channel "
+            << cfg.channel.plan << "\n"
+            << "  completed       " << (s.completed ? "yes" : "no") << " at step " << s.completionStep << " ("
+            << s.completionStep * cfg.time.stepDuration() << " s)\n"
+            << "  switches/UAV    " << s.averageSwitches << " (" << s.reassociations << " re-associations)\n"
+            << "  interference    " << s.meanInterferenceDbm << " dBm mean (" << s.meanInterference << " W)\n"
+            << "  SINR            " << s.meanSinrDb << " dB mean; outage " << s.meanOutage * 100.0 << " %\n"
+            << "  collisions      " << s.collisionsUavUav << " UAV-UAV, " << s.collisionsUavObstacle
+            << " UAV-obstacle, " << s.collisionsUavJammer << " UAV-jammer (step-pairs)\n"
+            << "  gains           k_rep " << s.finalKRep << ", k_jam " << s.finalKJam << " at the end\n"
+            << "  wall time       " << s.wallSeconds << " s\n"
+            << "  wrote           " << directory.string()
+            << "/{summary.json, steps.csv, slots.csv, associations.csv, trajectories.csv, targets.csv}\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app, Invocation& invocation) {
+  auto* command = app.add_subcommand("run", "Run one scenario with the dynamic collaboration engine");
+  auto file = std::make_shared<std::string>();
+  auto seed = std::make_shared<std::optional<std::uint64_t>>();
+  auto out = std::make_shared<std::string>();
+  auto quiet = std::make_shared<bool>(false);
+  auto noTrajectories = std::make_shared<bool>(false);
+  command->add_option("file", *file, "scenario YAML file")->required();
+  command->add_option("--seed", *seed, "seed (default: the file's seed)");
+  command->add_option("--out", *out, "output directory")->required();
+  command->add_flag("--quiet", *quiet, "no progress line");
+  command->add_flag("--no-trajectories", *noTrajectories, "do not record UAV trajectories");
+  command->callback([&invocation, file, seed, out, quiet, noTrajectories] {
+    invocation.run = [=] { return runOnce(*file, *seed, *out, *quiet, *noTrajectories); };
+  });
+}
+
+}  // namespace swarmtrack::cli

@@ -1,0 +1,120 @@
+#pragma once
+// The dynamic collaboration engine (SPEC §6, Algorithm 4).
+//
+// Every algorithm comes from the association, planning and power modules,
+// chosen by name in the config; the engine only orders the steps:
+//   initial association; per slot: predict -> power -> execute -> adapt;
+//   each step (SPEC §1): targets and jammers move -> powers, SINR ->
+//   knowledge refresh -> energies -> plan and move UAVs -> association
+//   trigger -> completion check.
+
+#include "swarmtrack/association/clusterer.hpp"
+#include "swarmtrack/channel/channel.hpp"
+#include "swarmtrack/planning/planner.hpp"
+#include "swarmtrack/power/power_policy.hpp"
+#include "swarmtrack/world/world.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace swarmtrack {
+
+/// Swarm quantities of one step.
+struct StepRecord {
+  int step = 0;                      ///< 1-based step index
+  double time = 0.0;                 ///< s
+  SwarmMetrics channel;              ///< interference, SINR, outage
+  double meanPower = 0.0;            ///< W
+  double meanEnergy = 0.0;           ///< J
+  double kRep = 0.0;                 ///< k_rep in force this step
+  double kJam = 0.0;                 ///< k_jam in force this step
+  double meanTargetDistance = 0.0;   ///< mean UAV distance to its target, m
+  double withinReach = 0.0;          ///< fraction of UAVs within d_max of their target
+  int reassociated = 0;              ///< 1 when the association was re-run this step
+  int switches = 0;                  ///< UAVs whose target changed this step
+  int collisionsUavUav = 0;          ///< pairs closer than r_collide
+  int collisionsUavObstacle = 0;     ///< UAVs inside a box
+  int collisionsUavJammer = 0;       ///< UAV-jammer pairs closer than r_collide
+};
+
+/// One slot's power solve and gain adaptation.
+struct SlotRecord {
+  int slot = 0;                      ///< 0-based slot index
+  int channel = 0;                   ///< channel the report is for (0 when shared)
+  SlotReport power;                  ///< kappa, iterations, residual, mass error
+  double meanInterferenceUav = 0.0;  ///< slot average I-bar^U (eq. 31), W
+  double meanJamming = 0.0;          ///< slot average I-bar^J (eq. 31), W
+  double kRepNext = 0.0;             ///< k_rep for the next slot (eq. 32)
+  double kJamNext = 0.0;             ///< k_jam for the next slot (eq. 33)
+};
+
+/// A re-association event.
+struct AssociationEvent {
+  int step = 0;
+  int switches = 0;       ///< UAVs whose target changed
+  bool initial = false;   ///< the association before the first step
+};
+
+struct RunSummary {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  int completionStep = 0;        ///< first step at which every UAV is within d_max (max_steps if never)
+  bool completed = false;
+  int steps = 0;                 ///< steps simulated
+  double averageSwitches = 0.0;  ///< target switches per UAV over the run (Table IV)
+  int reassociations = 0;        ///< trigger firings
+  int collisionsUavUav = 0;      ///< summed over steps
+  int collisionsUavObstacle = 0;
+  int collisionsUavJammer = 0;
+  double meanInterference = 0.0;     ///< run mean of the per-step mean interference, W
+  double meanInterferenceDbm = 0.0;  ///< dBm of that
+  double meanSinrDb = 0.0;           ///< run mean of the per-step mean SINR (dB)
+  double meanOutage = 0.0;           ///< run mean outage fraction
+  double finalKRep = 0.0;
+  double finalKJam = 0.0;
+  double wallSeconds = 0.0;      ///< not part of the deterministic output
+};
+
+/// A decimated trajectory sample.
+struct TrajectorySample {
+  int step = 0;
+  int uav = 0;
+  Vec3 position = Vec3::Zero();
+  int target = 0;
+};
+
+struct RunResult {
+  RunSummary summary;
+  std::vector<StepRecord> steps;
+  std::vector<SlotRecord> slots;
+  std::vector<AssociationEvent> associations;
+  std::vector<TrajectorySample> trajectories;  ///< every `trajectory_decimation` steps (and the last)
+  std::vector<TrajectorySample> targetTrack;   ///< targets, same decimation (uav = target index)
+};
+
+struct RunOptions {
+  std::uint64_t seed = 1;
+  std::uint64_t run = 0;
+  bool recordTrajectories = true;
+  /// Called after each slot with (steps done, max steps); may print progress.
+  std::function<void(int, int)> progress;
+};
+
+/// Runs scenarios. Immutable after construction; `run` may be called from
+/// several threads at once (each run owns its state and its streams).
+class Engine {
+ public:
+  explicit Engine(Scenario scenario);
+  [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+  [[nodiscard]] RunResult run(const RunOptions& options) const;
+
+ private:
+  Scenario scenario_;
+  std::unique_ptr<Clusterer> clusterer_;
+  std::unique_ptr<Planner> planner_;
+};
+
+}  // namespace swarmtrack

@@ -1,0 +1,331 @@
+#include "swarmtrack/engine/engine.hpp"
+
+#include "swarmtrack/channel/mean_field.hpp"
+#include "swarmtrack/world/collisions.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace swarmtrack {
+
+Engine::Engine(Scenario scenario)
+    : scenario_(std::move(scenario)),
+      clusterer_(makeClusterer(scenario_.config.association)),
+      planner_(makePlanner(scenario_.config.planning)) {}
+
+namespace {
+
+// Everything that changes during one run.
+struct RunState {
+  WorldState world;
+  Association association;
+  std::vector<int> channel;          // channel label per UAV
+  std::vector<double> budget;        // e_i(0) ~ U(0, e0]
+  std::vector<double> energy;        // e_i
+  std::vector<double> power;         // p_i this step
+  std::vector<double> interference;  // last measured I^U + I^J per link
+  Points estimates;                  // each UAV's knowledge of its target's position
+  PlannerMemory memory;
+  PlannerGains gains;
+  LinkState links;
+};
+
+Points goalsOf(const Association& association, const Points& targets) {
+  Points goals(static_cast<Eigen::Index>(association.targetOfUav.size()), 3);
+  for (std::size_t i = 0; i < association.targetOfUav.size(); ++i) {
+    goals.row(static_cast<Eigen::Index>(i)) = targets.row(association.targetOfUav[i]);
+  }
+  return goals;
+}
+
+int countSwitches(const std::vector<int>& before, const std::vector<int>& after) {
+  int switches = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) switches += before[i] != after[i] ? 1 : 0;
+  return switches;
+}
+
+}  // namespace
+
+RunResult Engine::run(const RunOptions& options) const {
+  const auto wallStart = std::chrono::steady_clock::now();
+  const auto& cfg = scenario_.config;
+  const int n = cfg.world.uavs;
+  const int subslots = cfg.time.subslots;
+  const int maxSteps = cfg.time.max_steps;
+  const double dt = cfg.time.stepDuration();
+  const bool staleInfo = cfg.engine.info == "stale_on_outage";
+  const ChannelParams params = ChannelParams::fromConfig(cfg.channel);
+
+  Rng associationRng = Rng::stream(options.seed, options.run, "association");
+  Rng plannerRng = Rng::stream(options.seed, options.run, "planner");
+  Rng fadingRng = Rng::stream(options.seed, options.run, "fading");
+  Rng energyRng = Rng::stream(options.seed, options.run, "energy");
+
+  RunResult result;
+  result.summary.scenario = cfg.name;
+  result.summary.seed = options.seed;
+
+  RunState s;
+  s.world = makeInitialState(scenario_, options.seed, options.run);
+  s.association = associate(*clusterer_, cfg.association, s.world.uavs, s.world.targets, associationRng);
+  result.associations.push_back({0, 0, true});
+  s.channel = channelLabels(params, s.association.subswarm, static_cast<std::size_t>(n));
+  s.budget.resize(static_cast<std::size_t>(n));
+  for (double& e : s.budget) e = cfg.power.energy_max * energyRng.uniformPositive();
+  s.energy = s.budget;
+  s.power.assign(static_cast<std::size_t>(n), 0.0);
+  s.estimates = goalsOf(s.association, s.world.targets);
+  s.memory = planner_->initialMemory(n);
+  s.gains = PlannerGains{cfg.planning.k_rep, cfg.planning.k_jam};
+
+  const int channels = params.perSubswarm ? cfg.world.targets : 1;
+  std::vector<std::unique_ptr<PowerPolicy>> policies;
+  for (int c = 0; c < channels; ++c) policies.push_back(makePowerPolicy(cfg.power, cfg.channel));
+
+  ChannelModel channelModel(params);
+  // Before anyone transmits, a UAV measures only jamming.
+  channelModel.evaluate(s.world.uavs, s.world.jammers, s.power, s.channel, fadingRng, s.links);
+  s.interference.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) s.interference[i] = s.links.interferenceUav[i] + s.links.jamming[i];
+
+  PlanningInput input;
+  input.obstacles = &scenario_.obstacles;
+  input.stepLength = cfg.world.step_length;
+  input.holdRadius = cfg.world.d_max;
+  Points next;
+  Points goals;
+
+  auto recordTrajectory = [&](int step) {
+    if (!options.recordTrajectories) return;
+    for (int i = 0; i < n; ++i) {
+      result.trajectories.push_back({step, i, s.world.uavs.row(i).transpose(), s.association.targetOfUav[i]});
+    }
+    for (Eigen::Index k = 0; k < s.world.targets.rows(); ++k) {
+      result.targetTrack.push_back(
+          {step, static_cast<int>(k), s.world.targets.row(k).transpose(), static_cast<int>(k)});
+    }
+  };
+  recordTrajectory(0);
+
+  int step = 0;
+  int totalSwitches = 0;
+  bool completed = false;
+  std::vector<Index> predictedReceivers;
+  for (int slot = 0; step < maxSteps && !completed; ++slot) {
+    if (cfg.power.energy == "per_slot") s.energy = s.budget;
+
+    // (a) predict: dry-run the planner over the slot (targets are deterministic)
+    // and collect the representative geometry per channel and sub-slot.
+    std::vector<SlotGeometry> geometry(static_cast<std::size_t>(channels));
+    for (auto& g : geometry) {
+      g.jammers = cfg.world.targets;
+      g.stepDuration = dt;
+    }
+    {
+      Points uavs = s.world.uavs;
+      PlannerMemory memory = s.memory;
+      Rng predictRng = plannerRng;  // a copy: prediction must not shift the run's stream
+      Points targets;
+      Points jammers;
+      PlanningInput predictInput = input;
+      predictInput.gains = s.gains;
+      for (int y = 0; y < subslots; ++y) {
+        s.world.predictTargets(y + 1, dt, targets, jammers);
+        findReceivers(uavs, s.channel, predictedReceivers);
+        for (int c = 0; c < channels; ++c) {
+          const MeanFieldGains gains =
+              exactMeanGains(uavs, jammers, predictedReceivers, s.channel, params.perSubswarm ? c : -1, params);
+          auto& g = geometry[static_cast<std::size_t>(c)];
+          g.linkGain.push_back(gains.linkGain);
+          g.meanGainUav.push_back(gains.meanGainUav);
+          g.meanGainJammer.push_back(gains.meanGainJammer);
+          g.population = std::max(g.population, gains.population);
+        }
+        goals = goalsOf(s.association, targets);
+        predictInput.uavs = &uavs;
+        predictInput.goals = &goals;
+        predictInput.jammers = &jammers;
+        planner_->step(predictInput, memory, next, predictRng);
+        uavs = next;
+      }
+    }
+
+    // (b) power: solve each channel's slot.
+    std::vector<SlotRecord> slotRecords(static_cast<std::size_t>(channels));
+    for (int c = 0; c < channels; ++c) {
+      std::vector<double> channelEnergies;
+      for (int i = 0; i < n; ++i) {
+        if (!params.perSubswarm || s.channel[i] == c) channelEnergies.push_back(s.energy[i]);
+      }
+      slotRecords[static_cast<std::size_t>(c)].slot = slot;
+      slotRecords[static_cast<std::size_t>(c)].channel = c;
+      slotRecords[static_cast<std::size_t>(c)].power =
+          policies[static_cast<std::size_t>(c)]->planSlot(geometry[static_cast<std::size_t>(c)], channelEnergies);
+    }
+
+    // (c) execute the slot step by step in the SPEC §1 order.
+    double slotInterferenceUav = 0.0;
+    double slotJamming = 0.0;
+    int slotSteps = 0;
+    for (int y = 0; y < subslots && step < maxSteps && !completed; ++y) {
+      ++step;
+      StepRecord record;
+      record.step = step;
+      record.time = step * dt;
+      record.kRep = s.gains.kRep;
+      record.kJam = s.gains.kJam;
+
+      // 1. targets and jammers move
+      s.world.advanceTargets(dt);
+
+      // 2. powers from each UAV's own link and last measured interference, then SINR
+      findReceivers(s.world.uavs, s.channel, s.links.receiver);
+      for (int i = 0; i < n; ++i) {
+        const Index j = s.links.receiver[i];
+        if (j == kNoIndex) {
+          s.power[i] = 0.0;
+          continue;
+        }
+        const double ownGain = params.nakagamiOmega *
+                               pathGain((s.world.uavs.row(i) - s.world.uavs.row(j)).norm(), params.alpha, params.dRef);
+        const auto& policy = *policies[static_cast<std::size_t>(params.perSubswarm ? s.channel[i] : 0)];
+        s.power[i] = policy.power(y, s.energy[i], ownGain, s.interference[i]);
+      }
+      channelModel.evaluateWithReceivers(s.world.uavs, s.world.jammers, s.power, s.channel, fadingRng, s.links);
+      for (int i = 0; i < n; ++i) s.interference[i] = s.links.interferenceUav[i] + s.links.jamming[i];
+      record.channel = summarize(s.links, params.sinrThreshold);
+
+      // 3. knowledge refresh
+      const Points truth = goalsOf(s.association, s.world.targets);
+      if (!staleInfo) {
+        s.estimates = truth;
+      } else {
+        const double senseRadius2 = cfg.engine.sense_radius * cfg.engine.sense_radius;
+        std::vector<unsigned char> received(static_cast<std::size_t>(n), 0);
+        for (int i = 0; i < n; ++i) {
+          const Index j = s.links.receiver[i];
+          if (j != kNoIndex && s.power[i] > 0.0 && s.links.sinr[i] >= params.sinrThreshold) received[j] = 1;
+        }
+        for (int i = 0; i < n; ++i) {
+          const bool senses = (s.world.uavs.row(i) - truth.row(i)).squaredNorm() <= senseRadius2;
+          if (senses || received[i] != 0) s.estimates.row(i) = truth.row(i);
+        }
+      }
+
+      // 4. energies
+      double powerSum = 0.0;
+      double energySum = 0.0;
+      for (int i = 0; i < n; ++i) {
+        s.energy[i] = std::max(0.0, s.energy[i] - s.power[i] * dt);
+        powerSum += s.power[i];
+        energySum += s.energy[i];
+      }
+      record.meanPower = powerSum / n;
+      record.meanEnergy = energySum / n;
+
+      // 5. plan and move UAVs
+      input.uavs = &s.world.uavs;
+      input.goals = &s.estimates;
+      input.jammers = &s.world.jammers;
+      input.gains = s.gains;
+      planner_->step(input, s.memory, next, plannerRng);
+      s.world.uavs = next;
+      const CollisionCounts collisions =
+          countCollisions(s.world.uavs, s.world.jammers, scenario_.obstacles, cfg.world.r_collide);
+      record.collisionsUavUav = collisions.uavUav;
+      record.collisionsUavObstacle = collisions.uavObstacle;
+      record.collisionsUavJammer = collisions.uavJammer;
+
+      // 6. association trigger
+      if (reassociationNeeded(s.association, cfg.association, s.world.uavs, s.world.targets)) {
+        Association fresh = associate(*clusterer_, cfg.association, s.world.uavs, s.world.targets, associationRng);
+        record.reassociated = 1;
+        record.switches = countSwitches(s.association.targetOfUav, fresh.targetOfUav);
+        totalSwitches += record.switches;
+        // A UAV given a new target learns where it is with the new assignment.
+        for (int i = 0; i < n; ++i) {
+          if (fresh.targetOfUav[i] != s.association.targetOfUav[i]) {
+            s.estimates.row(i) = s.world.targets.row(fresh.targetOfUav[i]);
+          }
+        }
+        s.association = std::move(fresh);
+        s.channel = channelLabels(params, s.association.subswarm, static_cast<std::size_t>(n));
+        ++result.summary.reassociations;
+        result.associations.push_back({step, record.switches, false});
+      }
+
+      // 7. completion check: every UAV within d_max of its (true) target
+      const Points targetsNow = goalsOf(s.association, s.world.targets);
+      double distanceSum = 0.0;
+      int within = 0;
+      for (int i = 0; i < n; ++i) {
+        const double d = (s.world.uavs.row(i) - targetsNow.row(i)).norm();
+        distanceSum += d;
+        within += d <= cfg.world.d_max ? 1 : 0;
+      }
+      record.meanTargetDistance = distanceSum / n;
+      record.withinReach = static_cast<double>(within) / n;
+      if (within == n) {
+        completed = true;
+        result.summary.completionStep = step;
+      }
+
+      slotInterferenceUav += record.channel.meanInterferenceUav;
+      slotJamming += record.channel.meanJamming;
+      ++slotSteps;
+      result.summary.collisionsUavUav += record.collisionsUavUav;
+      result.summary.collisionsUavObstacle += record.collisionsUavObstacle;
+      result.summary.collisionsUavJammer += record.collisionsUavJammer;
+      result.steps.push_back(record);
+      if (step % cfg.engine.trajectory_decimation == 0 || completed || step == maxSteps) recordTrajectory(step);
+    }
+
+    // (d) adapt k_rep, k_jam from the slot's average interference (eqs. 31-33).
+    const double averageUav = slotSteps > 0 ? slotInterferenceUav / slotSteps : 0.0;
+    const double averageJam = slotSteps > 0 ? slotJamming / slotSteps : 0.0;
+    if (cfg.engine.adapt_gains) {
+      const double thresholdUav = cfg.engine.interference_threshold_uav;
+      const double thresholdJam = cfg.engine.interference_threshold_jam;
+      if (averageUav > thresholdUav) s.gains.kRep += (averageUav - thresholdUav) / thresholdUav;  // eq. (32)
+      if (averageJam > thresholdJam) s.gains.kJam += (averageJam - thresholdJam) / thresholdJam;  // eq. (33)
+      if (cfg.engine.k_max) {
+        s.gains.kRep = std::min(s.gains.kRep, *cfg.engine.k_max);
+        s.gains.kJam = std::min(s.gains.kJam, *cfg.engine.k_max);
+      }
+    }
+    for (auto& record : slotRecords) {
+      record.meanInterferenceUav = averageUav;
+      record.meanJamming = averageJam;
+      record.kRepNext = s.gains.kRep;
+      record.kJamNext = s.gains.kJam;
+      result.slots.push_back(record);
+    }
+    if (options.progress) options.progress(step, maxSteps);
+  }
+
+  auto& summary = result.summary;
+  summary.completed = completed;
+  summary.steps = step;
+  if (!completed) summary.completionStep = maxSteps;
+  summary.averageSwitches = static_cast<double>(totalSwitches) / n;
+  double interference = 0.0;
+  double sinrDb = 0.0;
+  double outage = 0.0;
+  for (const auto& record : result.steps) {
+    interference += record.channel.meanInterference;
+    sinrDb += record.channel.meanSinrDb;
+    outage += record.channel.outageFraction;
+  }
+  const double count = static_cast<double>(std::max<std::size_t>(result.steps.size(), 1));
+  summary.meanInterference = interference / count;
+  summary.meanInterferenceDbm = wattsToDbm(summary.meanInterference);
+  summary.meanSinrDb = sinrDb / count;
+  summary.meanOutage = outage / count;
+  summary.finalKRep = s.gains.kRep;
+  summary.finalKJam = s.gains.kJam;
+  summary.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  return result;
+}
+
+}  // namespace swarmtrack

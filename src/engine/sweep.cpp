@@ -1,0 +1,168 @@
+#include "swarmtrack/engine/sweep.hpp"
+
+#include "swarmtrack/engine/run_output.hpp"
+
+#include <omp.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace swarmtrack {
+
+std::filesystem::path sweepRunDirectory(const std::filesystem::path& out, const std::string& scenario,
+                                        std::uint64_t seed) {
+  return out / scenario / ("seed-" + std::to_string(seed));
+}
+
+SweepResult runSweep(const std::vector<config::ScenarioConfig>& scenarios, const std::vector<std::uint64_t>& seeds,
+                     const std::filesystem::path& out, const SweepOptions& options) {
+  std::set<std::string> names;
+  for (const auto& scenario : scenarios) {
+    if (!names.insert(scenario.name).second) {
+      throw std::invalid_argument("sweep: two scenarios are both named '" + scenario.name +
+                                  "'; names must be unique (they name the output folders)");
+    }
+  }
+  std::vector<Engine> engines;
+  engines.reserve(scenarios.size());
+  for (const auto& scenario : scenarios) engines.emplace_back(Scenario(scenario));
+
+  SweepResult result;
+  result.summaries.assign(scenarios.size(), std::vector<RunSummary>(seeds.size()));
+  const int total = static_cast<int>(scenarios.size() * seeds.size());
+  int done = 0;
+  int resumed = 0;
+  std::string failure;
+  // Jobs are independent; each writes only its own folder and its own slot of
+  // `result`, so the outcome does not depend on the thread count or order.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(options.threads)
+  for (int job = 0; job < total; ++job) {
+    const auto k = static_cast<std::size_t>(job) / seeds.size();
+    const auto j = static_cast<std::size_t>(job) % seeds.size();
+    try {
+      const auto directory = sweepRunDirectory(out, scenarios[k].name, seeds[j]);
+      bool wasResumed = false;
+      RunSummary summary;
+      if (std::filesystem::exists(directory / "summary.json")) {
+        std::ifstream in(directory / "summary.json");
+        summary = summaryFromJson(nlohmann::json::parse(in));
+        wasResumed = true;
+      } else {
+        RunOptions runOptions;
+        runOptions.seed = seeds[j];
+        runOptions.recordTrajectories = options.recordTrajectories;
+        const RunResult run = engines[k].run(runOptions);
+        writeRun(directory, run);
+        summary = run.summary;
+      }
+      result.summaries[k][j] = summary;
+#pragma omp critical(sweep_progress)
+      {
+        ++done;
+        if (wasResumed) ++resumed;
+        if (options.progress) options.progress(done, total, resumed);
+      }
+    } catch (const std::exception& error) {
+#pragma omp critical(sweep_failure)
+      failure = error.what();
+    }
+  }
+  if (!failure.empty()) throw std::runtime_error("sweep: " + failure);
+  result.resumed = resumed;
+  return result;
+}
+
+std::vector<SweepAggregate> aggregateSweep(const std::vector<config::ScenarioConfig>& scenarios,
+                                           const SweepResult& result) {
+  std::vector<SweepAggregate> aggregates;
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    const auto& runs = result.summaries[k];
+    auto collect = [&](auto field) {
+      std::vector<double> values;
+      values.reserve(runs.size());
+      for (const auto& run : runs) values.push_back(field(run));
+      return meanInterval(values);
+    };
+    SweepAggregate a;
+    a.scenario = scenarios[k].name;
+    a.runs = static_cast<int>(runs.size());
+    a.completionStep = collect([](const RunSummary& r) { return static_cast<double>(r.completionStep); });
+    a.completed = collect([](const RunSummary& r) { return r.completed ? 1.0 : 0.0; });
+    a.averageSwitches = collect([](const RunSummary& r) { return r.averageSwitches; });
+    a.reassociations = collect([](const RunSummary& r) { return static_cast<double>(r.reassociations); });
+    a.collisionsUavUav = collect([](const RunSummary& r) { return static_cast<double>(r.collisionsUavUav); });
+    a.collisionsUavObstacle =
+        collect([](const RunSummary& r) { return static_cast<double>(r.collisionsUavObstacle); });
+    a.collisionsUavJammer = collect([](const RunSummary& r) { return static_cast<double>(r.collisionsUavJammer); });
+    a.meanInterference = collect([](const RunSummary& r) { return r.meanInterference; });
+    a.meanInterferenceDbm = collect([](const RunSummary& r) { return r.meanInterferenceDbm; });
+    a.meanSinrDb = collect([](const RunSummary& r) { return r.meanSinrDb; });
+    a.meanOutage = collect([](const RunSummary& r) { return r.meanOutage; });
+    aggregates.push_back(a);
+  }
+  return aggregates;
+}
+
+namespace {
+
+nlohmann::json intervalJson(const MeanInterval& m) {
+  return {{"mean", m.mean}, {"ci95_low", m.low}, {"ci95_high", m.high}, {"sd", m.sd}, {"n", m.count}};
+}
+
+std::string cell(const MeanInterval& m, int precision) {
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  text.precision(precision);
+  text << m.mean << " [" << m.low << ", " << m.high << "]";
+  return text.str();
+}
+
+}  // namespace
+
+void writeSweepAggregate(const std::filesystem::path& out, const std::vector<SweepAggregate>& aggregates,
+                         const SweepResult& result, const std::vector<std::uint64_t>& seeds) {
+  nlohmann::json json = nlohmann::json::array();
+  std::string markdown =
+      "| scenario | runs | completion step | completed | switches/UAV | interference (dBm) | SINR (dB) | outage | "
+      "UAV-UAV collisions | UAV-obstacle | UAV-jammer |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& a : aggregates) {
+    json.push_back({{"scenario", a.scenario},
+                    {"runs", a.runs},
+                    {"completion_step", intervalJson(a.completionStep)},
+                    {"completed", intervalJson(a.completed)},
+                    {"average_switches", intervalJson(a.averageSwitches)},
+                    {"reassociations", intervalJson(a.reassociations)},
+                    {"collisions_uav_uav", intervalJson(a.collisionsUavUav)},
+                    {"collisions_uav_obstacle", intervalJson(a.collisionsUavObstacle)},
+                    {"collisions_uav_jammer", intervalJson(a.collisionsUavJammer)},
+                    {"mean_interference_w", intervalJson(a.meanInterference)},
+                    {"mean_interference_dbm", intervalJson(a.meanInterferenceDbm)},
+                    {"mean_sinr_db", intervalJson(a.meanSinrDb)},
+                    {"mean_outage", intervalJson(a.meanOutage)}});
+    markdown += "| " + a.scenario + " | " + std::to_string(a.runs) + " | " + cell(a.completionStep, 0) + " | " +
+                cell(a.completed, 2) + " | " + cell(a.averageSwitches, 2) + " | " + cell(a.meanInterferenceDbm, 2) +
+                " | " + cell(a.meanSinrDb, 2) + " | " + cell(a.meanOutage, 3) + " | " + cell(a.collisionsUavUav, 1) +
+                " | " + cell(a.collisionsUavObstacle, 1) + " | " + cell(a.collisionsUavJammer, 1) + " |\n";
+  }
+  io::writeJson(out / "aggregate.json", json);
+  io::writeFileAtomically(out / "aggregate.md",
+                          "Mean [95 % interval] over seeds; collisions are step-pairs summed over a run.\n\n" + markdown);
+  io::CsvTable runs({"scenario", "seed", "completion_step", "completed", "average_switches", "reassociations",
+                     "mean_interference_w", "mean_interference_dbm", "mean_sinr_db", "mean_outage",
+                     "collisions_uav_uav", "collisions_uav_obstacle", "collisions_uav_jammer"});
+  for (std::size_t k = 0; k < aggregates.size(); ++k) {
+    for (std::size_t j = 0; j < seeds.size(); ++j) {
+      const auto& r = result.summaries[k][j];
+      runs.rowText({aggregates[k].scenario, std::to_string(seeds[j]), std::to_string(r.completionStep),
+                    r.completed ? "1" : "0", io::formatCell(r.averageSwitches), std::to_string(r.reassociations),
+                    io::formatCell(r.meanInterference), io::formatCell(r.meanInterferenceDbm),
+                    io::formatCell(r.meanSinrDb), io::formatCell(r.meanOutage), std::to_string(r.collisionsUavUav),
+                    std::to_string(r.collisionsUavObstacle), std::to_string(r.collisionsUavJammer)});
+    }
+  }
+  runs.write(out / "runs.csv");
+}
+
+}  // namespace swarmtrack
