@@ -2,8 +2,12 @@
 
 namespace swarmtrack::experiments {
 
-void registerAll(CLI::App& /*repro*/, cli::Invocation& /*invocation*/) {
-  // One line per reproduction target (SPEC §7), added as each lands.
+void registerAll(CLI::App& repro, cli::Invocation& invocation) {
+  // One line per reproduction target (SPEC §7).
+  registerFig3(repro, invocation);
+  registerFig4(repro, invocation);
+  registerFig5(repro, invocation);
+  registerFig10_11(repro, invocation);
 }
 
 }  // namespace swarmtrack::experiments

@@ -6,6 +6,11 @@
 
 namespace swarmtrack::experiments {
 
+void registerFig3(CLI::App& repro, cli::Invocation& invocation);
+void registerFig4(CLI::App& repro, cli::Invocation& invocation);
+void registerFig5(CLI::App& repro, cli::Invocation& invocation);
+void registerFig10_11(CLI::App& repro, cli::Invocation& invocation);
+
 /// Adds every target's subcommand to `repro`.
 void registerAll(CLI::App& repro, cli::Invocation& invocation);
 

@@ -1,6 +1,7 @@
 #include "swarmtrack/engine/engine.hpp"
 
 #include "swarmtrack/channel/mean_field.hpp"
+#include "swarmtrack/engine/gain_adaptation.hpp"
 #include "swarmtrack/world/collisions.hpp"
 
 #include <algorithm>
@@ -284,16 +285,7 @@ RunResult Engine::run(const RunOptions& options) const {
     // (d) adapt k_rep, k_jam from the slot's average interference (eqs. 31-33).
     const double averageUav = slotSteps > 0 ? slotInterferenceUav / slotSteps : 0.0;
     const double averageJam = slotSteps > 0 ? slotJamming / slotSteps : 0.0;
-    if (cfg.engine.adapt_gains) {
-      const double thresholdUav = cfg.engine.interference_threshold_uav;
-      const double thresholdJam = cfg.engine.interference_threshold_jam;
-      if (averageUav > thresholdUav) s.gains.kRep += (averageUav - thresholdUav) / thresholdUav;  // eq. (32)
-      if (averageJam > thresholdJam) s.gains.kJam += (averageJam - thresholdJam) / thresholdJam;  // eq. (33)
-      if (cfg.engine.k_max) {
-        s.gains.kRep = std::min(s.gains.kRep, *cfg.engine.k_max);
-        s.gains.kJam = std::min(s.gains.kJam, *cfg.engine.k_max);
-      }
-    }
+    if (cfg.engine.adapt_gains) s.gains = adaptGains(s.gains, averageUav, averageJam, cfg.engine);
     for (auto& record : slotRecords) {
       record.meanInterferenceUav = averageUav;
       record.meanJamming = averageJam;
@@ -310,16 +302,20 @@ RunResult Engine::run(const RunOptions& options) const {
   if (!completed) summary.completionStep = maxSteps;
   summary.averageSwitches = static_cast<double>(totalSwitches) / n;
   double interference = 0.0;
+  double jamming = 0.0;
   double sinrDb = 0.0;
   double outage = 0.0;
   for (const auto& record : result.steps) {
     interference += record.channel.meanInterference;
+    jamming += record.channel.meanJamming;
     sinrDb += record.channel.meanSinrDb;
     outage += record.channel.outageFraction;
   }
   const double count = static_cast<double>(std::max<std::size_t>(result.steps.size(), 1));
   summary.meanInterference = interference / count;
   summary.meanInterferenceDbm = wattsToDbm(summary.meanInterference);
+  summary.meanJamming = jamming / count;
+  summary.meanJammingDbm = wattsToDbm(summary.meanJamming);
   summary.meanSinrDb = sinrDb / count;
   summary.meanOutage = outage / count;
   summary.finalKRep = s.gains.kRep;

@@ -15,6 +15,8 @@ nlohmann::json summaryToJson(const RunSummary& s) {
           {"collisions_uav_jammer", s.collisionsUavJammer},
           {"mean_interference_w", s.meanInterference},
           {"mean_interference_dbm", s.meanInterferenceDbm},
+          {"mean_jamming_w", s.meanJamming},
+          {"mean_jamming_dbm", s.meanJammingDbm},
           {"mean_sinr_db", s.meanSinrDb},
           {"mean_outage", s.meanOutage},
           {"final_k_rep", s.finalKRep},
@@ -35,6 +37,8 @@ RunSummary summaryFromJson(const nlohmann::json& j) {
   s.collisionsUavJammer = j.at("collisions_uav_jammer").get<int>();
   s.meanInterference = j.at("mean_interference_w").get<double>();
   s.meanInterferenceDbm = j.at("mean_interference_dbm").get<double>();
+  s.meanJamming = j.at("mean_jamming_w").get<double>();
+  s.meanJammingDbm = j.at("mean_jamming_dbm").get<double>();
   s.meanSinrDb = j.at("mean_sinr_db").get<double>();
   s.meanOutage = j.at("mean_outage").get<double>();
   s.finalKRep = j.at("final_k_rep").get<double>();

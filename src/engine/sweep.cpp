@@ -98,6 +98,8 @@ std::vector<SweepAggregate> aggregateSweep(const std::vector<config::ScenarioCon
     a.collisionsUavJammer = collect([](const RunSummary& r) { return static_cast<double>(r.collisionsUavJammer); });
     a.meanInterference = collect([](const RunSummary& r) { return r.meanInterference; });
     a.meanInterferenceDbm = collect([](const RunSummary& r) { return r.meanInterferenceDbm; });
+    a.meanJamming = collect([](const RunSummary& r) { return r.meanJamming; });
+    a.meanJammingDbm = collect([](const RunSummary& r) { return r.meanJammingDbm; });
     a.meanSinrDb = collect([](const RunSummary& r) { return r.meanSinrDb; });
     a.meanOutage = collect([](const RunSummary& r) { return r.meanOutage; });
     aggregates.push_back(a);
@@ -139,6 +141,7 @@ void writeSweepAggregate(const std::filesystem::path& out, const std::vector<Swe
                     {"collisions_uav_jammer", intervalJson(a.collisionsUavJammer)},
                     {"mean_interference_w", intervalJson(a.meanInterference)},
                     {"mean_interference_dbm", intervalJson(a.meanInterferenceDbm)},
+                    {"mean_jamming_dbm", intervalJson(a.meanJammingDbm)},
                     {"mean_sinr_db", intervalJson(a.meanSinrDb)},
                     {"mean_outage", intervalJson(a.meanOutage)}});
     markdown += "| " + a.scenario + " | " + std::to_string(a.runs) + " | " + cell(a.completionStep, 0) + " | " +

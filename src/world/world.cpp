@@ -38,9 +38,13 @@ Points deployUavs(const config::WorldConfig& world, Rng& rng) {
   const int groups = deployment.groups;
   const double half = 0.5 * deployment.launch_square;
   std::vector<Vec3> launch(static_cast<std::size_t>(groups));
-  for (auto& point : launch) {
-    point = Vec3(deployment.launch_center.x() + rng.uniform(-half, half),
-                 deployment.launch_center.y() + rng.uniform(-half, half), deployment.launch_center.z());
+  if (!deployment.centers.empty()) {
+    launch = deployment.centers;
+  } else {
+    for (auto& point : launch) {
+      point = Vec3(deployment.launch_center.x() + rng.uniform(-half, half),
+                   deployment.launch_center.y() + rng.uniform(-half, half), deployment.launch_center.z());
+    }
   }
   int row = 0;
   for (int g = 0; g < groups; ++g) {

@@ -71,6 +71,8 @@ struct RunSummary {
   int collisionsUavJammer = 0;
   double meanInterference = 0.0;     ///< run mean of the per-step mean interference, W
   double meanInterferenceDbm = 0.0;  ///< dBm of that
+  double meanJamming = 0.0;          ///< run mean of the per-step mean jamming I^J, W
+  double meanJammingDbm = 0.0;       ///< dBm of that
   double meanSinrDb = 0.0;           ///< run mean of the per-step mean SINR (dB)
   double meanOutage = 0.0;           ///< run mean outage fraction
   double finalKRep = 0.0;

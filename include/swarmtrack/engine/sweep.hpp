@@ -40,7 +40,7 @@ struct SweepAggregate {
   std::string scenario;
   int runs = 0;
   MeanInterval completionStep, completed, averageSwitches, reassociations, collisionsUavUav, collisionsUavObstacle,
-      collisionsUavJammer, meanInterference, meanInterferenceDbm, meanSinrDb, meanOutage;
+      collisionsUavJammer, meanInterference, meanInterferenceDbm, meanJamming, meanJammingDbm, meanSinrDb, meanOutage;
 };
 
 std::vector<SweepAggregate> aggregateSweep(const std::vector<config::ScenarioConfig>& scenarios,

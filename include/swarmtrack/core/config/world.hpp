@@ -50,6 +50,7 @@ struct DeploymentConfig {
   double sigma = 5.72;                   ///< clustered: isotropic Gaussian spread per axis, m
   Vec3 box_min{-60.0, -60.0, 30.0};      ///< uniform: lower corner of the deployment box, m
   Vec3 box_max{60.0, 60.0, 50.0};        ///< uniform: upper corner, m
+  std::vector<Vec3> centers;             ///< clustered: explicit launch points (overrides the square; one per group)
 
   template <class A>
   void visit(A& a) {
@@ -60,10 +61,15 @@ struct DeploymentConfig {
     a.field("sigma", sigma, "clustered: Gaussian spread per axis, m", nonNegative());
     a.field("box_min", box_min, "uniform: lower corner, m");
     a.field("box_max", box_max, "uniform: upper corner, m");
+    a.field("centers", centers, "clustered: explicit launch points, one per group (overrides the square)");
   }
   void validate(const Scope& scope) const {
     for (int axis = 0; axis < 3; ++axis) {
       if (box_min[axis] > box_max[axis]) scope.fail("box_min", formatValue(box_min), "box has min > max");
+    }
+    if (!centers.empty() && static_cast<int>(centers.size()) != groups) {
+      scope.fail("centers", std::to_string(centers.size()) + " entries",
+                 "must list exactly groups = " + std::to_string(groups) + " launch points");
     }
   }
   bool operator==(const DeploymentConfig&) const = default;

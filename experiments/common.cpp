@@ -1,0 +1,65 @@
+#include "common.hpp"
+
+#include "swarmtrack/io/output.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+namespace swarmtrack::experiments {
+
+void addCommonOptions(CLI::App& command, CommonOptions& options, const std::string& defaultOut) {
+  options.out = defaultOut;
+  command.add_option("--out", options.out, "output directory")->capture_default_str();
+  command.add_option("--seed", options.seed, "first seed")->capture_default_str();
+  command.add_option("--runs", options.runs, "seeds per setting (0: the target's default)");
+  command.add_option("--threads", options.threads, "worker threads (results do not depend on it)")
+      ->capture_default_str();
+  command.add_flag("--quick", options.quick, "a small, fast version (for tests)");
+}
+
+config::ScenarioConfig loadRepositoryScenario(const std::string& name) {
+  return config::loadScenario(std::string(SWARMTRACK_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+}
+
+std::vector<std::uint64_t> seedRange(std::uint64_t first, int count) {
+  std::vector<std::uint64_t> seeds;
+  for (int k = 0; k < count; ++k) seeds.push_back(first + static_cast<std::uint64_t>(k));
+  return seeds;
+}
+
+void runPython(const std::string& script, const std::vector<std::string>& arguments) {
+  std::string command = std::string(SWARMTRACK_PYTHON) + " '" + SWARMTRACK_SOURCE_DIR + "/python/" + script + "'";
+  for (const auto& argument : arguments) command += " '" + argument + "'";
+  if (std::system(command.c_str()) != 0) throw std::runtime_error("plot failed: " + command);
+}
+
+SweepResult runSweepWithProgress(const std::string& label, const std::vector<config::ScenarioConfig>& scenarios,
+                                 const std::vector<std::uint64_t>& seeds, const std::filesystem::path& out,
+                                 int threads) {
+  SweepOptions options;
+  options.threads = threads;
+  options.progress = [label](int done, int total, int resumed) {
+    std::fprintf(stderr, "\r%s: %d/%d runs (%d resumed)", label.c_str(), done, total, resumed);
+    std::fflush(stderr);
+  };
+  SweepResult result = runSweep(scenarios, seeds, out, options);
+  std::fprintf(stderr, "\n");
+  return result;
+}
+
+std::string formatNumber(double value, int precision) {
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  text.precision(precision);
+  text << value;
+  return text.str();
+}
+
+std::string formatInterval(const MeanInterval& interval, int precision) {
+  return formatNumber(interval.mean, precision) + " [" + formatNumber(interval.low, precision) + ", " +
+         formatNumber(interval.high, precision) + "]";
+}
+
+}  // namespace swarmtrack::experiments
