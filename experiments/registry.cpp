@@ -8,6 +8,7 @@ void registerAll(CLI::App& repro, cli::Invocation& invocation) {
   registerFig4(repro, invocation);
   registerFig5(repro, invocation);
   registerFig10_11(repro, invocation);
+  registerReproAll(repro, invocation);
 }
 
 }  // namespace swarmtrack::experiments

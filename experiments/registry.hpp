@@ -10,6 +10,8 @@ void registerFig3(CLI::App& repro, cli::Invocation& invocation);
 void registerFig4(CLI::App& repro, cli::Invocation& invocation);
 void registerFig5(CLI::App& repro, cli::Invocation& invocation);
 void registerFig10_11(CLI::App& repro, cli::Invocation& invocation);
+/// `repro all`: every target, then docs/results.md.
+void registerReproAll(CLI::App& repro, cli::Invocation& invocation);
 
 /// Adds every target's subcommand to `repro`.
 void registerAll(CLI::App& repro, cli::Invocation& invocation);
