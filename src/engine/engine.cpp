@@ -2,6 +2,7 @@
 
 #include "swarmtrack/channel/mean_field.hpp"
 #include "swarmtrack/engine/gain_adaptation.hpp"
+#include "swarmtrack/power/energy.hpp"
 #include "swarmtrack/world/collisions.hpp"
 
 #include <algorithm>
@@ -22,10 +23,9 @@ struct RunState {
   WorldState world;
   Association association;
   std::vector<int> channel;          // channel label per UAV
-  std::vector<double> budget;        // e_i(0) ~ U(0, e0]
-  std::vector<double> energy;        // e_i
-  std::vector<double> power;         // p_i this step
-  std::vector<double> interference;  // last measured I^U + I^J per link
+  std::vector<double> power;           // p_i this step
+  std::vector<double> interferenceUav;  // last measured I^U per link
+  std::vector<double> jamming;          // last measured I^J per link
   Points estimates;                  // each UAV's knowledge of its target's position
   PlannerMemory memory;
   PlannerGains gains;
@@ -62,6 +62,7 @@ RunResult Engine::run(const RunOptions& options) const {
   Rng plannerRng = Rng::stream(options.seed, options.run, "planner");
   Rng fadingRng = Rng::stream(options.seed, options.run, "fading");
   Rng energyRng = Rng::stream(options.seed, options.run, "energy");
+  Rng energyNoiseRng = Rng::stream(options.seed, options.run, "energy-noise");
 
   RunResult result;
   result.summary.scenario = cfg.name;
@@ -72,9 +73,7 @@ RunResult Engine::run(const RunOptions& options) const {
   s.association = associate(*clusterer_, cfg.association, s.world.uavs, s.world.targets, associationRng);
   result.associations.push_back({0, 0, true});
   s.channel = channelLabels(params, s.association.subswarm, static_cast<std::size_t>(n));
-  s.budget.resize(static_cast<std::size_t>(n));
-  for (double& e : s.budget) e = cfg.power.energy_max * energyRng.uniformPositive();
-  s.energy = s.budget;
+  EnergyBook energy(cfg.power, drawEnergyBudgets(static_cast<std::size_t>(n), cfg.power.energy_max, energyRng));
   s.power.assign(static_cast<std::size_t>(n), 0.0);
   s.estimates = goalsOf(s.association, s.world.targets);
   s.memory = planner_->initialMemory(n);
@@ -87,8 +86,9 @@ RunResult Engine::run(const RunOptions& options) const {
   ChannelModel channelModel(params);
   // Before anyone transmits, a UAV measures only jamming.
   channelModel.evaluate(s.world.uavs, s.world.jammers, s.power, s.channel, fadingRng, s.links);
-  s.interference.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) s.interference[i] = s.links.interferenceUav[i] + s.links.jamming[i];
+  s.interferenceUav = s.links.interferenceUav;
+  s.jamming = s.links.jamming;
+  CellList collisionCells;
 
   PlanningInput input;
   input.obstacles = &scenario_.obstacles;
@@ -114,7 +114,7 @@ RunResult Engine::run(const RunOptions& options) const {
   bool completed = false;
   std::vector<Index> predictedReceivers;
   for (int slot = 0; step < maxSteps && !completed; ++slot) {
-    if (cfg.power.energy == "per_slot") s.energy = s.budget;
+    energy.beginSlot();
 
     // (a) predict: dry-run the planner over the slot (targets are deterministic)
     // and collect the representative geometry per channel and sub-slot.
@@ -157,7 +157,7 @@ RunResult Engine::run(const RunOptions& options) const {
     for (int c = 0; c < channels; ++c) {
       std::vector<double> channelEnergies;
       for (int i = 0; i < n; ++i) {
-        if (!params.perSubswarm || s.channel[i] == c) channelEnergies.push_back(s.energy[i]);
+        if (!params.perSubswarm || s.channel[i] == c) channelEnergies.push_back(energy.energies()[i]);
       }
       slotRecords[static_cast<std::size_t>(c)].slot = slot;
       slotRecords[static_cast<std::size_t>(c)].channel = c;
@@ -191,10 +191,11 @@ RunResult Engine::run(const RunOptions& options) const {
         const double ownGain = params.nakagamiOmega *
                                pathGain((s.world.uavs.row(i) - s.world.uavs.row(j)).norm(), params.alpha, params.dRef);
         const auto& policy = *policies[static_cast<std::size_t>(params.perSubswarm ? s.channel[i] : 0)];
-        s.power[i] = policy.power(y, s.energy[i], ownGain, s.interference[i]);
+        s.power[i] = policy.powerFromComponents(y, energy.energies()[i], ownGain, s.interferenceUav[i], s.jamming[i]);
       }
       channelModel.evaluateWithReceivers(s.world.uavs, s.world.jammers, s.power, s.channel, fadingRng, s.links);
-      for (int i = 0; i < n; ++i) s.interference[i] = s.links.interferenceUav[i] + s.links.jamming[i];
+      s.interferenceUav = s.links.interferenceUav;
+      s.jamming = s.links.jamming;
       record.channel = summarize(s.links, params.sinrThreshold);
 
       // 3. knowledge refresh
@@ -215,12 +216,12 @@ RunResult Engine::run(const RunOptions& options) const {
       }
 
       // 4. energies
+      energy.step(s.power, dt, energyNoiseRng);
       double powerSum = 0.0;
       double energySum = 0.0;
       for (int i = 0; i < n; ++i) {
-        s.energy[i] = std::max(0.0, s.energy[i] - s.power[i] * dt);
         powerSum += s.power[i];
-        energySum += s.energy[i];
+        energySum += energy.energies()[i];
       }
       record.meanPower = powerSum / n;
       record.meanEnergy = energySum / n;
@@ -233,7 +234,7 @@ RunResult Engine::run(const RunOptions& options) const {
       planner_->step(input, s.memory, next, plannerRng);
       s.world.uavs = next;
       const CollisionCounts collisions =
-          countCollisions(s.world.uavs, s.world.jammers, scenario_.obstacles, cfg.world.r_collide);
+          countCollisions(s.world.uavs, scenario_.obstacles, s.world.jammers, cfg.world.r_collide, collisionCells);
       record.collisionsUavUav = collisions.uavUav;
       record.collisionsUavObstacle = collisions.uavObstacle;
       record.collisionsUavJammer = collisions.uavJammer;
