@@ -31,6 +31,19 @@ class Clusterer {
 /// The clusterer named by `association.clusterer` (ceta | kmeans | fcm).
 std::unique_ptr<Clusterer> makeClusterer(const config::AssociationConfig& config);
 
+/// A registered clusterer: the name the config uses and a one-line description.
+struct ClustererInfo {
+  std::string_view name;
+  std::string_view description;
+};
+
+/// Every registered clusterer, in registration order (for `swarmtrack list`).
+std::vector<ClustererInfo> clustererCatalog();
+
+/// The clusterer registered as `name`, with the tunables in `config`.
+/// Throws std::invalid_argument for an unknown name.
+std::unique_ptr<Clusterer> makeClusterer(std::string_view name, const config::AssociationConfig& config);
+
 /// Sub-swarms matched to targets, and what follows per UAV.
 struct Association {
   std::vector<int> subswarm;          ///< sub-swarm of every UAV

@@ -1,0 +1,183 @@
+// Sub-swarm -> target matching and the re-association trigger (SPEC §3).
+#include "swarmtrack/association/matching.hpp"
+
+#include "swarmtrack/association/clusterer.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace swarmtrack {
+
+Matching hungarian(const Eigen::MatrixXd& cost) {
+  // Shortest augmenting paths with row/column potentials (Kuhn-Munkres in the
+  // O(R^2 C) form); 1-based arrays, column 0 is the virtual start.
+  const auto rows = static_cast<int>(cost.rows());
+  const auto cols = static_cast<int>(cost.cols());
+  if (rows > cols) throw std::invalid_argument("hungarian: more rows than columns");
+  if (!cost.allFinite()) throw std::invalid_argument("hungarian: costs must be finite");
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> u(static_cast<std::size_t>(rows) + 1, 0.0);
+  std::vector<double> v(static_cast<std::size_t>(cols) + 1, 0.0);
+  std::vector<int> rowOfCol(static_cast<std::size_t>(cols) + 1, 0);
+  std::vector<int> way(static_cast<std::size_t>(cols) + 1, 0);
+  std::vector<double> minv(static_cast<std::size_t>(cols) + 1);
+  std::vector<char> used(static_cast<std::size_t>(cols) + 1);
+  for (int i = 1; i <= rows; ++i) {
+    rowOfCol[0] = i;
+    int j0 = 0;
+    std::fill(minv.begin(), minv.end(), kInf);
+    std::fill(used.begin(), used.end(), 0);
+    do {
+      used[static_cast<std::size_t>(j0)] = 1;
+      const int i0 = rowOfCol[static_cast<std::size_t>(j0)];
+      double delta = kInf;
+      int j1 = 0;
+      for (int j = 1; j <= cols; ++j) {
+        if (used[static_cast<std::size_t>(j)]) continue;
+        const double reduced = cost(i0 - 1, j - 1) - u[static_cast<std::size_t>(i0)] - v[static_cast<std::size_t>(j)];
+        if (reduced < minv[static_cast<std::size_t>(j)]) {
+          minv[static_cast<std::size_t>(j)] = reduced;
+          way[static_cast<std::size_t>(j)] = j0;
+        }
+        if (minv[static_cast<std::size_t>(j)] < delta) {
+          delta = minv[static_cast<std::size_t>(j)];
+          j1 = j;
+        }
+      }
+      for (int j = 0; j <= cols; ++j) {
+        if (used[static_cast<std::size_t>(j)]) {
+          u[static_cast<std::size_t>(rowOfCol[static_cast<std::size_t>(j)])] += delta;
+          v[static_cast<std::size_t>(j)] -= delta;
+        } else {
+          minv[static_cast<std::size_t>(j)] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (rowOfCol[static_cast<std::size_t>(j0)] != 0);
+    do {
+      const int j1 = way[static_cast<std::size_t>(j0)];
+      rowOfCol[static_cast<std::size_t>(j0)] = rowOfCol[static_cast<std::size_t>(j1)];
+      j0 = j1;
+    } while (j0 != 0);
+  }
+  Matching result;
+  result.columnOfRow.assign(static_cast<std::size_t>(rows), -1);
+  for (int j = 1; j <= cols; ++j) {
+    const int i = rowOfCol[static_cast<std::size_t>(j)];
+    if (i > 0) result.columnOfRow[static_cast<std::size_t>(i - 1)] = j - 1;
+  }
+  for (int i = 0; i < rows; ++i) result.cost += cost(i, result.columnOfRow[static_cast<std::size_t>(i)]);
+  return result;
+}
+
+Matching nearestColumns(const Eigen::MatrixXd& cost) {
+  if (cost.cols() < 1) throw std::invalid_argument("nearest: no columns");
+  Matching result;
+  result.columnOfRow.resize(static_cast<std::size_t>(cost.rows()));
+  for (Eigen::Index i = 0; i < cost.rows(); ++i) {
+    Eigen::Index best = 0;
+    result.cost += cost.row(i).minCoeff(&best);  // first minimum: ties to the lower index
+    result.columnOfRow[static_cast<std::size_t>(i)] = static_cast<int>(best);
+  }
+  return result;
+}
+
+Eigen::MatrixXd distanceMatrix(const Points& a, const Points& b) {
+  Eigen::MatrixXd d(a.rows(), b.rows());
+  for (Eigen::Index j = 0; j < b.rows(); ++j) d.col(j) = (a.rowwise() - b.row(j)).rowwise().norm();
+  return d;
+}
+
+std::vector<int> groupSizes(const std::vector<int>& labels, int groups) {
+  std::vector<int> sizes(static_cast<std::size_t>(groups), 0);
+  for (int label : labels) {
+    if (label < 0 || label >= groups) throw std::invalid_argument("label outside 0..M-1");
+    ++sizes[static_cast<std::size_t>(label)];
+  }
+  return sizes;
+}
+
+Points centroidsOf(const Points& points, const std::vector<int>& labels, int groups) {
+  if (static_cast<Eigen::Index>(labels.size()) != points.rows()) throw std::invalid_argument("one label per point");
+  const std::vector<int> sizes = groupSizes(labels, groups);
+  Points centroids = Points::Zero(groups, 3);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) centroids.row(labels[static_cast<std::size_t>(i)]) += points.row(i);
+  for (int m = 0; m < groups; ++m) {
+    if (sizes[static_cast<std::size_t>(m)] > 0) {
+      centroids.row(m) /= sizes[static_cast<std::size_t>(m)];  // eq. (5)
+    } else {
+      centroids.row(m).setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+  }
+  return centroids;
+}
+
+namespace {
+
+// Centroid-target distances; an empty sub-swarm costs nothing wherever it goes.
+Eigen::MatrixXd matchingCost(const Points& uavs, const std::vector<int>& subswarm, int groups, const Points& targets) {
+  const Points centroids = centroidsOf(uavs, subswarm, groups);
+  Eigen::MatrixXd cost = distanceMatrix(centroids, targets);
+  for (Eigen::Index m = 0; m < cost.rows(); ++m) {
+    if (!cost.row(m).allFinite()) cost.row(m).setZero();
+  }
+  return cost;
+}
+
+bool useNearest(const config::AssociationConfig& config) {
+  if (config.match == "nearest") return true;
+  if (config.match == "hungarian") return false;
+  throw std::invalid_argument("association.match: unknown '" + config.match + "' (hungarian | nearest)");
+}
+
+}  // namespace
+
+Association associate(const Clusterer& clusterer, const config::AssociationConfig& config, const Points& uavs,
+                      const Points& targets, Rng& rng) {
+  const auto groups = static_cast<int>(targets.rows());
+  if (groups < 1) throw std::invalid_argument("associate: no targets");
+  const bool nearest = useNearest(config);
+  Clustering clustering = clusterer.cluster(uavs, groups, rng);
+  Association result;
+  result.subswarm = std::move(clustering.labels);
+  result.centroids = centroidsOf(uavs, result.subswarm, groups);
+  const Eigen::MatrixXd cost = matchingCost(uavs, result.subswarm, groups, targets);
+  result.targetOfSubswarm = (nearest ? nearestColumns(cost) : hungarian(cost)).columnOfRow;
+  result.targetOfUav.resize(result.subswarm.size());
+  for (std::size_t i = 0; i < result.subswarm.size(); ++i) {
+    result.targetOfUav[i] = result.targetOfSubswarm[static_cast<std::size_t>(result.subswarm[i])];
+  }
+  return result;
+}
+
+bool reassociationNeeded(const Association& current, const config::AssociationConfig& config, const Points& uavs,
+                         const Points& targets) {
+  const bool nearest = useNearest(config);
+  if (config.every_step) return true;
+  const auto groups = static_cast<int>(current.targetOfSubswarm.size());
+  if (targets.rows() != groups) throw std::invalid_argument("reassociationNeeded: one target per sub-swarm expected");
+  const Eigen::MatrixXd cost = matchingCost(uavs, current.subswarm, groups, targets);
+  // Ties are not a reason to re-associate: require a gain above round-off.
+  constexpr double kRelativeTolerance = 1e-9;
+  if (nearest) {
+    // The paper's criterion: some sub-swarm's target is not its nearest one.
+    for (int m = 0; m < groups; ++m) {
+      const int target = current.targetOfSubswarm[static_cast<std::size_t>(m)];
+      if (target < 0) return true;
+      const double best = cost.row(m).minCoeff();
+      if (cost(m, target) > best + kRelativeTolerance * std::max(1.0, best)) return true;
+    }
+    return false;
+  }
+  double assigned = 0.0;
+  for (int m = 0; m < groups; ++m) {
+    const int target = current.targetOfSubswarm[static_cast<std::size_t>(m)];
+    if (target < 0) return true;
+    assigned += cost(m, target);
+  }
+  const double optimal = hungarian(cost).cost;
+  return assigned > optimal + kRelativeTolerance * std::max(1.0, optimal);
+}
+
+}  // namespace swarmtrack
