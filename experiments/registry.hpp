@@ -9,4 +9,7 @@ namespace swarmtrack::experiments {
 /// Adds every target's subcommand to `repro`.
 void registerAll(CLI::App& repro, cli::Invocation& invocation);
 
+/// T3, Table III (experiments/table3.cpp).
+void registerTable3(CLI::App& repro, cli::Invocation& invocation);
+
 }  // namespace swarmtrack::experiments
