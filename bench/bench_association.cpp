@@ -90,7 +90,8 @@ void BM_Table3(benchmark::State& state) {
     for (std::uint64_t run = 0; run < runs; ++run) sse += compareClusterers(scenario, settings, 1, run).scores[0].sse;
     benchmark::DoNotOptimize(sse);
   }
-  state.counters["runs"] = static_cast<double>(runs);
+  // A label, not a counter: the CSV reporter needs every run to share the first run's counters.
+  state.SetLabel(std::to_string(runs) + " deployments x 5 settings + SSE + SC");
 }
 BENCHMARK(BM_Table3)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
