@@ -4,6 +4,7 @@ namespace swarmtrack::experiments {
 
 void registerAll(CLI::App& repro, cli::Invocation& invocation) {
   // One line per reproduction target (SPEC §7).
+  registerTable3(repro, invocation);
   registerFig3(repro, invocation);
   registerFig4(repro, invocation);
   registerFig5(repro, invocation);

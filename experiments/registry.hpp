@@ -6,6 +6,8 @@
 
 namespace swarmtrack::experiments {
 
+/// T3, Table III (experiments/table3.cpp).
+void registerTable3(CLI::App& repro, cli::Invocation& invocation);
 void registerFig3(CLI::App& repro, cli::Invocation& invocation);
 void registerFig4(CLI::App& repro, cli::Invocation& invocation);
 void registerFig5(CLI::App& repro, cli::Invocation& invocation);
