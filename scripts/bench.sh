@@ -4,7 +4,7 @@ set -euo pipefail
 build=$1
 machine=$(hostname -s 2>/dev/null || echo machine)
 mkdir -p bench/results
-for program in "$build"/bench_*; do
+for program in "$build"/bench/bench_*; do
   [ -x "$program" ] || continue
   name=$(basename "$program")
   echo "== $name =="
