@@ -87,13 +87,14 @@ MeanFieldGains exactMeanGains(const Points& uavs, const Points& jammers, std::sp
                                         view.members.size(), rx, ry, rz, params.alpha, params.dRef);
     // Remove the receiver itself (clamped to d_ref) and the link's own transmitter.
     const double self = pathGain(0.0, params.alpha, params.dRef);
-    const double own = pathGain((uavs.row(static_cast<Eigen::Index>(i)) - uavs.row(j)).norm(), params.alpha, params.dRef);
+    const double own =
+        pathGainFromSquared((uavs.row(static_cast<Eigen::Index>(i)) - uavs.row(j)).squaredNorm(), params.alpha, params.dRef);
     const double interferers = std::max(0.0, all - self - own);
     if (nc > 2) sumUav += params.nakagamiOmega * interferers / (nc - 2);
     if (m > 0) {
       double jam = 0.0;
       for (Eigen::Index k = 0; k < jammers.rows(); ++k) {
-        jam += pathGain((jammers.row(k) - uavs.row(j)).norm(), params.alpha, params.dRef);
+        jam += pathGainFromSquared((jammers.row(k) - uavs.row(j)).squaredNorm(), params.alpha, params.dRef);
       }
       sumJam += params.nakagamiOmega * jam / m;
     }

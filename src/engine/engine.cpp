@@ -188,8 +188,9 @@ RunResult Engine::run(const RunOptions& options) const {
           s.power[i] = 0.0;
           continue;
         }
-        const double ownGain = params.nakagamiOmega *
-                               pathGain((s.world.uavs.row(i) - s.world.uavs.row(j)).norm(), params.alpha, params.dRef);
+        const double ownGain =
+            params.nakagamiOmega *
+            pathGainFromSquared((s.world.uavs.row(i) - s.world.uavs.row(j)).squaredNorm(), params.alpha, params.dRef);
         const auto& policy = *policies[static_cast<std::size_t>(params.perSubswarm ? s.channel[i] : 0)];
         s.power[i] = policy.powerFromComponents(y, energy.energies()[i], ownGain, s.interferenceUav[i], s.jamming[i]);
       }
