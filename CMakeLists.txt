@@ -37,6 +37,9 @@ add_compile_options(-fno-math-errno)
 if(SWARMTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Lets the longest end-to-end reproductions skip themselves under the sanitizers
+  # (they run in the Release build; every unit test runs in both).
+  add_compile_definitions(SWARMTRACK_SANITIZED=1)
 endif()
 
 # One library; each module is a folder. CONFIGURE_DEPENDS picks up a new variant's file.
