@@ -1,0 +1,136 @@
+// CellList: the neighbour sets equal brute force on random swarms.
+#include "swarmtrack/world/cell_list.hpp"
+#include "swarmtrack/core/rng.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace swarmtrack {
+namespace {
+
+std::vector<Index> bruteNeighbours(const Points& points, Index i, double radius) {
+  std::vector<Index> out;
+  for (Index j = 0; j < static_cast<Index>(points.rows()); ++j) {
+    if (j != i && (points.row(i) - points.row(j)).squaredNorm() <= radius * radius) out.push_back(j);
+  }
+  return out;
+}
+
+Points uniformSwarm(int n, double side, Rng& rng) {
+  Points p(n, 3);
+  for (int i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) p(i, a) = rng.uniform(-side / 2, side / 2);
+  }
+  return p;
+}
+
+Points clusteredSwarm(int n, Rng& rng) {
+  Points p(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const double cx = 40.0 * static_cast<double>(i % 4) - 60.0;  // 4 groups, negative coordinates too
+    for (int a = 0; a < 3; ++a) p(i, a) = (a == 0 ? cx : 0.0) + 3.0 * rng.normal();
+  }
+  // Coincident points and points exactly on cell boundaries.
+  p.row(1) = p.row(0);
+  p.row(2) << 5.0, -5.0, 0.0;
+  p.row(3) << 10.0, -5.0, 0.0;
+  return p;
+}
+
+void expectMatchesBruteForce(const Points& points, double cellSize, double radius) {
+  CellList cells;
+  cells.build(points, cellSize);
+  std::vector<Index> got;
+  for (Index i = 0; i < static_cast<Index>(points.rows()); ++i) {
+    cells.neighbours(i, radius, got);
+    ASSERT_EQ(got, bruteNeighbours(points, i, radius)) << "point " << i << " cell " << cellSize << " r " << radius;
+  }
+}
+
+TEST(CellList, NeighboursEqualBruteForceOnUniformSwarms) {
+  Rng rng(11);
+  for (int n : {1, 2, 50, 400}) {
+    const Points points = uniformSwarm(n, 40.0, rng);
+    expectMatchesBruteForce(points, 5.0, 5.0);
+    expectMatchesBruteForce(points, 5.0, 2.5);
+    expectMatchesBruteForce(points, 5.0, 12.0);  // larger than a cell: more cells visited, same answer
+    expectMatchesBruteForce(points, 0.5, 0.5);
+  }
+}
+
+TEST(CellList, NeighboursEqualBruteForceOnClusteredSwarmsWithTiesAndBoundaries) {
+  Rng rng(12);
+  const Points points = clusteredSwarm(300, rng);
+  expectMatchesBruteForce(points, 5.0, 5.0);
+  expectMatchesBruteForce(points, 1.0, 1.0);
+  // A point exactly at distance r counts (<=), as documented.
+  Points pair(2, 3);
+  pair << 0.0, 0.0, 0.0, 5.0, 0.0, 0.0;
+  expectMatchesBruteForce(pair, 5.0, 5.0);
+  CellList cells;
+  cells.build(pair, 5.0);
+  std::vector<Index> got;
+  cells.neighbours(0, 5.0, got);
+  EXPECT_EQ(got, std::vector<Index>{1});
+}
+
+TEST(CellList, PairsAreEachReportedOnce) {
+  Rng rng(13);
+  const Points points = uniformSwarm(300, 30.0, rng);
+  CellList cells;
+  cells.build(points, 3.0);
+  std::set<std::pair<Index, Index>> got;
+  int calls = 0;
+  cells.forEachPair(3.0, [&](Index i, Index j, double d2) {
+    ++calls;
+    EXPECT_LT(i, j);
+    EXPECT_NEAR(d2, (points.row(i) - points.row(j)).squaredNorm(), 1e-9);
+    got.insert({i, j});
+  });
+  std::set<std::pair<Index, Index>> expected;
+  for (Index i = 0; i < 300; ++i) {
+    for (Index j : bruteNeighbours(points, i, 3.0)) {
+      if (i < j) expected.insert({i, j});
+    }
+  }
+  EXPECT_EQ(calls, static_cast<int>(expected.size()));
+  EXPECT_EQ(got, expected);
+}
+
+TEST(CellList, RebuildReusesStorageAndStaysCorrect) {
+  Rng rng(14);
+  CellList cells;
+  const Points big = uniformSwarm(500, 50.0, rng);
+  cells.build(big, 5.0);
+  const Points small = uniformSwarm(40, 10.0, rng);
+  cells.build(small, 2.0);
+  EXPECT_EQ(cells.size(), 40);
+  std::vector<Index> got;
+  for (Index i = 0; i < 40; ++i) {
+    cells.neighbours(i, 2.0, got);
+    EXPECT_EQ(got, bruteNeighbours(small, i, 2.0));
+  }
+}
+
+TEST(CellList, RejectsBadInput) {
+  CellList cells;
+  Points p(1, 3);
+  p << 0.0, std::numeric_limits<double>::quiet_NaN(), 0.0;
+  EXPECT_THROW(cells.build(p, 1.0), std::invalid_argument);
+  p << 0.0, 0.0, 0.0;
+  EXPECT_THROW(cells.build(p, 0.0), std::invalid_argument);
+  EXPECT_THROW(cells.build(p, -1.0), std::invalid_argument);
+  const Points empty(0, 3);
+  cells.build(empty, 1.0);
+  int calls = 0;
+  cells.forEachNear(Vec3::Zero(), 1.0, [&](Index, double, double, double, double) { ++calls; });
+  EXPECT_EQ(calls, 0);
+}
+
+}  // namespace
+}  // namespace swarmtrack

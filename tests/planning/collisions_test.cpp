@@ -1,0 +1,68 @@
+// Collision counting on constructed cases (SPEC §1).
+#include "swarmtrack/world/collisions.hpp"
+#include "swarmtrack/core/rng.hpp"
+
+#include <gtest/gtest.h>
+
+namespace swarmtrack {
+namespace {
+
+TEST(Collisions, CountsEachKindOnAConstructedCase) {
+  Points uavs(6, 3);
+  uavs << 0.0, 0.0, 10.0,  // 0: 0.4 m from UAV 1 -> one UAV pair
+      0.4, 0.0, 10.0,      // 1
+      20.0, 0.0, 10.0,     // 2: exactly 0.5 m from UAV 3 -> not "closer than"
+      20.5, 0.0, 10.0,     // 3
+      50.0, 50.0, 5.0,     // 4: inside the box
+      80.0, 0.0, 30.0;     // 5: 0.3 m from a jammer
+  const std::vector<Box> boxes{Box{Vec3(45, 45, 0), Vec3(55, 55, 60)}};
+  Points jammers(2, 3);
+  jammers << 80.3, 0.0, 30.0, -100.0, -100.0, 0.0;
+  CellList scratch;
+  std::vector<int> perUav;
+  const CollisionCounts counts = countCollisions(uavs, boxes, jammers, 0.5, scratch, &perUav);
+  EXPECT_EQ(counts.uavUav, 1);
+  EXPECT_EQ(counts.uavObstacle, 1);
+  EXPECT_EQ(counts.uavJammer, 1);
+  EXPECT_EQ(counts.total(), 3);
+  EXPECT_EQ(perUav, (std::vector<int>{1, 1, 0, 0, 1, 1}));
+}
+
+TEST(Collisions, BoxSurfaceAndPointObstacle) {
+  Points uavs(3, 3);
+  uavs << 45.0, 50.0, 5.0,  // on the face: distance 0, counts
+      44.99, 40.0, 5.0,     // just outside
+      7.0, 7.0, 0.0;        // exactly at a point obstacle
+  const std::vector<Box> boxes{Box{Vec3(45, 45, 0), Vec3(55, 55, 60)}, Box::point(Vec3(7, 7, 0))};
+  CellList scratch;
+  const CollisionCounts counts = countCollisions(uavs, boxes, Points(0, 3), 0.5, scratch);
+  EXPECT_EQ(counts.uavObstacle, 2);
+  EXPECT_EQ(counts.uavUav, 0);
+}
+
+TEST(Collisions, ThreeUavsInContactMakeThreePairs) {
+  Points uavs(3, 3);
+  uavs << 0.0, 0.0, 0.0, 0.1, 0.0, 0.0, 0.0, 0.1, 0.0;
+  CellList scratch;
+  std::vector<int> perUav;
+  EXPECT_EQ(countCollisions(uavs, {}, Points(0, 3), 0.5, scratch, &perUav).uavUav, 3);
+  EXPECT_EQ(perUav, (std::vector<int>{2, 2, 2}));
+}
+
+TEST(Collisions, UavPairsEqualBruteForceOnARandomSwarm) {
+  Rng rng(21);
+  Points uavs(400, 3);
+  for (int i = 0; i < 400; ++i) {
+    for (int a = 0; a < 3; ++a) uavs(i, a) = rng.uniform(0.0, 12.0);
+  }
+  int expected = 0;
+  for (int i = 0; i < 400; ++i) {
+    for (int j = i + 1; j < 400; ++j) expected += (uavs.row(i) - uavs.row(j)).norm() < 0.5 ? 1 : 0;
+  }
+  ASSERT_GT(expected, 10);
+  CellList scratch;
+  EXPECT_EQ(countCollisions(uavs, {}, Points(0, 3), 0.5, scratch).uavUav, expected);
+}
+
+}  // namespace
+}  // namespace swarmtrack
