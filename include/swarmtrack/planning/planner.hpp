@@ -6,8 +6,10 @@
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/world/box.hpp"
+#include "swarmtrack/world/cell_list.hpp"
 
 #include <memory>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -38,6 +40,13 @@ struct PlannerMemory {
   std::vector<int> balanceEvents;              ///< per UAV: balance points detected
   std::vector<std::vector<Vec3>> paths;        ///< sampling planners: the planned path per UAV
   std::vector<int> pathCursor;                 ///< sampling planners: next waypoint per UAV
+
+  // Added by the planning module (issue 4); all per UAV unless stated.
+  std::vector<int> recentHead;       ///< APF: `recent` is a ring of capacity W; index of its oldest entry once full
+  std::vector<int> escapeRemaining;  ///< APF: steps left in the current balance-point escape (0: none)
+  Points escapeDirection;            ///< APF: N x 3 escape direction e of the current escape (tangent escape)
+  std::vector<int> planStatus;       ///< sampling planners: 0 not planned, 1 exact, 2 approximate, 3 failed (holds)
+  CellList cells;                    ///< scratch neighbour grid (rebuilt each step), kept to avoid re-allocation
 };
 
 /// Moves every UAV at most L per step.
@@ -51,7 +60,17 @@ class Planner {
   virtual void step(const PlanningInput& input, PlannerMemory& memory, Points& next, Rng& rng) const = 0;
 };
 
-/// The planner named by `planning.planner`.
+/// The planner named by `planning.planner`. Throws std::invalid_argument
+/// for an unknown name (and for rrt/rrt_connect when built without OMPL).
 std::unique_ptr<Planner> makePlanner(const config::PlanningConfig& config);
+
+/// A registered planner variant: its config name and a one-line description.
+struct PlannerInfo {
+  std::string_view name;
+  std::string_view description;
+};
+
+/// Every variant makePlanner knows, in a fixed order.
+std::span<const PlannerInfo> plannerCatalog();
 
 }  // namespace swarmtrack

@@ -1,0 +1,241 @@
+#include "apf_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace swarmtrack::planning {
+
+namespace {
+
+/// Half of the turn from heading h to direction f (both unit), with c = h.f:
+/// spherical interpolation at 1/2 in the plane of h and f; a reversal
+/// (f = -h) turns by 90 degrees to the deterministic side.
+Vec3 halfTurn(const Vec3& h, const Vec3& f, double c) {
+  c = std::clamp(c, -1.0, 1.0);
+  const double theta = std::acos(c);
+  Vec3 u = f - c * h;
+  const double norm = u.norm();
+  u = norm > 1e-9 ? Vec3(u / norm) : deterministicPerpendicular(h);
+  return (std::cos(0.5 * theta) * h + std::sin(0.5 * theta) * u).normalized();
+}
+
+/// The ring of recent positions of one UAV (PlannerMemory::recent).
+void pushRecent(PlannerMemory& memory, std::size_t i, const Vec3& x, int window) {
+  auto& ring = memory.recent[i];
+  if (static_cast<int>(ring.size()) < window) {
+    ring.push_back(x);
+    return;
+  }
+  int& head = memory.recentHead[i];
+  ring[static_cast<std::size_t>(head)] = x;
+  head = (head + 1) % window;
+}
+
+void clearRecent(PlannerMemory& memory, std::size_t i) {
+  memory.recent[i].clear();
+  memory.recentHead[i] = 0;
+}
+
+}  // namespace
+
+ApfPlanner::ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& config)
+    : variant_(variant),
+      jitterRule_(variant.singularCases && config.jitter_rule),
+      escapeEnabled_(variant.singularCases),
+      progressByGoal_(config.balance_progress == "goal"),
+      escape_(config.escape == "paper" ? Escape::Paper : Escape::Tangent),
+      slide_(config.escape_slide),
+      balanceEpsilon_(config.balance_epsilon),
+      window_(config.balance_window),
+      escapeSteps_(config.escape_steps),
+      kExt_(config.k_ext) {
+  params_.law = variant.law;
+  params_.kAtt = config.k_att;
+  params_.kRep = config.k_rep;
+  params_.kObs = config.k_obs;
+  params_.kJam = config.k_jam;
+  params_.d0Uav = config.d0_uav;
+  params_.d0Obstacle = config.d0_obstacle;
+  params_.d0Jammer = config.d0_jammer;
+  params_.q = config.q;
+  params_.minDistance = config.min_distance;
+  params_.jammerTerms = variant.jammerTerms;
+  if (config.escape != "paper" && config.escape != "tangent") {
+    throw std::invalid_argument("planning.escape: unknown escape '" + config.escape + "'");
+  }
+}
+
+PlannerMemory ApfPlanner::initialMemory(int uavCount) const {
+  const auto n = static_cast<std::size_t>(uavCount);
+  PlannerMemory memory;
+  memory.previousDirection = Points::Zero(uavCount, 3);
+  memory.recent.assign(n, {});
+  for (auto& ring : memory.recent) ring.reserve(static_cast<std::size_t>(window_));
+  memory.recentHead.assign(n, 0);
+  memory.balanceEvents.assign(n, 0);
+  memory.paths.assign(n, {});
+  memory.pathCursor.assign(n, 0);
+  memory.escapeRemaining.assign(n, 0);
+  memory.escapeDirection = Points::Zero(uavCount, 3);
+  memory.planStatus.assign(n, 0);
+  return memory;
+}
+
+void ApfPlanner::step(const PlanningInput& input, PlannerMemory& memory, Points& next, Rng& /*rng*/) const {
+  if (input.uavs == nullptr || input.goals == nullptr) throw std::invalid_argument("planner: uavs and goals required");
+  const Points& uavs = *input.uavs;
+  const Points& goals = *input.goals;
+  const Index n = static_cast<Index>(uavs.rows());
+  if (goals.rows() != n) throw std::invalid_argument("planner: one goal per UAV required");
+  if (memory.previousDirection.rows() != n || memory.recent.size() != static_cast<std::size_t>(n) ||
+      memory.escapeRemaining.size() != static_cast<std::size_t>(n)) {
+    throw std::invalid_argument("planner: memory is for " + std::to_string(memory.previousDirection.rows()) +
+                                " UAVs, input has " + std::to_string(n));
+  }
+  static const std::vector<Box> kNoObstacles;
+  static const Points kNoJammers(0, 3);
+  const std::vector<Box>& obstacles = input.obstacles != nullptr ? *input.obstacles : kNoObstacles;
+  const Points& jammers = input.jammers != nullptr ? *input.jammers : kNoJammers;
+
+  FieldParams params = params_;
+  params.kRep = input.gains.kRep;
+  params.kJam = input.gains.kJam;
+  next.resize(n, 3);
+  if (n > 1) memory.cells.build(uavs, params.d0Uav);
+
+  for (Index i = 0; i < n; ++i) {
+    const auto slot = static_cast<std::size_t>(i);
+    const Vec3 x = uavs.row(i).transpose();
+    const Vec3 goal = goals.row(i).transpose();
+    if ((goal - x).norm() <= input.holdRadius) {  // holds within d_max of its goal
+      next.row(i) = x.transpose();
+      memory.previousDirection.row(i).setZero();
+      memory.escapeRemaining[slot] = 0;
+      clearRecent(memory, slot);
+      continue;
+    }
+    FieldAccumulator accumulator(params, x, goal);
+    if (n > 1) {
+      memory.cells.forEachNeighbour(i, params.d0Uav, [&](Index, double dx, double dy, double dz, double d2) {
+        accumulator.addUavDelta(Vec3(dx, dy, dz), d2);
+      });
+    }
+    for (const Box& box : obstacles) accumulator.addObstacle(box);
+    if (params.jammerTerms) {
+      for (Index m = 0; m < static_cast<Index>(jammers.rows()); ++m) accumulator.addJammer(jammers.row(m).transpose());
+    }
+    const Field& field = accumulator.field();
+    Vec3 force = field.total();  // eq. (13)
+    if (escapeEnabled_) force = balanceAndEscape(i, x, goal, field, force, input, params, memory);
+
+    const double norm = force.norm();
+    if (!(norm > 0.0) || !std::isfinite(norm)) {  // no direction (an exact balance with no escape): park
+      next.row(i) = x.transpose();
+      continue;
+    }
+    Vec3 direction = force / norm;
+    const Vec3 previous = memory.previousDirection.row(i).transpose();
+    if (jitterRule_ && previous.squaredNorm() > 0.0) {
+      const double c = previous.dot(direction);                    // cos of the turning angle (eq. 13)
+      if (c <= 0.0) direction = halfTurn(previous, direction, c);  // turn >= 90 deg: half of it (eq. 16)
+    }
+    next.row(i) = (x + input.stepLength * direction).transpose();  // eq. (14)
+    memory.previousDirection.row(i) = direction.transpose();
+    pushRecent(memory, slot, x, window_);
+  }
+}
+
+Vec3 ApfPlanner::balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, const Field& field, const Vec3& force,
+                                  const PlanningInput& input, const FieldParams& params, PlannerMemory& memory) const {
+  const auto slot = static_cast<std::size_t>(i);
+  // Balance point: the forces cancel, or no net progress over the last W moving steps.
+  bool balance = force.norm() <= balanceEpsilon_ * field.attraction.norm();
+  const auto& ring = memory.recent[slot];
+  if (!balance && static_cast<int>(ring.size()) == window_) {
+    const Vec3& oldest = ring[static_cast<std::size_t>(memory.recentHead[slot])];
+    const double progress = progressByGoal_ ? (goal - oldest).norm() - field.goalDistance : (x - oldest).norm();
+    balance = progress < input.stepLength;
+  }
+
+  int& remaining = memory.escapeRemaining[slot];
+  const Vec3 nGoal = field.nGoal;
+  if (remaining > 0) {
+    const Vec3 e = escape_ == Escape::Paper ? nGoal : Vec3(memory.escapeDirection.row(i).transpose());
+    if (!balance && force.dot(e) > 0.0) remaining = 0;  // the field itself now carries the UAV on
+  }
+  if (remaining == 0 && balance) {
+    ++memory.balanceEvents[slot];
+    clearRecent(memory, slot);
+    remaining = escapeSteps_;
+    if (escape_ == Escape::Tangent) {
+      // Perpendicular to n_im, on the side the repulsion already pushes to;
+      // when the repulsion is collinear with n_im, a deterministic side.
+      const Vec3 repulsion = field.repulsion();
+      const Vec3 across = repulsion - repulsion.dot(nGoal) * nGoal;
+      const Vec3 e = across.norm() > 1e-6 * repulsion.norm() && across.norm() > 0.0 ? Vec3(across.normalized())
+                                                                                    : deterministicPerpendicular(nGoal);
+      memory.escapeDirection.row(i) = e.transpose();
+    }
+  }
+  if (remaining == 0) return force;
+  --remaining;
+
+  // F_ext (eq. 15): 1/2 k_ext times the product of the non-zero B sums.
+  double product = 1.0;
+  for (double sum : {field.sumBUav, field.sumBObstacle, field.sumBJammer}) {
+    if (sum > 0.0) product *= sum;
+  }
+  double magnitude = 0.5 * kExt_ * product;
+  if (!std::isfinite(magnitude)) magnitude = 1.0;          // only the direction moves the UAV (eq. 14)
+  if (escape_ == Escape::Paper) return magnitude * nGoal;  // along n_im, literally
+  Vec3 e = memory.escapeDirection.row(i).transpose();
+  if (slide_) e = slide(i, x, e, nGoal, input, params, memory);
+  return magnitude * e;
+}
+
+Vec3 ApfPlanner::slide(Index i, const Vec3& x, const Vec3& direction, const Vec3& nGoal, const PlanningInput& input,
+                       const FieldParams& params, const PlannerMemory& memory) const {
+  // Remove the component of the escape direction that points into any source
+  // within its influence distance (two passes: a later projection can undo an
+  // earlier one at a concave corner). When nothing is left, back away.
+  Vec3 e = direction;
+  Vec3 backAway = Vec3::Zero();
+  const auto project = [&](const Vec3& away) {
+    const double into = e.dot(away);
+    if (into < 0.0) e -= into * away;
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    if (input.obstacles != nullptr) {
+      for (const Box& box : *input.obstacles) {
+        if (box.squaredDistance(x) > params.d0Obstacle * params.d0Obstacle) continue;
+        const Vec3 away = boxProximity(box, x, -nGoal).away;
+        project(away);
+        if (pass == 0) backAway += away;
+      }
+    }
+    if (params.jammerTerms && input.jammers != nullptr) {
+      for (Index m = 0; m < static_cast<Index>(input.jammers->rows()); ++m) {
+        const Vec3 delta = x - input.jammers->row(m).transpose();
+        const double d = delta.norm();
+        if (d > params.d0Jammer || d == 0.0) continue;
+        project(delta / d);
+        if (pass == 0) backAway += delta / d;
+      }
+    }
+    if (input.uavs->rows() > 1) {
+      memory.cells.forEachNeighbour(i, params.d0Uav, [&](Index, double dx, double dy, double dz, double d2) {
+        if (d2 == 0.0) return;
+        const Vec3 away = Vec3(dx, dy, dz) / std::sqrt(d2);
+        project(away);
+        if (pass == 0) backAway += away;
+      });
+    }
+  }
+  if (e.norm() > 1e-6) return e.normalized();
+  if (backAway.norm() > 1e-12) return backAway.normalized();
+  return -nGoal;
+}
+
+}  // namespace swarmtrack::planning

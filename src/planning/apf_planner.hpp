@@ -1,0 +1,53 @@
+#pragma once
+// The stepping loop shared by the APF variants (traditional, sct, jssct):
+// field (forces.hpp) -> balance point and escape (eq. 15) -> direction ->
+// jitter rule (eq. 16) -> step of L (eq. 14). A variant is a set of flags.
+// Internal to the library.
+
+#include "swarmtrack/planning/forces.hpp"
+#include "swarmtrack/planning/planner.hpp"
+
+#include <string_view>
+
+namespace swarmtrack::planning {
+
+struct ApfVariant {
+  std::string_view name;
+  RepulsionLaw law = RepulsionLaw::GoalScaled;
+  bool jammerTerms = true;    ///< jammers repel (jssct only)
+  bool singularCases = true;  ///< jitter rule and balance-point escape (sct, jssct); off: traditional
+};
+
+class ApfPlanner final : public Planner {
+ public:
+  ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& config);
+
+  [[nodiscard]] std::string_view name() const override { return variant_.name; }
+  [[nodiscard]] PlannerMemory initialMemory(int uavCount) const override;
+  void step(const PlanningInput& input, PlannerMemory& memory, Points& next, Rng& rng) const override;
+
+ private:
+  enum class Escape { Tangent, Paper };
+
+  /// Balance detection and escape for UAV i: returns the force to move along
+  /// (the field's, or F_ext during an escape).
+  Vec3 balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, const Field& field, const Vec3& force,
+                        const PlanningInput& input, const FieldParams& params, PlannerMemory& memory) const;
+  /// The tangent escape direction with the component into nearby sources removed.
+  Vec3 slide(Index i, const Vec3& x, const Vec3& direction, const Vec3& nGoal, const PlanningInput& input,
+             const FieldParams& params, const PlannerMemory& memory) const;
+
+  ApfVariant variant_;
+  FieldParams params_;  ///< kRep and kJam are replaced by PlanningInput::gains each step
+  bool jitterRule_;
+  bool escapeEnabled_;
+  bool progressByGoal_;
+  Escape escape_;
+  bool slide_;
+  double balanceEpsilon_;
+  int window_;
+  int escapeSteps_;
+  double kExt_;
+};
+
+}  // namespace swarmtrack::planning

@@ -1,0 +1,48 @@
+// `rrt_connect`: RRT-Connect (J. J. Kuffner, S. M. LaValle, "RRT-Connect: an efficient
+// approach to single-query path planning", ICRA 2000) through OMPL's
+// geometric::RRTConnect (bidirectional, no goal bias). Static scenes; see sampling_planner.hpp.
+#include "sampling_planner.hpp"
+#include "variants.hpp"
+
+#include <stdexcept>
+
+#ifdef SWARMTRACK_HAVE_OMPL
+#include "ompl_backend.hpp"
+
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#endif
+
+namespace swarmtrack::planning {
+
+#ifdef SWARMTRACK_HAVE_OMPL
+namespace {
+
+class SeededRrtConnect final : public ompl::geometric::RRTConnect {
+ public:
+  SeededRrtConnect(const ompl::base::SpaceInformationPtr& si, std::uint32_t seed) : RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+SamplingResult searchRrtConnect(const SamplingProblem& problem) {
+  const config::RrtConfig& rrt = *problem.rrt;
+  return solveWithOmpl(problem, [&rrt](const ompl::base::SpaceInformationPtr& si, std::uint32_t seed) {
+    auto planner = std::make_shared<SeededRrtConnect>(si, seed);
+    if (rrt.range > 0.0) planner->setRange(rrt.range);
+    return ompl::base::PlannerPtr(planner);
+  });
+}
+
+}  // namespace
+#endif
+
+std::unique_ptr<Planner> makeRrtConnectPlanner(const config::PlanningConfig& config) {
+#ifdef SWARMTRACK_HAVE_OMPL
+  return std::make_unique<SamplingPlanner>("rrt_connect", config, &searchRrtConnect);
+#else
+  (void)config;
+  throw std::invalid_argument("planning.planner: rrt_connect needs OMPL, and this build has none");
+#endif
+}
+
+}  // namespace swarmtrack::planning

@@ -1,0 +1,115 @@
+// Conformance: every registered planner never moves a UAV more than L per
+// step and is deterministic for the same seed (SPEC §4, STYLE 7).
+#include "planning_helpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace swarmtrack {
+namespace {
+
+testing::SceneSpec swarmScene() {
+  testing::SceneSpec s;
+  Rng rng(99);
+  const int n = 24;
+  s.start.resize(n, 3);
+  s.goals.resize(n, 3);
+  for (int i = 0; i < n; ++i) {
+    s.start.row(i) << rng.uniform(-8, 8), rng.uniform(-8, 8), rng.uniform(25, 35);
+    const double side = i % 2 == 0 ? 1.0 : -1.0;
+    s.goals.row(i) << 50, side * 20 + rng.uniform(-2, 2), 30;
+  }
+  s.start.row(1) = s.start.row(0);  // two UAVs in the same place
+  s.obstacles = {Box{Vec3(15, -6, 0), Vec3(25, 6, 60)}, Box::point(Vec3(10, 12, 30))};
+  s.jammers.resize(2, 3);
+  s.jammers << 40, 12, 30, 40, -28, 30;
+  s.holdRadius = 2.0;
+  s.gains = PlannerGains{12.0, 15.0};
+  return s;
+}
+
+std::uint64_t hashFrames(const std::vector<Points>& frames) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const Points& f : frames) {
+    for (Index k = 0; k < static_cast<Index>(f.size()); ++k) {
+      std::uint64_t bits = 0;
+      const double v = f.data()[k];
+      std::memcpy(&bits, &v, sizeof bits);
+      h = (h ^ bits) * 1099511628211ULL;
+    }
+  }
+  return h;
+}
+
+class Conformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Conformance, NeverMovesMoreThanLPerStep) {
+  auto config = testing::plannerConfig(GetParam().c_str());
+  const auto scene = swarmScene();
+  for (double step : {0.5, 0.2}) {
+    auto s = scene;
+    s.stepLength = step;
+    const auto f = testing::fly(*makePlanner(config), s, 300);
+    int moves = 0;
+    for (std::size_t k = 1; k < f.frames.size(); ++k) {
+      const Eigen::VectorXd lengths = (f.frames[k] - f.frames[k - 1]).rowwise().norm();
+      ASSERT_TRUE(lengths.allFinite()) << GetParam() << " step " << k;
+      EXPECT_LE(lengths.maxCoeff(), step * (1 + 1e-12)) << GetParam() << " step " << k;
+      moves += static_cast<int>((lengths.array() > 0).count());
+    }
+    EXPECT_GT(moves, 100) << GetParam() << ": the planner must actually move the swarm";
+  }
+}
+
+TEST_P(Conformance, DeterministicForTheSameSeedAndFromAMemoryCopy) {
+  const auto config = testing::plannerConfig(GetParam().c_str());
+  const auto scene = swarmScene();
+  const auto first = testing::fly(*makePlanner(config), scene, 150, 5);
+  const auto second = testing::fly(*makePlanner(config), scene, 150, 5);
+  EXPECT_EQ(hashFrames(first.frames), hashFrames(second.frames)) << GetParam();
+
+  // A dry run from a copy of the memory (what the engine's predict does)
+  // gives the same steps and leaves the original untouched.
+  const auto planner = makePlanner(config);
+  auto memory = planner->initialMemory(static_cast<int>(scene.start.rows()));
+  Points current = scene.start, next, dry;
+  PlanningInput input{&current, &scene.goals, &scene.jammers, &scene.obstacles, scene.gains, 0.5, scene.holdRadius};
+  Rng rng = Rng::stream(5, 0, "planning");
+  for (int k = 0; k < 20; ++k) {
+    planner->step(input, memory, next, rng);
+    current = next;
+  }
+  PlannerMemory copy = memory;
+  Rng dryRng = rng;
+  planner->step(input, copy, dry, dryRng);
+  planner->step(input, memory, next, rng);
+  EXPECT_EQ(dry, next) << GetParam();
+}
+
+std::vector<std::string> plannerNames() {
+  std::vector<std::string> names;
+  for (const PlannerInfo& info : plannerCatalog()) {
+#ifndef SWARMTRACK_HAVE_OMPL
+    if (info.name.starts_with("rrt")) continue;
+#endif
+    names.emplace_back(info.name);
+  }
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryPlanner, Conformance, ::testing::ValuesIn(plannerNames()),
+                         [](const auto& paramInfo) { return paramInfo.param; });
+
+TEST(Catalog, HasEveryVariantWithADescription) {
+  std::vector<std::string> names;
+  for (const PlannerInfo& info : plannerCatalog()) {
+    names.emplace_back(info.name);
+    EXPECT_FALSE(info.description.empty());
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"traditional", "sct", "jssct", "rrt", "rrt_connect"}));
+  for (const auto& name : plannerNames()) EXPECT_EQ(makePlanner(testing::plannerConfig(name.c_str()))->name(), name);
+}
+
+}  // namespace
+}  // namespace swarmtrack
