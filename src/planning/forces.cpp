@@ -1,5 +1,6 @@
 #include "swarmtrack/planning/forces.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace swarmtrack::planning {
@@ -44,6 +45,8 @@ FieldAccumulator::FieldAccumulator(const FieldParams& params, const Vec3& x, con
   const Vec3 toGoal = goal - x;
   field_.goalDistance = toGoal.norm();
   if (field_.goalDistance > 0.0) field_.nGoal = toGoal / field_.goalDistance;
+  rhoQ_ = params_.q == 1.0 ? field_.goalDistance : std::pow(field_.goalDistance, params_.q);
+  rhoQm1_ = field_.goalDistance > 0.0 ? rhoQ_ / field_.goalDistance : 0.0;
   field_.attraction = params_.kAtt * toGoal;  // k_att rho n_im (eq. 8)
 }
 
@@ -70,7 +73,7 @@ void FieldAccumulator::addSource(double d, const Vec3& away, double k, double d0
   const double clamped = d < params_.minDistance ? params_.minDistance : d;
   if (clamped > d0) return;
   sumB += influence(clamped, d0);
-  force += repulsionForce(params_.law, k, clamped, d0, away, field_.goalDistance, field_.nGoal, params_.q);
+  force += repulsionForce(params_.law, k, clamped, d0, away, rhoQ_, rhoQm1_, field_.nGoal, params_.q);
 }
 
 Field evaluateField(const FieldParams& params, const Vec3& x, const Vec3& goal, std::span<const Vec3> neighbours,

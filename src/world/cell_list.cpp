@@ -25,9 +25,7 @@ void CellList::build(const Points& points, double cellSize) {
   x_.resize(n);
   y_.resize(n);
   z_.resize(n);
-  cellX_.resize(n);
-  cellY_.resize(n);
-  cellZ_.resize(n);
+  cellKey_.resize(n);
   bucketOfPoint_.resize(n);
 
   const double* px = points.col(0).data();
@@ -37,7 +35,7 @@ void CellList::build(const Points& points, double cellSize) {
     if (!std::isfinite(px[i]) || !std::isfinite(py[i]) || !std::isfinite(pz[i])) {
       throw std::invalid_argument("CellList: point " + std::to_string(i) + " is not finite");
     }
-    const std::uint64_t b = bucketOf(cellCoordinate(px[i]), cellCoordinate(py[i]), cellCoordinate(pz[i]));
+    const std::uint64_t b = bucketOfKey(cellKey(cellCoordinate(px[i]), cellCoordinate(py[i]), cellCoordinate(pz[i])));
     bucketOfPoint_[i] = b;
     ++bucketStart_[b + 1];
   }
@@ -51,9 +49,7 @@ void CellList::build(const Points& points, double cellSize) {
     x_[slot] = px[i];
     y_[slot] = py[i];
     z_[slot] = pz[i];
-    cellX_[slot] = cellCoordinate(px[i]);
-    cellY_[slot] = cellCoordinate(py[i]);
-    cellZ_[slot] = cellCoordinate(pz[i]);
+    cellKey_[slot] = cellKey(cellCoordinate(px[i]), cellCoordinate(py[i]), cellCoordinate(pz[i]));
   }
   for (std::uint64_t b = buckets; b > 0; --b) bucketStart_[b] = bucketStart_[b - 1];
   bucketStart_[0] = 0;

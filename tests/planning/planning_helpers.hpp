@@ -87,6 +87,9 @@ inline std::vector<Box> gapObstacles() {
 inline config::PlanningConfig plannerConfig(const char* name) {
   config::PlanningConfig c;
   c.planner = name;
+  // Searches stop at the iteration cap or a solution, never at the wall-clock
+  // limit, so the determinism tests hold under a loaded machine or ASan.
+  c.rrt.time_limit = 120.0;
   return c;
 }
 

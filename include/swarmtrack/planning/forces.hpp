@@ -58,15 +58,15 @@ inline double repulsionPotential(RepulsionLaw law, double k, double d, double d0
 }
 
 /// Force of one repulsive source: -grad of repulsionPotential (eqs. 10-12).
-/// `away` is the unit vector from the source to the UAV, nGoal = n_im.
-inline Vec3 repulsionForce(RepulsionLaw law, double k, double d, double d0, const Vec3& away, double rho,
-                           const Vec3& nGoal, double q) {
+/// `away` is the unit vector from the source to the UAV, nGoal = n_im,
+/// rhoQ = rho^q and rhoQm1 = rho^(q-1) (0 at the goal), computed once per UAV.
+inline Vec3 repulsionForce(RepulsionLaw law, double k, double d, double d0, const Vec3& away, double rhoQ,
+                           double rhoQm1, const Vec3& nGoal, double q) {
   if (d > d0) return Vec3::Zero();
   const double s = 1.0 / d - 1.0 / d0;  // B^{1/2}
   if (law == RepulsionLaw::Khatib) return (k * s / (d * d)) * away;
-  const double rhoQ = std::pow(rho, q);
-  const double rep1 = k * s * rhoQ / (d * d);                              // eq. (11)
-  const double rep2 = rho > 0.0 ? 0.5 * q * k * s * s * rhoQ / rho : 0.0;  // eq. (12): q/2 k B rho^{q-1}
+  const double rep1 = k * s * rhoQ / (d * d);        // eq. (11)
+  const double rep2 = 0.5 * q * k * s * s * rhoQm1;  // eq. (12): q/2 k B rho^{q-1}
   return rep1 * away + rep2 * nGoal;
 }
 
@@ -136,6 +136,8 @@ class FieldAccumulator {
 
   FieldParams params_;
   Vec3 x_;
+  double rhoQ_ = 0.0;    ///< rho^q
+  double rhoQm1_ = 0.0;  ///< rho^(q-1), 0 at the goal
   Field field_;
 };
 

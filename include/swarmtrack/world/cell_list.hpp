@@ -6,10 +6,10 @@
 // 2^k >= 2N buckets (Teschner et al., "Optimized spatial hashing for collision
 // detection of deformable objects", VMV 2003). Points are counting-sorted by
 // bucket into structure-of-arrays copies, so a query reads contiguous memory.
-// A bucket may hold several cells; each stored point keeps its cell
-// coordinates, so a query only reports points of the cells it visits and never
-// reports a point twice. Storage is reused: after the first build for N
-// points, rebuilding for <= N points allocates nothing.
+// A bucket may hold several cells; each stored point keeps its packed cell
+// key, so a query only reports points of the cells it visits and never
+// reports a point twice (for radii below 2^20 cells). Storage is reused:
+// after the first build for N points, rebuilding for <= N allocates nothing.
 
 #include "swarmtrack/core/types.hpp"
 
@@ -42,10 +42,11 @@ class CellList {
     for (std::int64_t cx = x0; cx <= x1; ++cx) {
       for (std::int64_t cy = y0; cy <= y1; ++cy) {
         for (std::int64_t cz = z0; cz <= z1; ++cz) {
-          const std::uint64_t bucket = bucketOf(cx, cy, cz);
+          const std::uint64_t key = cellKey(cx, cy, cz);
+          const std::uint64_t bucket = bucketOfKey(key);
           const std::uint32_t end = bucketStart_[bucket + 1];
           for (std::uint32_t k = bucketStart_[bucket]; k < end; ++k) {
-            if (cellX_[k] != cx || cellY_[k] != cy || cellZ_[k] != cz) continue;
+            if (cellKey_[k] != key) continue;
             const double dx = p.x() - x_[k];
             const double dy = p.y() - y_[k];
             const double dz = p.z() - z_[k];
@@ -86,23 +87,28 @@ class CellList {
     const double c = std::floor(v * inverseCellSize_);
     return static_cast<std::int64_t>(c < -kCellLimit ? -kCellLimit : (c > kCellLimit ? kCellLimit : c));
   }
-  [[nodiscard]] std::uint64_t bucketOf(std::int64_t cx, std::int64_t cy, std::int64_t cz) const {
-    std::uint64_t h = static_cast<std::uint64_t>(cx) * 73856093ULL ^ static_cast<std::uint64_t>(cy) * 19349663ULL ^
-                      static_cast<std::uint64_t>(cz) * 83492791ULL;
-    h *= 0x9e3779b97f4a7c15ULL;  // Fibonacci hashing: the high bits are well mixed
-    return h >> shift_;
+  /// The cell's three coordinates packed into 21 bits each (cells are
+  /// distinct up to 2^21 cells per axis; beyond that two cells may share a
+  /// key, which only adds candidates the distance test then rejects).
+  static std::uint64_t cellKey(std::int64_t cx, std::int64_t cy, std::int64_t cz) {
+    constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
+    return (static_cast<std::uint64_t>(cx) & kMask) | (static_cast<std::uint64_t>(cy) & kMask) << 21 |
+           (static_cast<std::uint64_t>(cz) & kMask) << 42;
+  }
+  [[nodiscard]] std::uint64_t bucketOfKey(std::uint64_t key) const {
+    return (key * 0x9e3779b97f4a7c15ULL) >> shift_;  // Fibonacci hashing: the high bits are well mixed
   }
 
   static constexpr double kCellLimit = 1e15;
 
   double cellSize_ = 1.0;
   double inverseCellSize_ = 1.0;
-  int shift_ = 63;                          ///< 64 - log2(bucket count)
-  std::vector<std::uint32_t> bucketStart_;  ///< bucket b holds sorted slots [start[b], start[b+1])
-  std::vector<Index> order_;                ///< slot -> point index
-  std::vector<std::uint32_t> rank_;         ///< point index -> slot
-  std::vector<double> x_, y_, z_;           ///< coordinates by slot (SoA)
-  std::vector<std::int64_t> cellX_, cellY_, cellZ_;
+  int shift_ = 63;                            ///< 64 - log2(bucket count)
+  std::vector<std::uint32_t> bucketStart_;    ///< bucket b holds sorted slots [start[b], start[b+1])
+  std::vector<Index> order_;                  ///< slot -> point index
+  std::vector<std::uint32_t> rank_;           ///< point index -> slot
+  std::vector<double> x_, y_, z_;             ///< coordinates by slot (SoA)
+  std::vector<std::uint64_t> cellKey_;        ///< packed cell coordinates by slot
   std::vector<std::uint64_t> bucketOfPoint_;  ///< scratch of the build, by point index
 };
 
