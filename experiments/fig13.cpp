@@ -12,6 +12,7 @@
 #include "swarmtrack/planning/trajectory_metrics.hpp"
 #include "swarmtrack/world/collisions.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -259,6 +260,29 @@ int runFig13(const std::string& out, std::uint64_t seed, int maxSteps, bool plot
          << " | " << m.obstacleCrossings << " | " << paperSays(c.id, run.id) << " |\n";
       caseJson["runs"].push_back({{"id", run.id}, {"label", run.label}, {"reached", m.reached}});
       results.emplace_back(run.id, std::move(r));
+    }
+    md << "\n";
+    // The sampling planners are random: the seed above is one draw; over 20 seeds:
+    md << "Sampling planners over seeds " << seed << ".." << seed + 19 << " (mean, min-max):\n\n"
+       << "| run | reached | steps | path (m) | max turn (deg) |\n|---|---|---|---|---|\n";
+    for (const Run& run : runList) {
+      if (run.planning.planner != "rrt" && run.planning.planner != "rrt_connect") continue;
+      int reached = 0;
+      double steps = 0.0, length = 0.0, turn = 0.0;
+      double minLength = 1e300, maxLength = 0.0;
+      constexpr int kSeeds = 20;
+      for (int k = 0; k < kSeeds; ++k) {
+        const TrajectoryMetrics m = runOne(c, run, seed + static_cast<std::uint64_t>(k), maxSteps).metrics;
+        reached += m.reached ? 1 : 0;
+        steps += m.steps;
+        length += m.pathLength;
+        turn += m.turnMax;
+        minLength = std::min(minLength, m.pathLength);
+        maxLength = std::max(maxLength, m.pathLength);
+      }
+      md << "| " << run.label << " | " << reached << "/" << kSeeds << " | " << fixed(steps / kSeeds, 1) << " | "
+         << fixed(length / kSeeds, 2) << " (" << fixed(minLength, 1) << "-" << fixed(maxLength, 1) << ") | "
+         << fixed(turn / kSeeds, 1) << " |\n";
     }
     md << "\n";
     trajectories.write(directory / ("fig13" + c.id + "_trajectories.csv"));

@@ -55,9 +55,10 @@ void SamplingPlanner::step(const PlanningInput& input, PlannerMemory& memory, Po
     next.row(i) = x.transpose();
     if ((goal - x).norm() <= input.holdRadius) continue;
     if (memory.planStatus[slot] == kPlanNone) {
-      // One stream per UAV, derived without advancing `rng`: a UAV's path
-      // does not depend on the order or number of the others.
-      Rng uavRng = rng.derive(static_cast<std::uint64_t>(i));
+      // One stream per (variant, UAV), derived without advancing `rng`: a
+      // UAV's path does not depend on the order or number of the others, and
+      // rrt and rrt_connect do not share their samples.
+      Rng uavRng = rng.derive(fnv1a64(name_) + static_cast<std::uint64_t>(i));
       const SamplingProblem problem{x,
                                     goal,
                                     input.obstacles != nullptr ? input.obstacles : &kNoObstacles,
