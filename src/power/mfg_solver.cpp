@@ -1,0 +1,596 @@
+#include "swarmtrack/power/mfg_solver.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace swarmtrack {
+
+void MfgProblem::validate() const {
+  const std::size_t y = linkGain.size();
+  if (y == 0) throw std::invalid_argument("MfgProblem: no sub-slots");
+  if (meanGainUav.size() != y || meanGainJammer.size() != y) {
+    throw std::invalid_argument("MfgProblem: linkGain, meanGainUav, meanGainJammer must have one entry per sub-slot");
+  }
+  for (std::size_t k = 0; k < y; ++k) {
+    if (!(linkGain[k] > 0.0) || !std::isfinite(linkGain[k])) {
+      throw std::invalid_argument("MfgProblem: representative link gain must be positive and finite");
+    }
+    if (!(meanGainUav[k] >= 0.0) || !(meanGainJammer[k] >= 0.0)) {
+      throw std::invalid_argument("MfgProblem: mean gains must be non-negative");
+    }
+  }
+  if (population < 0 || jammers < 0) throw std::invalid_argument("MfgProblem: negative population");
+  if (!(stepDuration > 0.0) || !(energyMax > 0.0) || energyIntervals < 2 || !(omega1 > 0.0)) {
+    throw std::invalid_argument("MfgProblem: need dt > 0, e0 > 0, Z >= 2, omega1 > 0");
+  }
+}
+
+int fpkSubsteps(double stepDuration, double energyStep, double pMax, double nu) {
+  const double courant = stepDuration * pMax / energyStep + nu * nu * stepDuration / (energyStep * energyStep);
+  // A Courant number of exactly 1 is still monotone; the slack keeps rounding
+  // (0.2 · 0.1 / 0.02 = 1.0000000000000002) from splitting a step.
+  constexpr double kSlack = 1e-12;
+  return courant > 1.0 + kSlack ? static_cast<int>(std::ceil(courant - kSlack)) : 1;
+}
+
+void fpkStep(std::span<const double> m, std::span<const double> p, double dt, double energyStep, double nu,
+             std::span<double> out) {
+  const std::size_t n = m.size();
+  const double r = dt / energyStep;
+  const double d = nu * nu * dt / (2.0 * energyStep * energyStep);
+  // Fluxes through the faces z+1/2 (downward = positive); none through the outer faces.
+  for (std::size_t z = 0; z < n; ++z) {
+    const double up = z + 1 < n ? r * p[z + 1] * m[z + 1] + d * (m[z + 1] - m[z]) : 0.0;
+    const double down = z > 0 ? r * p[z] * m[z] + d * (m[z] - m[z - 1]) : 0.0;
+    out[z] = m[z] + up - down;
+  }
+}
+
+void hjbStep(std::span<const double> u, std::span<const double> p, std::span<const double> cost, double dt,
+             double energyStep, double nu, std::span<double> out) {
+  const std::size_t n = u.size();
+  const double d = nu * nu * dt / (2.0 * energyStep * energyStep);
+  for (std::size_t z = 0; z < n; ++z) {
+    const double below = z > 0 ? u[z - 1] : u[z];  // Neumann ghosts
+    const double above = z + 1 < n ? u[z + 1] : u[z];
+    const double gradient = (u[z] - below) / energyStep;  // backward difference (eq. 26)
+    out[z] = u[z] + dt * (cost[z] - p[z] * gradient) + d * (above - 2.0 * u[z] + below);
+  }
+}
+
+std::vector<double> uniformDensity(double energyMax, int energyIntervals) {
+  const auto n = static_cast<std::size_t>(energyIntervals) + 1;
+  // Density 1/e0 on (0, e0]; the end nodes' cells stick out by Δe/2, so they
+  // get half weight: Σ m Δe = (Z − 1 + 2·½) (e0/Z) / e0 = 1.
+  std::vector<double> m(n, 1.0 / energyMax);
+  m.front() *= 0.5;
+  m.back() *= 0.5;
+  return m;
+}
+
+std::vector<double> densityFromEnergies(std::span<const double> energies, double energyMax, int energyIntervals) {
+  const auto n = static_cast<std::size_t>(energyIntervals) + 1;
+  const double de = energyMax / energyIntervals;
+  if (energies.empty()) {
+    return uniformDensity(energyMax, energyIntervals);
+  }
+  std::vector<double> m(n, 0.0);
+  for (double e : energies) {
+    const double position = std::clamp(e, 0.0, energyMax) / de;
+    const auto lower = std::min(static_cast<std::size_t>(position), n - 2);
+    const double weight = position - static_cast<double>(lower);
+    m[lower] += 1.0 - weight;
+    m[lower + 1] += weight;
+  }
+  const double scale = 1.0 / (static_cast<double>(energies.size()) * de);
+  for (double& v : m) v *= scale;
+  return m;
+}
+
+MfgSolver::MfgSolver(MfgSolverSettings settings) : settings_(settings) {
+  if (settings_.andersonMemory < 1 || settings_.andersonMemory > 20) {
+    throw std::invalid_argument("MfgSolver: Anderson memory must be in [1, 20]");
+  }
+  if (settings_.maxIterations < 1) throw std::invalid_argument("MfgSolver: need at least one iteration");
+}
+
+void MfgSolver::prepare(const MfgProblem& problem, MfgSolution& out) const {
+  const int y = problem.subslots();
+  const int n = problem.nodes();
+  out.subslots = y;
+  out.nodes = n;
+  out.energyStep = problem.energyStep();
+  out.stepDuration = problem.stepDuration;
+  const auto cells = static_cast<std::size_t>(y) * static_cast<std::size_t>(n);
+  out.density.assign(cells + static_cast<std::size_t>(n), 0.0);
+  out.value.assign(cells + static_cast<std::size_t>(n), 0.0);
+  out.policy.assign(cells, 0.0);
+  out.valueGradient.assign(cells, 0.0);
+  out.meanPowerAssumed.assign(static_cast<std::size_t>(y), 0.0);
+  out.meanPower.assign(static_cast<std::size_t>(y), 0.0);
+  out.interferenceUav.assign(static_cast<std::size_t>(y), 0.0);
+  out.jamming.resize(static_cast<std::size_t>(y));
+  out.kappa.resize(static_cast<std::size_t>(y));
+  const double others = std::max(0, problem.population - 2);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(y); ++k) {
+    out.jamming[k] = problem.jammers * problem.jammerPower * problem.meanGainJammer[k];
+    out.kappa[k] = problem.sinrThreshold * others * problem.meanGainUav[k] / problem.linkGain[k];
+  }
+}
+
+void MfgSolver::bestResponse(const MfgProblem& problem, std::span<const double> meanPowerIn, MfgSolution& out) {
+  const int y = problem.subslots();
+  const auto n = static_cast<std::size_t>(problem.nodes());
+  const double de = problem.energyStep();
+  const double dtSub = problem.stepDuration / substeps_;
+  const double others = std::max(0, problem.population - 2);
+  const double gamma = problem.sinrThreshold;
+  cost_.resize(n);
+  bufferA_.resize(n);
+  bufferB_.resize(n);
+  std::fill_n(out.value.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * n), n, 0.0);  // u(Y) = 0
+  for (int t = y - 1; t >= 0; --t) {
+    const auto k = static_cast<std::size_t>(t);
+    const double g = problem.linkGain[k];
+    out.meanPowerAssumed[k] = meanPowerIn[k];
+    const double interferenceUav = others * meanPowerIn[k] * problem.meanGainUav[k];
+    out.interferenceUav[k] = interferenceUav;
+    const double interference = interferenceUav + (problem.jammingAware ? out.jamming[k] : 0.0);
+    const double need = gamma * (interference + problem.noisePower);  // γ(Ī + σ²)
+    const double target = need / g;
+    const double scale = 1.0 / (2.0 * problem.omega1 * g * g);
+    const double base = problem.omega2 * interference * interference;
+    const double* next = out.value.data() + (k + 1) * n;
+    double* gradient = out.valueGradient.data() + k * n;
+    double* policy = out.policy.data() + k * n;
+    for (std::size_t z = 0; z < n; ++z) {
+      const double ue = z > 0 ? (next[z] - next[z - 1]) / de : 0.0;
+      gradient[z] = ue;
+      // eq. (21), clipped; no power without energy.
+      const double p = z > 0 ? std::clamp(target + ue * scale, 0.0, problem.pMax) : 0.0;
+      policy[z] = p;
+      const double miss = p * g - need;
+      cost_[z] = problem.omega1 * miss * miss + base;
+    }
+    const std::span<const double> policyRow(policy, n);
+    double* current = out.value.data() + k * n;
+    if (substeps_ == 1) {
+      hjbStep({next, n}, policyRow, cost_, dtSub, de, problem.energyNoise, {current, n});
+    } else {
+      std::copy_n(next, n, bufferA_.begin());
+      for (int s = 0; s < substeps_; ++s) {
+        hjbStep(bufferA_, policyRow, cost_, dtSub, de, problem.energyNoise, bufferB_);
+        std::swap(bufferA_, bufferB_);
+      }
+      std::copy_n(bufferA_.begin(), n, current);
+    }
+  }
+}
+
+void MfgSolver::forward(const MfgProblem& problem, std::span<const double> m0, bool instant, MfgSolution& out) {
+  const int y = problem.subslots();
+  const auto n = static_cast<std::size_t>(problem.nodes());
+  const double de = problem.energyStep();
+  const double dtSub = problem.stepDuration / substeps_;
+  const double others = std::max(0, problem.population - 2);
+  bufferA_.resize(n);
+  bufferB_.resize(n);
+  cost_.resize(n);
+  std::copy_n(m0.begin(), n, out.density.begin());
+  for (int t = 0; t < y; ++t) {
+    const auto k = static_cast<std::size_t>(t);
+    const double* m = out.density.data() + k * n;
+    double* policy = out.policy.data() + k * n;
+    if (instant) {
+      // Rebuild this sub-slot's policy around its static equilibrium in p̄,
+      // keeping the value gradient of the backward sweep.
+      const double g = problem.linkGain[k];
+      const double a = problem.sinrThreshold * others * problem.meanGainUav[k] / g;
+      const double b = problem.sinrThreshold * ((problem.jammingAware ? out.jamming[k] : 0.0) + problem.noisePower) / g;
+      const double scale = 1.0 / (2.0 * problem.omega1 * g * g);
+      const double* gradient = out.valueGradient.data() + k * n;
+      for (std::size_t z = 0; z < n; ++z) cost_[z] = b + gradient[z] * scale;
+      const double x = staticEquilibrium({m, n}, cost_, a, problem.pMax, de, settings_.selection, workspace_);
+      for (std::size_t z = 0; z < n; ++z) policy[z] = z > 0 ? std::clamp(a * x + cost_[z], 0.0, problem.pMax) : 0.0;
+    }
+    const std::span<const double> policyRow(policy, n);
+    double mean = 0.0;
+    for (std::size_t z = 0; z < n; ++z) mean += policyRow[z] * m[z];
+    out.meanPower[k] = mean * de;
+    double* next = out.density.data() + (k + 1) * n;
+    if (substeps_ == 1) {
+      fpkStep({m, n}, policyRow, dtSub, de, problem.energyNoise, {next, n});
+    } else {
+      std::copy_n(m, n, bufferA_.begin());
+      for (int s = 0; s < substeps_; ++s) {
+        fpkStep(bufferA_, policyRow, dtSub, de, problem.energyNoise, bufferB_);
+        std::swap(bufferA_, bufferB_);
+      }
+      std::copy_n(bufferA_.begin(), n, next);
+    }
+  }
+}
+
+double staticEquilibrium(std::span<const double> m, std::span<const double> c, double a, double pMax, double energyStep,
+                         MfgSolverSettings::Selection selection, EquilibriumWorkspace& workspace) {
+  const std::size_t n = m.size();
+  if (!(a > 0.0)) {  // no coupling: p̄ is what the fixed row gives
+    double sum = 0.0;
+    for (std::size_t z = 1; z < n; ++z) sum += m[z] * std::clamp(c[z], 0.0, pMax);
+    return std::clamp(sum * energyStep, 0.0, pMax);
+  }
+  // On each piece, ψ(x) = Δe (a S x + C + P): S, C the mass and Σ m c of the
+  // unclipped nodes, P the p_max-weighted mass of the saturated ones. Events
+  // move a node between the three classes; kinds: 0 off→on, 1 on→saturated.
+  const bool lowest = selection == MfgSolverSettings::Selection::lowest;
+  auto& onEvents = workspace.on;
+  auto& fullEvents = workspace.full;
+  auto& events = workspace.events;
+  onEvents.clear();
+  fullEvents.clear();
+  double s = 0.0;
+  double cSum = 0.0;
+  double saturated = 0.0;
+  const double inverseA = 1.0 / a;
+  // Nodes are visited so that each event list comes out in scan order when c
+  // is non-decreasing in z (the usual case: the policy rises with energy);
+  // otherwise the merged list is sorted below.
+  for (std::size_t i = 1; i < n; ++i) {
+    const std::size_t z = lowest ? n - i : i;
+    if (m[z] == 0.0) continue;
+    const double on = -c[z] * inverseA;            // a x + c = 0
+    const double full = (pMax - c[z]) * inverseA;  // a x + c = p_max
+    const int node = static_cast<int>(z);
+    if (lowest) {  // class just above x = 0; events in (0, p_max), ascending
+      if (full <= 0.0) {
+        saturated += m[z] * pMax;
+      } else if (on <= 0.0) {
+        s += m[z];
+        cSum += m[z] * c[z];
+        if (full < pMax) fullEvents.emplace_back(full, 2 * node + 1);
+      } else if (on < pMax) {
+        onEvents.emplace_back(on, 2 * node);
+        if (full < pMax) fullEvents.emplace_back(full, 2 * node + 1);
+      }
+    } else {  // class just below x = p_max; events in (0, p_max), descending
+      if (full < pMax) {
+        saturated += m[z] * pMax;
+        if (full > 0.0) fullEvents.emplace_back(full, 2 * node + 1);
+        if (on > 0.0) onEvents.emplace_back(on, 2 * node);
+      } else if (on < pMax) {
+        s += m[z];
+        cSum += m[z] * c[z];
+        if (on > 0.0) onEvents.emplace_back(on, 2 * node);
+      }
+    }
+  }
+  const auto before = [lowest](const std::pair<double, int>& l, const std::pair<double, int>& r) {
+    return lowest ? l.first < r.first : l.first > r.first;
+  };
+  events.resize(onEvents.size() + fullEvents.size());
+  std::merge(onEvents.begin(), onEvents.end(), fullEvents.begin(), fullEvents.end(), events.begin(), before);
+  if (!std::is_sorted(events.begin(), events.end(), before)) std::sort(events.begin(), events.end(), before);
+  auto h = [&](double x) { return energyStep * (a * s * x + cSum + saturated) - x; };
+  double from = lowest ? 0.0 : pMax;
+  for (std::size_t k = 0; k <= events.size(); ++k) {
+    const double to = k < events.size() ? events[k].first : (lowest ? pMax : 0.0);
+    const double hFrom = h(from);
+    const double hTo = h(to);
+    // Lowest: first piece where h reaches ≤ 0; highest: first (going down) where it reaches ≥ 0.
+    if (lowest ? hTo <= 0.0 : hTo >= 0.0) {
+      if (hFrom == hTo) return std::clamp(from, 0.0, pMax);
+      return std::clamp(from + (to - from) * hFrom / (hFrom - hTo), 0.0, pMax);
+    }
+    if (k == events.size()) break;
+    const auto z = static_cast<std::size_t>(events[k].second / 2);
+    const bool toSaturation = events[k].second % 2 == 1;
+    if (lowest) {
+      if (toSaturation) {
+        s -= m[z];
+        cSum -= m[z] * c[z];
+        saturated += m[z] * pMax;
+      } else {
+        s += m[z];
+        cSum += m[z] * c[z];
+      }
+    } else {
+      if (toSaturation) {  // leaving saturation downwards
+        saturated -= m[z] * pMax;
+        s += m[z];
+        cSum += m[z] * c[z];
+      } else {
+        s -= m[z];
+        cSum -= m[z] * c[z];
+      }
+    }
+    from = to;
+  }
+  return lowest ? pMax : 0.0;  // unreachable for h(0) ≥ 0 ≥ h(p_max), kept for rounding
+}
+
+void MfgSolver::evaluate(const MfgProblem& problem, std::span<const double> m0, std::span<const double> meanPowerIn,
+                         MfgSolution& out) {
+  problem.validate();
+  if (m0.size() != static_cast<std::size_t>(problem.nodes())) throw std::invalid_argument("MfgSolver: m0 size");
+  if (meanPowerIn.size() != static_cast<std::size_t>(problem.subslots())) {
+    throw std::invalid_argument("MfgSolver: one mean power per sub-slot needed");
+  }
+  substeps_ = fpkSubsteps(problem.stepDuration, problem.energyStep(), problem.pMax, problem.energyNoise);
+  prepare(problem, out);
+  bestResponse(problem, meanPowerIn, out);
+  forward(problem, m0, settings_.instantEquilibrium, out);
+}
+
+std::vector<double> MfgSolver::coldStart(const MfgProblem& problem, std::span<const double> m0) const {
+  // A guess, not a solution: the energy-blind interior equilibrium where it
+  // exists, capped by the rate that spends the mean energy over the slot.
+  const auto y = static_cast<std::size_t>(problem.subslots());
+  const double de = problem.energyStep();
+  double meanEnergy = 0.0;
+  for (std::size_t z = 0; z < m0.size(); ++z) meanEnergy += static_cast<double>(z) * de * m0[z] * de;
+  const double evenRate = meanEnergy / (problem.stepDuration * static_cast<double>(y));
+  const double others = std::max(0, problem.population - 2);
+  std::vector<double> x(y);
+  for (std::size_t k = 0; k < y; ++k) {
+    const double g = problem.linkGain[k];
+    const double kappa = problem.sinrThreshold * others * problem.meanGainUav[k] / g;
+    const double jam = problem.jammingAware ? problem.jammers * problem.jammerPower * problem.meanGainJammer[k] : 0.0;
+    double guess = evenRate;
+    if (kappa < 1.0) guess = std::min(guess, problem.sinrThreshold * (jam + problem.noisePower) / (g * (1.0 - kappa)));
+    x[k] = std::clamp(guess, 0.0, problem.pMax);
+  }
+  return x;
+}
+
+namespace {
+
+double maxAbsDifference(std::span<const double> a, std::span<const double> b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  return worst;
+}
+
+// Solves the small symmetric positive system A γ = b (Cholesky; A is m x m,
+// row-major, m ≤ 20). Returns false when A is not positive definite.
+bool solveSmallSpd(std::array<double, 400>& a, std::array<double, 20>& b, int m) {
+  for (int j = 0; j < m; ++j) {
+    double diagonal = a[static_cast<std::size_t>(j * m + j)];
+    for (int k = 0; k < j; ++k)
+      diagonal -= a[static_cast<std::size_t>(j * m + k)] * a[static_cast<std::size_t>(j * m + k)];
+    if (!(diagonal > 0.0)) return false;
+    const double root = std::sqrt(diagonal);
+    a[static_cast<std::size_t>(j * m + j)] = root;
+    for (int i = j + 1; i < m; ++i) {
+      double sum = a[static_cast<std::size_t>(i * m + j)];
+      for (int k = 0; k < j; ++k)
+        sum -= a[static_cast<std::size_t>(i * m + k)] * a[static_cast<std::size_t>(j * m + k)];
+      a[static_cast<std::size_t>(i * m + j)] = sum / root;
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    double sum = b[static_cast<std::size_t>(i)];
+    for (int k = 0; k < i; ++k) sum -= a[static_cast<std::size_t>(i * m + k)] * b[static_cast<std::size_t>(k)];
+    b[static_cast<std::size_t>(i)] = sum / a[static_cast<std::size_t>(i * m + i)];
+  }
+  for (int i = m - 1; i >= 0; --i) {
+    double sum = b[static_cast<std::size_t>(i)];
+    for (int k = i + 1; k < m; ++k) sum -= a[static_cast<std::size_t>(k * m + i)] * b[static_cast<std::size_t>(k)];
+    b[static_cast<std::size_t>(i)] = sum / a[static_cast<std::size_t>(i * m + i)];
+  }
+  return true;
+}
+
+}  // namespace
+
+MfgSolution MfgSolver::solve(const MfgProblem& problem, std::span<const double> m0,
+                             std::span<const double> warmMeanPower) {
+  problem.validate();
+  const auto y = static_cast<std::size_t>(problem.subslots());
+  if (m0.size() != static_cast<std::size_t>(problem.nodes())) throw std::invalid_argument("MfgSolver: m0 size");
+  substeps_ = fpkSubsteps(problem.stepDuration, problem.energyStep(), problem.pMax, problem.energyNoise);
+
+  MfgSolution solution;
+  prepare(problem, solution);
+  prepare(problem, trial_);
+  MfgStats& stats = solution.stats;
+  stats.substeps = substeps_;
+  stats.warmStarted = warmMeanPower.size() == y;
+  std::vector<double> x =
+      stats.warmStarted ? std::vector<double>(warmMeanPower.begin(), warmMeanPower.end()) : coldStart(problem, m0);
+  for (double& v : x) v = std::clamp(v, 0.0, problem.pMax);
+
+  // Anderson history: iterates and residuals, newest last.
+  const int memory = settings_.andersonMemory;
+  std::vector<std::vector<double>> xs;
+  std::vector<std::vector<double>> fs;
+  std::vector<double> f(y);
+  std::vector<double> bestX = x;
+  std::vector<double> bestF(y, 0.0);
+  double bestResidual = std::numeric_limits<double>::infinity();
+  const double tolerance = settings_.tolerance;
+  const double beta =
+      settings_.method == MfgSolverSettings::Method::anderson ? settings_.andersonMixing : settings_.damping;
+
+  auto restartFromBest = [&] {
+    xs.clear();
+    fs.clear();
+    for (std::size_t k = 0; k < y; ++k) x[k] = std::clamp(bestX[k] + beta * bestF[k], 0.0, problem.pMax);
+  };
+
+  for (int iteration = 1; iteration <= settings_.maxIterations; ++iteration) {
+    bestResponse(problem, x, solution);
+    forward(problem, m0, settings_.instantEquilibrium, solution);
+    for (std::size_t k = 0; k < y; ++k) f[k] = solution.meanPower[k] - x[k];
+    double residual = 0.0;
+    for (double v : f) residual = std::max(residual, std::abs(v));
+    stats.iterations = iteration;
+    stats.meanPowerResidual = residual;
+    stats.residualHistory.push_back(residual);
+    if (!std::isfinite(residual)) throw std::runtime_error("MfgSolver: non-finite residual");
+
+    if (residual <= tolerance) {
+      // Converged in p̄; measure what the reported residual is: the change of
+      // the policy under one more best response.
+      bestResponse(problem, solution.meanPower, trial_);
+      stats.residual = maxAbsDifference(trial_.policy, solution.policy);
+      if (stats.residual <= tolerance) {
+        stats.converged = true;
+        break;
+      }
+    }
+    if (residual < bestResidual) {
+      bestResidual = residual;
+      bestX = x;
+      bestF = f;
+    } else if (settings_.method == MfgSolverSettings::Method::anderson && residual > 10.0 * bestResidual) {
+      restartFromBest();  // Anderson wandered off: start again from the best point
+      continue;
+    }
+
+    switch (settings_.method) {
+      case MfgSolverSettings::Method::damped:
+        for (std::size_t k = 0; k < y; ++k) x[k] += beta * f[k];
+        break;
+      case MfgSolverSettings::Method::fictitious:
+        // x_{k+1} = (k x_k + Φ(x_k)) / (k + 1): the running average of the best responses' mean power.
+        for (std::size_t k = 0; k < y; ++k) x[k] += f[k] / (iteration + 1.0);
+        break;
+      case MfgSolverSettings::Method::anderson: {
+        xs.push_back(x);
+        fs.push_back(f);
+        if (static_cast<int>(xs.size()) > memory + 1) {
+          xs.erase(xs.begin());
+          fs.erase(fs.begin());
+        }
+        const int m = static_cast<int>(xs.size()) - 1;  // differences available
+        std::array<double, 400> normal{};
+        std::array<double, 20> rhs{};
+        bool solved = false;
+        if (m > 0) {
+          // ΔF_j = f_{j+1} − f_j; least squares min ‖f − ΔF γ‖ by regularised normal equations.
+          double trace = 0.0;
+          for (int i = 0; i < m; ++i) {
+            for (int j = 0; j <= i; ++j) {
+              double sum = 0.0;
+              for (std::size_t k = 0; k < y; ++k) {
+                sum += (fs[static_cast<std::size_t>(i + 1)][k] - fs[static_cast<std::size_t>(i)][k]) *
+                       (fs[static_cast<std::size_t>(j + 1)][k] - fs[static_cast<std::size_t>(j)][k]);
+              }
+              normal[static_cast<std::size_t>(i * m + j)] = sum;
+              normal[static_cast<std::size_t>(j * m + i)] = sum;
+            }
+            trace += normal[static_cast<std::size_t>(i * m + i)];
+            double sum = 0.0;
+            for (std::size_t k = 0; k < y; ++k) {
+              sum += (fs[static_cast<std::size_t>(i + 1)][k] - fs[static_cast<std::size_t>(i)][k]) * f[k];
+            }
+            rhs[static_cast<std::size_t>(i)] = sum;
+          }
+          for (int i = 0; i < m; ++i) normal[static_cast<std::size_t>(i * m + i)] += 1e-12 * trace + 1e-300;
+          solved = trace > 0.0 && solveSmallSpd(normal, rhs, m);
+        }
+        for (std::size_t k = 0; k < y; ++k) {
+          double next = x[k] + beta * f[k];
+          if (solved) {
+            for (int j = 0; j < m; ++j) {
+              const auto jj = static_cast<std::size_t>(j);
+              const double dx = xs[jj + 1][k] - xs[jj][k];
+              const double df = fs[jj + 1][k] - fs[jj][k];
+              next -= (dx + beta * df) * rhs[jj];
+            }
+          }
+          x[k] = next;
+        }
+        break;
+      }
+    }
+    for (double& v : x) v = std::clamp(v, 0.0, problem.pMax);
+  }
+
+  if (!stats.converged) {
+    // Report the residual of what is returned: one more best response.
+    bestResponse(problem, solution.meanPower, trial_);
+    stats.residual = maxAbsDifference(trial_.policy, solution.policy);
+  }
+
+  // Mass and positivity over every stored time level.
+  const auto n = static_cast<std::size_t>(problem.nodes());
+  const double de = problem.energyStep();
+  stats.massError = 0.0;
+  stats.minDensity = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t <= y; ++t) {
+    double mass = 0.0;
+    for (std::size_t z = 0; z < n; ++z) {
+      mass += solution.density[t * n + z];
+      stats.minDensity = std::min(stats.minDensity, solution.density[t * n + z]);
+    }
+    stats.massError = std::max(stats.massError, std::abs(mass * de - 1.0));
+  }
+  stats.kappaMin = *std::min_element(solution.kappa.begin(), solution.kappa.end());
+  stats.kappaMax = *std::max_element(solution.kappa.begin(), solution.kappa.end());
+  double kappaSum = 0.0;
+  for (double v : solution.kappa) kappaSum += v;
+  stats.kappaMean = kappaSum / static_cast<double>(y);
+  std::ostringstream note;
+  if (stats.kappaMax >= 1.0) {
+    note << "no interior equilibrium (kappa >= 1" << (stats.kappaMin < 1.0 ? " in part of the slot" : "")
+         << "): the SINR target is out of reach for the population";
+  }
+  if (!stats.converged) {
+    if (note.tellp() > 0) note << "; ";
+    note << "not converged after " << stats.iterations << " iterations (residual " << stats.residual << " W)";
+  }
+  stats.note = note.str();
+  return solution;
+}
+
+std::vector<double> MfgSolver::policyValue(const MfgProblem& problem, std::span<const double> policy,
+                                           std::span<const double> cost) {
+  problem.validate();
+  const auto y = static_cast<std::size_t>(problem.subslots());
+  const auto n = static_cast<std::size_t>(problem.nodes());
+  if (policy.size() != y * n || cost.size() != y * n) throw std::invalid_argument("policyValue: tables are Y x nodes");
+  const int substeps = fpkSubsteps(problem.stepDuration, problem.energyStep(), problem.pMax, problem.energyNoise);
+  const double dtSub = problem.stepDuration / substeps;
+  std::vector<double> u((y + 1) * n, 0.0);
+  std::vector<double> a(n);
+  std::vector<double> b(n);
+  for (std::size_t t = y; t-- > 0;) {
+    std::copy_n(u.begin() + static_cast<std::ptrdiff_t>((t + 1) * n), n, a.begin());
+    for (int s = 0; s < substeps; ++s) {
+      hjbStep(a, policy.subspan(t * n, n), cost.subspan(t * n, n), dtSub, problem.energyStep(), problem.energyNoise, b);
+      std::swap(a, b);
+    }
+    std::copy_n(a.begin(), n, u.begin() + static_cast<std::ptrdiff_t>(t * n));
+  }
+  return u;
+}
+
+std::vector<double> MfgSolver::propagate(const MfgProblem& problem, std::span<const double> m0,
+                                         std::span<const double> policy) {
+  problem.validate();
+  const auto y = static_cast<std::size_t>(problem.subslots());
+  const auto n = static_cast<std::size_t>(problem.nodes());
+  if (policy.size() != y * n || m0.size() != n) throw std::invalid_argument("propagate: sizes");
+  const int substeps = fpkSubsteps(problem.stepDuration, problem.energyStep(), problem.pMax, problem.energyNoise);
+  const double dtSub = problem.stepDuration / substeps;
+  std::vector<double> m((y + 1) * n, 0.0);
+  std::copy(m0.begin(), m0.end(), m.begin());
+  std::vector<double> a(n);
+  std::vector<double> b(n);
+  for (std::size_t t = 0; t < y; ++t) {
+    std::copy_n(m.begin() + static_cast<std::ptrdiff_t>(t * n), n, a.begin());
+    for (int s = 0; s < substeps; ++s) {
+      fpkStep(a, policy.subspan(t * n, n), dtSub, problem.energyStep(), problem.energyNoise, b);
+      std::swap(a, b);
+    }
+    std::copy_n(a.begin(), n, m.begin() + static_cast<std::ptrdiff_t>((t + 1) * n));
+  }
+  return m;
+}
+
+}  // namespace swarmtrack
