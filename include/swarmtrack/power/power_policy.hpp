@@ -25,12 +25,12 @@ struct SlotGeometry {
 
 /// What a slot's solve reports (written per slot by the engine).
 struct SlotReport {
-  double kappa = 0.0;           ///< feasibility number (SPEC §5), slot mean
-  int iterations = 0;           ///< fixed-point iterations
-  double residual = 0.0;        ///< final policy change, W
-  double massError = 0.0;       ///< max |mass - 1|
+  double kappa = 0.0;      ///< feasibility number (SPEC §5), slot mean
+  int iterations = 0;      ///< fixed-point iterations
+  double residual = 0.0;   ///< final policy change, W
+  double massError = 0.0;  ///< max |mass - 1|
   bool converged = true;
-  std::string note;             ///< e.g. "no interior equilibrium (kappa >= 1)"
+  std::string note;  ///< e.g. "no interior equilibrium (kappa >= 1)"
 };
 
 /// Turns (slot geometry, a UAV's energy, its link gain, measured interference)
@@ -46,9 +46,30 @@ class PowerPolicy {
   /// Power of one UAV at sub-slot y: its energy e (J), own link gain g_{i,i'},
   /// measured interference I (W, I^U + I^J). Clipped to [0, min(p_max, e/dt)].
   [[nodiscard]] virtual double power(int subslot, double energy, double linkGain, double interference) const = 0;
+
+  // ---- additions (not used by the engine contract above) ----
+  /// One line for `swarmtrack list` (not pure, so test doubles elsewhere need not define it).
+  [[nodiscard]] virtual std::string_view description() const { return {}; }
+  /// The same as power() with the measured interference split into inter-UAV
+  /// interference I^U and jamming I^J. The default sums them; mfg_nojam, which
+  /// ignores jamming, uses I^U alone here (power() has to subtract its
+  /// predicted jamming mean field instead). Engines that know both should call this.
+  [[nodiscard]] virtual double powerFromComponents(int subslot, double energy, double linkGain, double interferenceUav,
+                                                   double jamming) const {
+    return power(subslot, energy, linkGain, interferenceUav + jamming);
+  }
 };
 
-/// The policy named by `power.policy`.
+/// A registered power policy: the name `power.policy` uses and one line.
+struct PowerPolicyInfo {
+  std::string_view name;
+  std::string_view description;
+};
+
+/// Every policy makePowerPolicy knows, in a fixed order.
+const std::vector<PowerPolicyInfo>& powerPolicies();
+
+/// The policy named by `power.policy`. Throws std::invalid_argument for an unknown name.
 std::unique_ptr<PowerPolicy> makePowerPolicy(const config::PowerConfig& power, const config::ChannelConfig& channel);
 
 }  // namespace swarmtrack
