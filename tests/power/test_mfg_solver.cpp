@@ -211,6 +211,41 @@ TEST(Hjb, FixedPolicyLinearCostMatchesClosedFormToFirstOrder) {
   }
 }
 
+TEST(Hjb, DiffusionTermUsesDeltaESquared) {
+  // p = 0, c = e²: u_t + ν²/2 u_ee + e² = 0, u(T) = 0  ⇒  u = e² τ + ν² τ²/2. The
+  // second difference is exact for quadratics; the explicit time step leaves
+  // −ν² τ δt/2 (δt = Δt / sub-steps). Checked where the Neumann walls have not
+  // reached: the stencil spreads one node per time step.
+  MfgProblem problem = constantProblem(0.5);
+  problem.energyNoise = 0.05;  // Courant 0.5 + 0.625: two sub-steps per sub-slot
+  const int substeps = fpkSubsteps(problem.stepDuration, problem.energyStep(), problem.pMax, problem.energyNoise);
+  ASSERT_EQ(substeps, 2);
+  const double dt = problem.stepDuration / substeps;
+  const int nodes = problem.nodes();
+  const double de = problem.energyStep();
+  const auto cells = static_cast<std::size_t>(problem.subslots() * nodes);
+  const std::vector<double> policy(cells, 0.0);
+  std::vector<double> cost(cells);
+  for (std::size_t i = 0; i < cells; ++i) {
+    const double e = static_cast<double>(i % static_cast<std::size_t>(nodes)) * de;
+    cost[i] = e * e;
+  }
+  const std::vector<double> u = MfgSolver::policyValue(problem, policy, cost);
+  const double nu2 = problem.energyNoise * problem.energyNoise;
+  int checked = 0;
+  for (int t = 0; t < problem.subslots(); ++t) {
+    const int steps = (problem.subslots() - t) * substeps;
+    const double tau = (problem.subslots() - t) * problem.stepDuration;
+    for (int z = steps; z <= nodes - 1 - steps; ++z) {
+      const double e = z * de;
+      const double expected = e * e * tau + nu2 * tau * tau / 2.0 - nu2 * tau * dt / 2.0;
+      EXPECT_NEAR(u[static_cast<std::size_t>(t * nodes + z)], expected, 1e-14 * (1.0 + expected)) << t << "," << z;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);  // up to 12 sub-slots back at the centre
+}
+
 // A converged solution satisfies every equilibrium condition.
 void expectEquilibrium(const MfgProblem& problem, const MfgSolution& s, double kappa) {
   const MfgStats& st = s.stats;
