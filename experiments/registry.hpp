@@ -9,4 +9,7 @@ namespace swarmtrack::experiments {
 /// Adds every target's subcommand to `repro`.
 void registerAll(CLI::App& repro, cli::Invocation& invocation);
 
+/// F6-9 (experiments/fig6_9.cpp).
+void registerFig6_9(CLI::App& repro, cli::Invocation& invocation);
+
 }  // namespace swarmtrack::experiments

@@ -8,7 +8,9 @@ namespace swarmtrack {
 
 MfgSolverSettings MfgPowerPolicy::settingsFrom(const config::MfgSolverConfig& solver) {
   MfgSolverSettings settings;
-  if (solver.method == "anderson") {
+  if (solver.method == "picard") {
+    settings.method = MfgSolverSettings::Method::picard;
+  } else if (solver.method == "anderson") {
     settings.method = MfgSolverSettings::Method::anderson;
   } else if (solver.method == "damped") {
     settings.method = MfgSolverSettings::Method::damped;
@@ -23,8 +25,15 @@ MfgSolverSettings MfgPowerPolicy::settingsFrom(const config::MfgSolverConfig& so
   settings.andersonMemory = solver.anderson_memory;
   settings.andersonMixing = solver.anderson_mixing;
   settings.instantEquilibrium = solver.instant_equilibrium;
-  settings.selection =
-      solver.selection == "highest" ? MfgSolverSettings::Selection::highest : MfgSolverSettings::Selection::lowest;
+  if (solver.selection == "highest") {
+    settings.selection = MfgSolverSettings::Selection::highest;
+  } else if (solver.selection == "lowest") {
+    settings.selection = MfgSolverSettings::Selection::lowest;
+  } else if (solver.selection == "nearest") {
+    settings.selection = MfgSolverSettings::Selection::nearest;
+  } else {
+    throw std::invalid_argument("unknown power.solver.selection '" + solver.selection + "'");
+  }
   return settings;
 }
 

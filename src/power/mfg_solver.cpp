@@ -194,7 +194,8 @@ void MfgSolver::forward(const MfgProblem& problem, std::span<const double> m0, b
       const double scale = 1.0 / (2.0 * problem.omega1 * g * g);
       const double* gradient = out.valueGradient.data() + k * n;
       for (std::size_t z = 0; z < n; ++z) cost_[z] = b + gradient[z] * scale;
-      const double x = staticEquilibrium({m, n}, cost_, a, problem.pMax, de, settings_.selection, workspace_);
+      const double x = staticEquilibrium({m, n}, cost_, a, problem.pMax, de, settings_.selection,
+                                         out.meanPowerAssumed[k], workspace_);
       for (std::size_t z = 0; z < n; ++z) policy[z] = z > 0 ? std::clamp(a * x + cost_[z], 0.0, problem.pMax) : 0.0;
     }
     const std::span<const double> policyRow(policy, n);
@@ -216,7 +217,7 @@ void MfgSolver::forward(const MfgProblem& problem, std::span<const double> m0, b
 }
 
 double staticEquilibrium(std::span<const double> m, std::span<const double> c, double a, double pMax, double energyStep,
-                         MfgSolverSettings::Selection selection, EquilibriumWorkspace& workspace) {
+                         MfgSolverSettings::Selection selection, double hint, EquilibriumWorkspace& workspace) {
   const std::size_t n = m.size();
   if (!(a > 0.0)) {  // no coupling: p̄ is what the fixed row gives
     double sum = 0.0;
@@ -226,7 +227,17 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
   // On each piece, ψ(x) = Δe (a S x + C + P): S, C the mass and Σ m c of the
   // unclipped nodes, P the p_max-weighted mass of the saturated ones. Events
   // move a node between the three classes; kinds: 0 off→on, 1 on→saturated.
-  const bool lowest = selection == MfgSolverSettings::Selection::lowest;
+  // `nearest` scans upwards like `lowest` but through every piece.
+  const bool lowest = selection != MfgSolverSettings::Selection::highest;
+  const bool nearest = selection == MfgSolverSettings::Selection::nearest;
+  double best = 0.0;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  auto offer = [&](double root) {
+    if (std::abs(root - hint) < bestDistance) {
+      bestDistance = std::abs(root - hint);
+      best = root;
+    }
+  };
   auto& onEvents = workspace.on;
   auto& fullEvents = workspace.full;
   auto& events = workspace.events;
@@ -281,7 +292,11 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
     const double hFrom = h(from);
     const double hTo = h(to);
     // Lowest: first piece where h reaches ≤ 0; highest: first (going down) where it reaches ≥ 0.
-    if (lowest ? hTo <= 0.0 : hTo >= 0.0) {
+    if (nearest) {
+      if (hFrom == 0.0) offer(from);
+      if ((hFrom > 0.0 && hTo < 0.0) || (hFrom < 0.0 && hTo > 0.0)) offer(from + (to - from) * hFrom / (hFrom - hTo));
+      if (k == events.size() && hTo == 0.0) offer(to);
+    } else if (lowest ? hTo <= 0.0 : hTo >= 0.0) {
       if (hFrom == hTo) return std::clamp(from, 0.0, pMax);
       return std::clamp(from + (to - from) * hFrom / (hFrom - hTo), 0.0, pMax);
     }
@@ -309,6 +324,7 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
     }
     from = to;
   }
+  if (nearest && bestDistance < std::numeric_limits<double>::infinity()) return std::clamp(best, 0.0, pMax);
   return lowest ? pMax : 0.0;  // unreachable for h(0) ≥ 0 ≥ h(p_max), kept for rounding
 }
 
@@ -452,6 +468,9 @@ MfgSolution MfgSolver::solve(const MfgProblem& problem, std::span<const double> 
     }
 
     switch (settings_.method) {
+      case MfgSolverSettings::Method::picard:
+        for (std::size_t k = 0; k < y; ++k) x[k] += f[k];
+        break;
       case MfgSolverSettings::Method::damped:
         for (std::size_t k = 0; k < y; ++k) x[k] += beta * f[k];
         break;

@@ -282,7 +282,8 @@ TEST(FixedPoint, ConvergesBelowAndAboveTheFeasibilityLimit) {
   for (double kappa : {0.5, 2.0}) {
     const MfgProblem problem = constantProblem(kappa);
     const std::vector<double> m0 = uniformDensity(problem.energyMax, problem.energyIntervals);
-    for (auto selection : {MfgSolverSettings::Selection::lowest, MfgSolverSettings::Selection::highest}) {
+    for (auto selection : {MfgSolverSettings::Selection::highest, MfgSolverSettings::Selection::lowest,
+                           MfgSolverSettings::Selection::nearest}) {
       MfgSolverSettings settings;
       settings.selection = selection;
       MfgSolver solver(settings);
@@ -303,7 +304,8 @@ TEST(FixedPoint, FeasibleSlotHasOneEquilibriumWhateverTheMethod) {
   ASSERT_TRUE(expected.stats.converged);
   // The energy term matters here: some UAVs run short (not the trivial p = target everywhere).
   EXPECT_GT(expected.stats.kappaMean, 0.0);
-  for (auto method : {MfgSolverSettings::Method::damped, MfgSolverSettings::Method::fictitious}) {
+  for (auto method : {MfgSolverSettings::Method::damped, MfgSolverSettings::Method::anderson,
+                      MfgSolverSettings::Method::fictitious}) {
     for (bool instant : {true, false}) {
       MfgSolverSettings settings;
       settings.method = method;

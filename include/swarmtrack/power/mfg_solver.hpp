@@ -34,8 +34,9 @@
 // so the strong same-instant coupling (slope κ) is solved exactly and only
 // the weaker coupling through the future is iterated. A fixed point of either
 // map is a mean-field equilibrium; for κ ≥ 1 there can be many, and the
-// static step's `selection` picks one. Iterations: Anderson acceleration
-// (default), damped, fictitious play. See docs/notes-power.md.
+// static step's `selection` picks one (default: the highest, the "loud"
+// equilibrium). Iterations: plain Picard (default; measured to be the most
+// robust on Φ₂), damped, Anderson, fictitious play. See docs/notes-power.md.
 
 #include <span>
 #include <string>
@@ -73,15 +74,17 @@ struct MfgProblem {
 
 /// How the fixed point is iterated.
 struct MfgSolverSettings {
-  enum class Method { anderson, damped, fictitious };
+  /// picard: x ← Φ(x); damped: x ← x + θ(Φ(x) − x); anderson: Anderson
+  /// acceleration (type II, mixing β); fictitious: x ← x + (Φ(x) − x)/(k + 1).
+  enum class Method { picard, damped, anderson, fictitious };
   /// Which static equilibrium a sub-slot takes when there are several (κ ≥ 1).
-  enum class Selection { lowest, highest };
-  Method method = Method::anderson;
+  enum class Selection { lowest, highest, nearest };
+  Method method = Method::picard;
   /// Solve each sub-slot's static equilibrium in p̄ inside the forward sweep
   /// (the map Φ₂ of docs/notes-power.md); false iterates the plain
   /// alternation of Algorithm 3 (map Φ).
   bool instantEquilibrium = true;
-  Selection selection = Selection::lowest;
+  Selection selection = Selection::highest;
   int maxIterations = 500;      ///< cap on evaluations of Φ
   double tolerance = 1e-9;      ///< on the policy change of one more best response, W
   double damping = 0.5;         ///< damped: weight of Φ(x)
@@ -160,9 +163,10 @@ struct EquilibriumWorkspace {
 /// where a = κ (the slope of the SINR-target power in p̄) and c_z =
 /// γ(Ī^J + σ²)/g + D⁻u_z/(2 ω1 g²). h(0) ≥ 0 ≥ h(p_max), so a root exists;
 /// h is piecewise linear and is scanned exactly over its kinks. For κ < 1 the
-/// root is unique; otherwise `selection` picks the lowest or the highest.
+/// root is unique; otherwise `selection` picks the lowest, the highest or the
+/// one nearest to `hint` (the current iterate).
 double staticEquilibrium(std::span<const double> m, std::span<const double> c, double a, double pMax, double energyStep,
-                         MfgSolverSettings::Selection selection, EquilibriumWorkspace& workspace);
+                         MfgSolverSettings::Selection selection, double hint, EquilibriumWorkspace& workspace);
 
 /// Solves the game of one slot. Keeps its work buffers between calls.
 class MfgSolver {

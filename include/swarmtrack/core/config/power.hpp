@@ -9,14 +9,14 @@ namespace swarmtrack::config {
 
 /// Fixed-point iteration of the JA-MFG (Algorithm 3); see docs/notes-power.md.
 struct MfgSolverConfig {
-  int max_iterations = 500;          ///< cap on fixed-point iterations (one HJB + one FPK sweep each)
-  double tolerance = 1e-9;           ///< converged when one more best response changes the policy by less (W, max norm)
-  std::string method = "anderson";   ///< anderson | damped | fictitious, all on the mean power p-bar(y)
-  double damping = 0.5;              ///< damped: weight of the new iterate
-  int anderson_memory = 5;           ///< anderson: residual history length
-  double anderson_mixing = 1.0;      ///< anderson: mixing beta (1 = undamped)
-  bool instant_equilibrium = true;   ///< solve each sub-slot's static equilibrium in p-bar inside the sweep
-  std::string selection = "lowest";  ///< lowest | highest static equilibrium when several exist (kappa >= 1)
+  int max_iterations = 500;         ///< cap on fixed-point iterations (one HJB + one FPK sweep each)
+  double tolerance = 1e-9;          ///< converged when one more best response changes the policy by less (W, max norm)
+  std::string method = "picard";    ///< picard | damped | anderson | fictitious, all on the mean power p-bar(y)
+  double damping = 0.5;             ///< damped: weight of the new iterate
+  int anderson_memory = 5;          ///< anderson: residual history length
+  double anderson_mixing = 1.0;     ///< anderson: mixing beta (1 = undamped)
+  bool instant_equilibrium = true;  ///< solve each sub-slot's static equilibrium in p-bar inside the sweep
+  std::string selection = "highest";  ///< highest | lowest | nearest static equilibrium when several exist (kappa >= 1)
   std::string initial_density = "empirical";  ///< empirical (CIC histogram of the energies) | uniform (U(0, e0])
   bool warm_start = true;                     ///< start from the previous slot's mean power
 
@@ -24,12 +24,12 @@ struct MfgSolverConfig {
   void visit(A& a) {
     a.field("max_iterations", max_iterations, "fixed-point iteration cap", atLeast(1));
     a.field("tolerance", tolerance, "policy change tolerance, W", positive());
-    a.choice("method", method, {"anderson", "damped", "fictitious"}, "fixed-point iteration on p-bar(y)");
+    a.choice("method", method, {"picard", "damped", "anderson", "fictitious"}, "fixed-point iteration on p-bar(y)");
     a.field("damping", damping, "damped: relaxation weight of the new iterate", between(0.0, 1.0));
     a.field("anderson_memory", anderson_memory, "anderson: residual history length", between(1.0, 20.0));
     a.field("anderson_mixing", anderson_mixing, "anderson: mixing beta", between(0.0, 1.0));
     a.field("instant_equilibrium", instant_equilibrium, "solve each sub-slot's static equilibrium in p-bar");
-    a.choice("selection", selection, {"lowest", "highest"}, "static equilibrium taken when several exist");
+    a.choice("selection", selection, {"highest", "lowest", "nearest"}, "static equilibrium taken when several exist");
     a.choice("initial_density", initial_density, {"empirical", "uniform"}, "m(0, e): from the energies or U(0, e0]");
     a.field("warm_start", warm_start, "start from the previous slot's mean power");
   }

@@ -1,0 +1,153 @@
+"""Plot F6-9 (paper Figs. 6-9) from the CSVs `swarmtrack repro fig6-9` writes.
+
+Usage: /usr/bin/python3 python/plot_fig6_9.py DIR
+DIR holds summary.json and one sub-directory per slot (mean_field.csv,
+policy.csv, density_sections.csv, policy_sections.csv, geometry.csv). Writes
+fig6_mean_field.png, fig7_density_sections.png, fig8_policy.png,
+fig9a_policy_sections.png, fig9b_geometry.png and mean_power.png into DIR.
+"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def read_csv(path):
+    with open(path) as handle:
+        rows = list(csv.reader(handle))
+    header = rows[0]
+    data = np.array([[float(v) for v in row] for row in rows[1:]])
+    return header, data
+
+
+def grid(path, value_column):
+    header, data = read_csv(path)
+    t = np.unique(data[:, 0])
+    e = np.unique(data[:, 1])
+    values = data[:, header.index(value_column)].reshape(len(t), len(e))
+    return t, e, values
+
+
+def slot_title(slot):
+    kappa = slot["equilibrium"]["kappa_mean"]
+    return f"{slot['id']}: N_c = {slot['population']}, kappa = {kappa:.3g}"
+
+
+def edges(centres):
+    step = centres[1] - centres[0] if len(centres) > 1 else 1.0
+    return np.concatenate(([centres[0] - step / 2], centres + step / 2))
+
+
+def main(directory):
+    with open(os.path.join(directory, "summary.json")) as handle:
+        summary = json.load(handle)
+    slots = summary["slots"]
+    n = len(slots)
+    suffix = f"(seed {summary['seed']}, selection of the static equilibrium: {slots[0]['selection']})"
+
+    # Fig. 6: mean field m(t, e) as the probability of each energy node.
+    fig, axes = plt.subplots(1, n, figsize=(6 * n, 4.6), squeeze=False)
+    for ax, slot in zip(axes[0], slots):
+        t, e, m = grid(os.path.join(directory, slot["id"], "mean_field.csv"), "m_per_j")
+        probability = np.clip(m * (e[1] - e[0]), 1e-8, None)
+        mesh = ax.pcolormesh(edges(t), edges(e), probability.T, norm=LogNorm(vmin=1e-6, vmax=1.0), shading="flat")
+        fig.colorbar(mesh, ax=ax, label="probability of the energy node m(t, e) de")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("energy e (J)")
+        ax.set_title(slot_title(slot))
+    fig.suptitle("Fig. 6: mean field at the MFE " + suffix, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "fig6_mean_field.png"), dpi=130)
+    plt.close(fig)
+
+    # Fig. 8: policy p(t, e).
+    fig, axes = plt.subplots(1, n, figsize=(6 * n, 4.6), squeeze=False)
+    for ax, slot in zip(axes[0], slots):
+        t, e, p = grid(os.path.join(directory, slot["id"], "policy.csv"), "p_w")
+        mesh = ax.pcolormesh(edges(t), edges(e), p.T, vmin=0.0, vmax=max(p.max(), 1e-12), shading="flat", cmap="magma")
+        fig.colorbar(mesh, ax=ax, label="p(t, e) (W)")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("energy e (J)")
+        ax.set_title(slot_title(slot))
+    fig.suptitle("Fig. 8: optimal transmit power at the MFE " + suffix, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "fig8_policy.png"), dpi=130)
+    plt.close(fig)
+
+    # Figs. 7 and 9a: cross-sections at fixed energy levels.
+    for name, filename, ylabel, title, log in [
+        ("density_sections.csv", "fig7_density_sections.png", "probability of the node", "Fig. 7: mean field at fixed energy levels", True),
+        ("policy_sections.csv", "fig9a_policy_sections.png", "p (W)", "Fig. 9a: optimal power at fixed energy levels", False),
+    ]:
+        fig, axes = plt.subplots(1, n, figsize=(6 * n, 4.2), squeeze=False)
+        for ax, slot in zip(axes[0], slots):
+            header, data = read_csv(os.path.join(directory, slot["id"], name))
+            for k in range(1, len(header)):
+                level = header[k][2:]
+                if name == "policy_sections.csv" and float(level) == 0.0:
+                    continue  # p = 0 at e = 0
+                ax.plot(data[:, 0], data[:, k], label=f"e = {float(level):.2f} J")
+            if log:
+                ax.set_yscale("log")
+                ax.set_ylim(1e-8, 1.5)
+            ax.set_xlabel("t (s)")
+            ax.set_ylabel(ylabel)
+            ax.set_title(slot_title(slot))
+            ax.legend(fontsize=7)
+        fig.suptitle(title + " " + suffix, fontsize=10)
+        fig.tight_layout()
+        fig.savefig(os.path.join(directory, filename), dpi=130)
+        plt.close(fig)
+
+    # Fig. 9b: distances and mean gains against time (constant here: geometry held over the slot).
+    fig, axes = plt.subplots(1, n, figsize=(6 * n, 4.2), squeeze=False)
+    for ax, slot in zip(axes[0], slots):
+        header, data = read_csv(os.path.join(directory, slot["id"], "geometry.csv"))
+        col = {h: i for i, h in enumerate(header)}
+        ax.plot(data[:, 0], data[:, col["d_link_m"]], "r-", label="d(X_i, X_i') of the representative link")
+        ax.plot(data[:, 0], data[:, col["d_nearest_mean_m"]], "r--", label="mean nearest-neighbour distance")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("distance (m)", color="r")
+        ax.set_ylim(0, 1.3 * data[:, col["d_nearest_mean_m"]].max())
+        twin = ax.twinx()
+        twin.semilogy(data[:, 0], data[:, col["g_bar_uav"]], "b-", label="g-bar^U")
+        twin.semilogy(data[:, 0], data[:, col["g_bar_jammer"]], "k-", label="g-bar^J")
+        twin.set_ylabel("mean channel gain")
+        lines = ax.get_legend_handles_labels()
+        more = twin.get_legend_handles_labels()
+        ax.legend(lines[0] + more[0], lines[1] + more[1], fontsize=7, loc="center left")
+        ax.set_title(slot_title(slot) + " (geometry held constant)")
+    fig.suptitle("Fig. 9b: nearest-neighbour distance and mean gains vs time", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "fig9b_geometry.png"), dpi=130)
+    plt.close(fig)
+
+    # Mean power of the equilibria: default selection, the other selection, mfg_nojam.
+    fig, axes = plt.subplots(1, n, figsize=(6 * n, 4.0), squeeze=False)
+    for ax, slot in zip(axes[0], slots):
+        header, data = read_csv(os.path.join(directory, slot["id"], "geometry.csv"))
+        col = {h: i for i, h in enumerate(header)}
+        ax.plot(data[:, 0], data[:, col["p_bar_w"]], label=f"jamfg, selection {slot['selection']}")
+        ax.plot(data[:, 0], data[:, col["p_bar_alternative_w"]], "--", label=f"jamfg, selection {slot['alternative_selection']}")
+        ax.plot(data[:, 0], data[:, col["p_bar_nojam_w"]], ":", label="mfg_nojam")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("mean power p-bar (W)")
+        ax.set_title(slot_title(slot))
+        ax.legend(fontsize=7)
+    fig.suptitle("Mean power of the equilibria (kappa >= 1: the equilibrium is not unique)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "mean_power.png"), dpi=130)
+    plt.close(fig)
+    print("plot_fig6_9: wrote fig6_mean_field.png, fig7_density_sections.png, fig8_policy.png, "
+          "fig9a_policy_sections.png, fig9b_geometry.png, mean_power.png to " + directory)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
