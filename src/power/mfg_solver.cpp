@@ -42,24 +42,29 @@ void fpkStep(std::span<const double> m, std::span<const double> p, double dt, do
   const std::size_t n = m.size();
   const double r = dt / energyStep;
   const double d = nu * nu * dt / (2.0 * energyStep * energyStep);
-  // Fluxes through the faces z+1/2 (downward = positive); none through the outer faces.
-  for (std::size_t z = 0; z < n; ++z) {
-    const double up = z + 1 < n ? r * p[z + 1] * m[z + 1] + d * (m[z + 1] - m[z]) : 0.0;
-    const double down = z > 0 ? r * p[z] * m[z] + d * (m[z] - m[z - 1]) : 0.0;
-    out[z] = m[z] + up - down;
+  // Downward flux through face z+1/2: advection of the upper node's mass plus
+  // diffusion; none through the outer faces (zero flux), so mass is conserved.
+  double below = 0.0;  // flux through face z−1/2
+  for (std::size_t z = 0; z + 1 < n; ++z) {
+    const double above = r * p[z + 1] * m[z + 1] + d * (m[z + 1] - m[z]);
+    out[z] = m[z] + above - below;
+    below = above;
   }
+  out[n - 1] = m[n - 1] - below;
 }
 
 void hjbStep(std::span<const double> u, std::span<const double> p, std::span<const double> cost, double dt,
              double energyStep, double nu, std::span<double> out) {
   const std::size_t n = u.size();
   const double d = nu * nu * dt / (2.0 * energyStep * energyStep);
-  for (std::size_t z = 0; z < n; ++z) {
-    const double below = z > 0 ? u[z - 1] : u[z];  // Neumann ghosts
-    const double above = z + 1 < n ? u[z + 1] : u[z];
-    const double gradient = (u[z] - below) / energyStep;  // backward difference (eq. 26)
-    out[z] = u[z] + dt * (cost[z] - p[z] * gradient) + d * (above - 2.0 * u[z] + below);
+  const double inverseStep = 1.0 / energyStep;
+  // Backward difference for u_e (eq. 26), Neumann ghosts u(−1) = u(0), u(Z+1) = u(Z).
+  out[0] = u[0] + dt * cost[0] + d * (u[1] - u[0]);
+  for (std::size_t z = 1; z + 1 < n; ++z) {
+    out[z] = u[z] + dt * (cost[z] - p[z] * (u[z] - u[z - 1]) * inverseStep) + d * (u[z + 1] - 2.0 * u[z] + u[z - 1]);
   }
+  const std::size_t t = n - 1;
+  out[t] = u[t] + dt * (cost[t] - p[t] * (u[t] - u[t - 1]) * inverseStep) + d * (u[t - 1] - u[t]);
 }
 
 std::vector<double> uniformDensity(double energyMax, int energyIntervals) {
@@ -147,14 +152,20 @@ void MfgSolver::bestResponse(const MfgProblem& problem, std::span<const double> 
     const double* next = out.value.data() + (k + 1) * n;
     double* gradient = out.valueGradient.data() + k * n;
     double* policy = out.policy.data() + k * n;
-    for (std::size_t z = 0; z < n; ++z) {
-      const double ue = z > 0 ? (next[z] - next[z - 1]) / de : 0.0;
+    // eq. (21), clipped; no power without energy (node 0, whose ghost gradient is 0).
+    gradient[0] = 0.0;
+    policy[0] = 0.0;
+    cost_[0] = problem.omega1 * need * need + base;
+    const double inverseStep = 1.0 / de;
+    const double pMax = problem.pMax;
+    const double omega1 = problem.omega1;
+    for (std::size_t z = 1; z < n; ++z) {
+      const double ue = (next[z] - next[z - 1]) * inverseStep;
       gradient[z] = ue;
-      // eq. (21), clipped; no power without energy.
-      const double p = z > 0 ? std::clamp(target + ue * scale, 0.0, problem.pMax) : 0.0;
+      const double p = std::min(std::max(target + ue * scale, 0.0), pMax);
       policy[z] = p;
       const double miss = p * g - need;
-      cost_[z] = problem.omega1 * miss * miss + base;
+      cost_[z] = omega1 * miss * miss + base;
     }
     const std::span<const double> policyRow(policy, n);
     double* current = out.value.data() + k * n;
@@ -196,7 +207,9 @@ void MfgSolver::forward(const MfgProblem& problem, std::span<const double> m0, b
       for (std::size_t z = 0; z < n; ++z) cost_[z] = b + gradient[z] * scale;
       const double x = staticEquilibrium({m, n}, cost_, a, problem.pMax, de, settings_.selection,
                                          out.meanPowerAssumed[k], workspace_);
-      for (std::size_t z = 0; z < n; ++z) policy[z] = z > 0 ? std::clamp(a * x + cost_[z], 0.0, problem.pMax) : 0.0;
+      const double pMax = problem.pMax;
+      policy[0] = 0.0;
+      for (std::size_t z = 1; z < n; ++z) policy[z] = std::min(std::max(a * x + cost_[z], 0.0), pMax);
     }
     const std::span<const double> policyRow(policy, n);
     double mean = 0.0;
@@ -230,6 +243,92 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
   // `nearest` scans upwards like `lowest` but through every piece.
   const bool lowest = selection != MfgSolverSettings::Selection::highest;
   const bool nearest = selection == MfgSolverSettings::Selection::nearest;
+  const double inverseA = 1.0 / a;
+  // Value and slope of h at x (the slope of the piece to the right of x).
+  auto evaluateAt = [&](double x, double& slope) {
+    double active = 0.0;
+    double sum = 0.0;
+    for (std::size_t z = 1; z < n; ++z) {
+      const double p = a * x + c[z];
+      if (p >= pMax) {
+        sum += m[z] * pMax;
+      } else if (p > 0.0 || (p == 0.0 && a > 0.0)) {
+        sum += m[z] * p;
+        active += m[z];
+      }
+    }
+    slope = energyStep * a * active - 1.0;
+    return energyStep * sum - x;
+  };
+  double mass = 0.0;
+  for (std::size_t z = 1; z < n; ++z) mass += m[z];
+  if (energyStep * a * mass < 1.0) {
+    // h is strictly decreasing: one root. Newton on the piecewise-linear h,
+    // safeguarded by bisection, from the hint; exact once in the root's piece.
+    double lo = 0.0;
+    double hi = pMax;
+    double x = std::clamp(hint, 0.0, pMax);
+    for (int step = 0; step < 100; ++step) {
+      double slope = 0.0;
+      const double value = evaluateAt(x, slope);
+      if (value == 0.0) return x;
+      if (value > 0.0) {
+        lo = x;
+      } else {
+        hi = x;
+      }
+      double next = x - value / slope;  // slope < 0
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (next == x || hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * pMax) return next;
+      x = next;
+    }
+    return x;
+  }
+  if (!nearest) {
+    // Fast path: walk the first few pieces from the starting end with one
+    // O(n) pass each (class of every node just inside the edge, and the next
+    // kink); the root is almost always there. Otherwise the sorted scan below.
+    double edge = lowest ? 0.0 : pMax;
+    for (int piece = 0; piece < 4; ++piece) {
+      double s = 0.0;
+      double cSum = 0.0;
+      double saturated = 0.0;
+      double next = lowest ? pMax : 0.0;
+      for (std::size_t z = 1; z < n; ++z) {
+        if (m[z] == 0.0) continue;
+        const double on = -c[z] * inverseA;
+        const double full = (pMax - c[z]) * inverseA;
+        if (lowest) {  // just above the edge
+          if (full <= edge) {
+            saturated += m[z] * pMax;
+          } else if (on <= edge) {
+            s += m[z];
+            cSum += m[z] * c[z];
+            next = std::min(next, full);
+          } else {
+            next = std::min(next, on);
+          }
+        } else {  // just below the edge
+          if (full < edge) {
+            saturated += m[z] * pMax;
+            next = std::max(next, full);
+          } else if (on < edge) {
+            s += m[z];
+            cSum += m[z] * c[z];
+            next = std::max(next, on);
+          }
+        }
+      }
+      const double hEdge = energyStep * (a * s * edge + cSum + saturated) - edge;
+      const double hNext = energyStep * (a * s * next + cSum + saturated) - next;
+      if (lowest ? hNext <= 0.0 : hNext >= 0.0) {
+        if (hEdge == hNext) return std::clamp(edge, 0.0, pMax);
+        return std::clamp(edge + (next - edge) * hEdge / (hEdge - hNext), 0.0, pMax);
+      }
+      if (lowest ? next >= pMax : next <= 0.0) break;
+      edge = next;
+    }
+  }
   double best = 0.0;
   double bestDistance = std::numeric_limits<double>::infinity();
   auto offer = [&](double root) {
@@ -246,7 +345,6 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
   double s = 0.0;
   double cSum = 0.0;
   double saturated = 0.0;
-  const double inverseA = 1.0 / a;
   // Nodes are visited so that each event list comes out in scan order when c
   // is non-decreasing in z (the usual case: the policy rises with energy);
   // otherwise the merged list is sorted below.
