@@ -1,16 +1,16 @@
 # Fig. 3b: CETA + JSSCT-APF without communication: two targets fly at each
-# other; each sub-swarm starts behind its target and follows it through the
-# crossing, where the re-association trigger swaps targets.
+# other; each sub-swarm starts 70 m behind its target (too far to catch it
+# before the crossing), so after the crossing the trigger swaps targets.
 name: fig3b
 seed: 1
 world:
-  uavs: 20
+  uavs: 30
   targets: 2
   deployment:
     kind: clustered
     groups: 2
-    centers: [[-75, 0, 30], [75, 0, 30]]
-    sigma: 2
+    centers: [[-130, 0, 30], [130, 0, 30]]
+    sigma: 3
   target:
     list:
       - {position: [-60, 0, 30], velocity: [3, 0, 0]}

@@ -113,7 +113,7 @@ TEST(CliRun, TargetCrossingTriggersReassociationAndCountsSwitches) {
   int switches = 0;
   for (std::size_t r = 1; r < events.size(); ++r) switches += std::stoi(events[r][1]);
   EXPECT_GT(switches, 0);
-  EXPECT_NEAR(summary["average_switches"].get<double>(), switches / 12.0, 1e-12);
+  EXPECT_NEAR(summary["average_switches"].get<double>(), switches / 40.0, 1e-12);
   // The per-step counters add up to the events.
   const auto steps = readCsv(dir / "r" / "steps.csv");
   const std::size_t switchColumn = column(steps, "switches");

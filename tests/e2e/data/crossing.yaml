@@ -1,14 +1,15 @@
-# Fig. 3b-like: two targets fly at each other; each sub-swarm starts 10 m
-# behind its target, so their centroids trail the targets through the crossing.
+# Fig. 3b-like: two targets fly at each other; each sub-swarm starts 70 m
+# behind its target, too far to catch it before the targets cross, so after
+# the crossing each sub-swarm is nearer the other target.
 name: crossing
 world:
-  uavs: 12
+  uavs: 40
   targets: 2
   deployment:
     kind: clustered
     groups: 2
-    centers: [[-70, 0, 30], [70, 0, 30]]
-    sigma: 1.5
+    centers: [[-130, 0, 30], [130, 0, 30]]
+    sigma: 2
   target:
     list:
       - {position: [-60, 0, 30], velocity: [3, 0, 0]}
