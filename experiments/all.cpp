@@ -22,19 +22,25 @@ namespace {
 
 struct Target {
   const char* id;          // repro subcommand
-  const char* title;       // report section label (the fragment has its own heading)
   const char* reportFile;  // Markdown fragment the target writes in its output directory
-  bool takesSeeds;         // accepts --runs/--threads
+  bool sweeps;             // takes --runs, --threads and --quick (the engine-based targets)
 };
 
 // SPEC §7 order: T3, F5, F13, F6-9, F3, F4, F10-11/T4, H.
-constexpr std::array<Target, 7> kTargets = {{{"table3", "T3", "report.md", true},
-                                             {"fig5", "F5", "report.md", true},
-                                             {"fig13", "F13", "report.md", false},
-                                             {"fig6-9", "F6-9", "report.md", false},
-                                             {"fig3", "F3", "report.md", false},
-                                             {"fig4", "F4", "report.md", false},
-                                             {"fig10-11", "F10-11, T4, H", "report.md", true}}};
+constexpr std::array<Target, 7> kTargets = {{{"table3", "table3.md", false},
+                                             {"fig5", "report.md", true},
+                                             {"fig13", "fig13_metrics.md", false},
+                                             {"fig6-9", "note.md", false},
+                                             {"fig3", "report.md", true},
+                                             {"fig4", "report.md", true},
+                                             {"fig10-11", "report.md", true}}};
+
+// Fragments written with a top-level "# " title are demoted one level, so
+// every target is a section of the report.
+std::string demoteHeadings(const std::string& text) {
+  if (text.rfind("# ", 0) != 0) return text;
+  return std::regex_replace(text, std::regex("(^|\n)#"), "$1##");
+}
 
 std::string commandOutput(const std::string& command) {
   std::string text;
@@ -66,11 +72,13 @@ int run(const CommonOptions& options, const std::string& reportPath) {
     const std::filesystem::path directory = out / target.id;
     std::string command = "'" + self + "' repro " + target.id + " --out '" + directory.string() + "' --seed " +
                           std::to_string(options.seed);
-    if (target.takesSeeds) {
+    if (target.sweeps) {
       command += " --threads " + std::to_string(options.threads);
       if (options.runs > 0) command += " --runs " + std::to_string(options.runs);
+      if (options.quick) command += " --quick";
+    } else if (options.quick && std::string(target.id) == "table3") {
+      command += " --runs 50";
     }
-    if (options.quick) command += " --quick";
     command += " > '" + (directory.string() + ".log") + "'";
     std::filesystem::create_directories(directory);
     std::fprintf(stderr, "repro all: %s ...\n", target.id);
@@ -80,7 +88,7 @@ int run(const CommonOptions& options, const std::string& reportPath) {
                                ".log");
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - targetStart).count();
-    timing += std::string("| ") + target.title + " | " + formatNumber(seconds, 1) + " |\n";
+    timing += std::string("| ") + target.id + " | " + formatNumber(seconds, 1) + " |\n";
     std::ifstream in(directory / target.reportFile);
     std::stringstream fragment;
     fragment << in.rdbuf();
@@ -94,7 +102,7 @@ int run(const CommonOptions& options, const std::string& reportPath) {
       }
     }
     const std::string relative = "results/" + std::string(target.id) + "/";
-    body += std::regex_replace(fragment.str(), std::regex(R"(\]\(([^/)]+\.png)\))"), "](" + relative + "$1)") + "\n";
+    body += std::regex_replace(demoteHeadings(fragment.str()), std::regex(R"(\]\(([^/)]+\.png)\))"), "](" + relative + "$1)") + "\n";
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string commit = commandOutput("git -C '" + std::string(SWARMTRACK_SOURCE_DIR) + "' rev-parse --short HEAD 2>/dev/null");

@@ -80,13 +80,13 @@ int run(const CommonOptions& options) {
 
   // Table IV, headline and claims.
   nlohmann::json json;
-  std::string report = "## F10-11, T4, H: the four approaches (Figs. 10-11, Table IV, abstract)\n\n";
+  std::string report = "# F10-11, T4, H: the four approaches (Figs. 10-11, Table IV, abstract)\n\n";
   report += std::to_string(seeds) + " seeds per approach (seeds " + std::to_string(options.seed) + ".." +
             std::to_string(options.seed + static_cast<std::uint64_t>(seeds) - 1) +
             "), mean [95 % interval]. Steps: first step at which every UAV is within d_max of its target "
             "(max_steps when never). Collisions are UAV-UAV step-pairs summed over a run.\n\n";
   for (const auto& plan : plans) {
-    report += "### Channel plan `" + plan.plan + "`\n\n";
+    report += "## Channel plan `" + plan.plan + "`\n\n";
     report += "| approach | steps (paper) | steps (ours) | completed | switches/UAV (paper) | switches/UAV (ours) | "
               "interference (dBm) | SINR (dB) | outage | UAV-UAV collisions |\n|---|---|---|---|---|---|---|---|---|---|\n";
     nlohmann::json rows = nlohmann::json::array();
@@ -136,7 +136,7 @@ int run(const CommonOptions& options) {
     report += "![Fig. 10 and 11, " + plan.plan + "](fig10_11_" + plan.plan + ".png)\n\n";
     json[plan.plan] = {{"table4", rows}, {"headline", headline}};
   }
-  report += "### Jammer offset sweep (shared channel, " + std::to_string(offsetSeeds) +
+  report += "## Jammer offset sweep (shared channel, " + std::to_string(offsetSeeds) +
             " seeds each; offset along the default direction, left 6 : up 3)\n\n| offset (m) |";
   for (const char* approach : kApproaches) report += std::string(" ") + approach + ": interference dBm, jamming dBm, steps |";
   report += "\n|---|---|---|---|---|\n";

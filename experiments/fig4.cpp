@@ -35,7 +35,7 @@ int run(const CommonOptions& options) {
     if (targets.empty() || targets.back() != sample.target) targets.push_back(sample.target);
   }
   const auto& s = result.summary;
-  std::string report = "## F4: seven UAVs in the full scenario (Fig. 4)\n\n"
+  std::string report = "# F4: seven UAVs in the full scenario (Fig. 4)\n\n"
                        "Paper: UAVs reach their targets without collisions with obstacles, UAVs or jammers; some "
                        "change targets (UAV 3: target 1 then 2).\n\nSeed " + std::to_string(options.seed) +
                        ": completed " + (s.completed ? "yes" : "no") + " at step " + std::to_string(s.completionStep) +
@@ -50,7 +50,12 @@ int run(const CommonOptions& options) {
     report += "| " + std::to_string(uav) + " | " + text + " |\n";
     uavs.push_back({{"uav", uav}, {"targets", sequence[uav]}});
   }
-  report += "\n![Fig. 4](fig4.png)\n";
+  const bool clean = s.collisionsUavUav == 0 && s.collisionsUavObstacle == 0 && s.collisionsUavJammer == 0;
+  report += std::string("\n**Verdict:** ") + (s.completed && clean ? "reproduced" : "differs") + ": targets reached " +
+            (s.completed ? "yes" : "no") + ", collision-free " + (clean ? "yes" : "no") + ", target switches " +
+            (s.reassociations > 0 ? "yes" : "none (the paper shows some; with targets leaving a ring the trigger "
+                                            "rarely fires, SPEC §8)") +
+            ".\n\n![Fig. 4](fig4.png)\n";
   io::writeJson(out / "fig4.json", {{"summary", summaryToJson(s)}, {"uavs", uavs}});
   io::writeFileAtomically(out / "report.md", report);
   std::vector<std::string> arguments{out.string()};

@@ -27,7 +27,7 @@ int run(const CommonOptions& options) {
   const auto aggregates = aggregateSweep(scenarios, result);
   writeSweepAggregate(out, aggregates, result, seedList);
 
-  std::string report = "## F5: interference with three clusterers in the dynamic approach (Fig. 5)\n\n";
+  std::string report = "# F5: interference with three clusterers in the dynamic approach (Fig. 5)\n\n";
   report += std::to_string(seeds) + " seeds each. Paper: CETA gives the lowest average total interference "
             "(its sub-swarms are the most compact).\n\n| clusterer | interference (dBm) | steps | switches/UAV |\n|---|---|---|---|\n";
   nlohmann::json json = nlohmann::json::array();
