@@ -254,8 +254,8 @@ int runTable3(const Options& options) {
     const auto& [cetaSse, cetaSc] = byLabel.at("ceta (index)");
     const auto& [kmSse, kmSc] = byLabel.at("kmeans (kmeans++)");
     const auto& [fcmSse, fcmSc] = byLabel.at("fcm");
-    const bool sseBest = cetaSse.high < kmSse.low && cetaSse.high < fcmSse.low;
-    const bool scBest = cetaSc.low > kmSc.high && cetaSc.low > fcmSc.high;
+    const bool sseBest = cetaSse.ciHigh < kmSse.ciLow && cetaSse.ciHigh < fcmSse.ciLow;
+    const bool scBest = cetaSc.ciLow > kmSc.ciHigh && cetaSc.ciLow > fcmSc.ciHigh;
     markdown += std::string("\n**Verdict:** ") + (sseBest && scBest ? "reproduced" : "differs") +
                 ". CETA (index) has SSE " + fixed(cetaSse.mean * 1e-3, 3) + "e3 against k-means++ " +
                 fixed(kmSse.mean * 1e-3, 3) + "e3 and FCM " + fixed(fcmSse.mean * 1e-3, 3) + "e3, and SC " +
