@@ -23,6 +23,7 @@ struct Invocation {
 
 void addConfigCommand(CLI::App& app, Invocation& invocation);
 void addScenarioCommand(CLI::App& app, Invocation& invocation);
+void addListCommand(CLI::App& app, Invocation& invocation);
 void addRunCommand(CLI::App& app, Invocation& invocation);
 void addSweepCommand(CLI::App& app, Invocation& invocation);
 /// "A..B" (inclusive) or one seed; std::invalid_argument naming the flag otherwise.

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   cli::Invocation invocation;
   cli::addConfigCommand(app, invocation);
   cli::addScenarioCommand(app, invocation);
+  cli::addListCommand(app, invocation);
   cli::addRunCommand(app, invocation);
   cli::addSweepCommand(app, invocation);
   cli::addReproCommand(app, invocation);
