@@ -83,16 +83,26 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
       y[a] = uavs(members[a], 1);
       z[a] = uavs(members[a], 2);
     }
+    std::vector<double> d2(count);
     for (std::size_t a = 0; a < count; ++a) {
-      double best = std::numeric_limits<double>::infinity();
-      std::size_t bestSlot = a;
+      // Squared distances in one vectorised pass, then a branch-light argmin
+      // (the first minimum wins, so ties go to the lower index).
+      const double ax = x[a];
+      const double ay = y[a];
+      const double az = z[a];
+#pragma omp simd
       for (std::size_t b = 0; b < count; ++b) {
-        const double dx = x[b] - x[a];
-        const double dy = y[b] - y[a];
-        const double dz = z[b] - z[a];
-        const double d2 = b == a ? std::numeric_limits<double>::infinity() : dx * dx + dy * dy + dz * dz;
-        if (d2 < best) {
-          best = d2;
+        const double dx = x[b] - ax;
+        const double dy = y[b] - ay;
+        const double dz = z[b] - az;
+        d2[b] = dx * dx + dy * dy + dz * dz;
+      }
+      d2[a] = std::numeric_limits<double>::infinity();
+      std::size_t bestSlot = 0;
+      double best = d2[0];
+      for (std::size_t b = 1; b < count; ++b) {
+        if (d2[b] < best) {
+          best = d2[b];
           bestSlot = b;
         }
       }
