@@ -196,6 +196,37 @@ TEST(MfgPolicy, ReportsKappaAndConvergenceOnThePaperDeployment) {
   EXPECT_NE(report.note.find("no interior equilibrium"), std::string::npos);
 }
 
+TEST(FixedPoint, ConvergesOnManyPaperDeployments) {
+  // The default solver on 30 slots: 10 deployments, ḡ^U scaled to spread κ
+  // from about 1 to 100, the even seeds with geometry varying within the slot.
+  const config::ScenarioConfig cfg = paperConfig();
+  const Scenario scenario(cfg);
+  const ChannelParams params = ChannelParams::fromConfig(cfg.channel);
+  int converged = 0;
+  int total = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const WorldState state = makeInitialState(scenario, seed, 0);
+    const MeanFieldGains gains = sharedGains(state.uavs, state.jammers, params);
+    for (double scale : {0.1, 1.0, 3.0}) {
+      SlotGeometry geometry =
+          constantSlotGeometry(gains.linkGain, scale * gains.meanGainUav, 1e-4, gains.population, 5, 100, 0.1);
+      if (seed % 2 == 0) {
+        for (std::size_t y = 0; y < 100; ++y) {
+          geometry.linkGain[y] *= 1.0 + 0.3 * std::sin(0.05 * static_cast<double>(y * seed));
+          geometry.meanGainUav[y] *= 1.0 + 0.2 * std::cos(0.03 * static_cast<double>(y));
+        }
+      }
+      auto policy = makePowerPolicy(cfg.power, cfg.channel);
+      const SlotReport report = policy->planSlot(geometry, {});
+      ++total;
+      if (report.converged) ++converged;
+      EXPECT_TRUE(report.converged) << "seed " << seed << " scale " << scale << ": " << report.note;
+      EXPECT_LE(report.massError, 1e-12);
+    }
+  }
+  EXPECT_EQ(converged, total);
+}
+
 TEST(MfgPolicy, Proposition1EstimatorDrivesJamfgLikeExactGains) {
   // Without fading the two-probe estimator recovers ḡ^U, ḡ^J, so the policy is the exact-gain one.
   config::ScenarioConfig cfg = paperConfig();
