@@ -163,6 +163,10 @@ RunResult Engine::run(const RunOptions& options) const {
       slotRecords[static_cast<std::size_t>(c)].channel = c;
       slotRecords[static_cast<std::size_t>(c)].power =
           policies[static_cast<std::size_t>(c)]->planSlot(geometry[static_cast<std::size_t>(c)], channelEnergies);
+      if (options.onSlotPlanned) {
+        options.onSlotPlanned(slot, c, geometry[static_cast<std::size_t>(c)], channelEnergies,
+                              slotRecords[static_cast<std::size_t>(c)].power);
+      }
     }
 
     // (c) execute the slot step by step in the SPEC §1 order.

@@ -103,6 +103,10 @@ struct RunOptions {
   bool recordTrajectories = true;
   /// Called after each slot with (steps done, max steps); may print progress.
   std::function<void(int, int)> progress;
+  /// Called after each slot's power solve with (slot, channel, the predicted
+  /// geometry, the channel's energies at the slot start, the solver's report):
+  /// experiments use it to look at a slot the engine actually solved (F6-9).
+  std::function<void(int, int, const SlotGeometry&, const std::vector<double>&, const SlotReport&)> onSlotPlanned;
 };
 
 /// Runs scenarios. Immutable after construction; `run` may be called from
