@@ -3,7 +3,7 @@
 // line; case b: target (15, 15) through a gap under 1 m wide. Runs the
 // traditional APF, JSSCT-APF with both escapes, each JSSCT variant with the
 // jitter rule off, RRT and RRTConnect; writes trajectories, a metrics table
-// and one PNG per case. Geometry and its reasons: docs/notes-planning.md.
+// and one PNG per case. Geometry and its reasons: docs/model.md §4.
 #include "fig13.hpp"
 
 #include "swarmtrack/core/config/planning.hpp"

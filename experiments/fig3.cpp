@@ -46,7 +46,7 @@ int run(const CommonOptions& options) {
             "; the crossing in (b) triggers a re-association and switches: " + (crossingSwitched ? "yes" : "no") +
             "." + (allCompleted ? "" : " A run that is not complete at max_steps has a UAV that never got within d_max "
                                       "of its target (see the figure; a UAV held in front of the building in (a) is "
-                                      "the JSSCT balance-point limit of docs/notes-planning.md).") +
+                                      "the JSSCT balance-point limit of docs/model.md §4).") +
             "\n\n![Fig. 3a](fig3a.png) ![Fig. 3b](fig3b.png)\n";
   io::writeJson(out / "fig3.json", json);
   io::writeFileAtomically(out / "report.md", report);

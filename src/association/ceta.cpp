@@ -1,4 +1,4 @@
-// CETA (paper §III-A, Algorithm 1; SPEC §3). See docs/notes-association.md
+// CETA (paper §III-A, Algorithm 1; SPEC §3). See docs/model.md §3
 // for the quantile rule, the tie rules and the search structures.
 #include "swarmtrack/association/ceta.hpp"
 

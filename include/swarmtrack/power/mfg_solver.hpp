@@ -36,7 +36,7 @@
 // map is a mean-field equilibrium; for κ ≥ 1 there can be many, and the
 // static step's `selection` picks one (default: the highest, the "loud"
 // equilibrium). Iterations: plain Picard (default; measured to be the most
-// robust on Φ₂), damped, Anderson, fictitious play. See docs/notes-power.md.
+// robust on Φ₂), damped, Anderson, fictitious play. See docs/model.md §5.
 
 #include <span>
 #include <string>
@@ -81,7 +81,7 @@ struct MfgSolverSettings {
   enum class Selection { lowest, highest, nearest };
   Method method = Method::picard;
   /// Solve each sub-slot's static equilibrium in p̄ inside the forward sweep
-  /// (the map Φ₂ of docs/notes-power.md); false iterates the plain
+  /// (the map Φ₂ of docs/model.md §5); false iterates the plain
   /// alternation of Algorithm 3 (map Φ).
   bool instantEquilibrium = true;
   Selection selection = Selection::highest;

@@ -5,7 +5,7 @@
 
 namespace swarmtrack {
 
-/// A jamming-dominated slot (docs/notes-power.md, "jamming-dominated slot"):
+/// A jamming-dominated slot (docs/model.md §5, "jamming-dominated slot"):
 /// `cells` jammers on a horizontal ring of `ringRadius` at `altitude` (the
 /// paper's target start ring, so cells are hundreds of metres apart), each
 /// with `uavsPerCell` UAVs on a sphere of `radius` around it (Fibonacci

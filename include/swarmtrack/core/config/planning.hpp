@@ -50,7 +50,7 @@ struct PlanningConfig {
   bool jitter_rule = true;                        ///< halve turns of 90 degrees or more (eq. 16)
   double balance_epsilon = 1e-3;                  ///< balance point when |F_tot| <= this * |F_att|
   int balance_window = 10;                        ///< ... or no net progress over this many moving steps
-  std::string balance_progress = "displacement";  ///< displacement (SPEC) | goal: see docs/notes-planning.md
+  std::string balance_progress = "displacement";  ///< displacement (SPEC) | goal: see docs/model.md §4
   std::string escape = "tangent";                 ///< tangent | paper (eq. 15 literally)
   int escape_steps = 10;                          ///< longest escape, steps (ends once the field carries on)
   bool escape_slide = true;                       ///< tangent escape slides along sources within d0

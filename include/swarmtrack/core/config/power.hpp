@@ -7,7 +7,7 @@
 
 namespace swarmtrack::config {
 
-/// Fixed-point iteration of the JA-MFG (Algorithm 3); see docs/notes-power.md.
+/// Fixed-point iteration of the JA-MFG (Algorithm 3); see docs/model.md §5.
 struct MfgSolverConfig {
   int max_iterations = 500;         ///< cap on fixed-point iterations (one HJB + one FPK sweep each)
   double tolerance = 1e-9;          ///< converged when one more best response changes the policy by less (W, max norm)
