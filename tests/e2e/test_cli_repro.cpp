@@ -12,16 +12,20 @@ using swarmtrack::testing::scratchDirectory;
 
 namespace {
 
-void skipUnderSanitizers() {
 #ifdef SWARMTRACK_SANITIZED
-  GTEST_SKIP() << "whole-scenario reproduction: run in the Release build only";
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
 #endif
-}
+
+// GTEST_SKIP must be in the test body itself: it returns from the function it is in.
+#define SKIP_UNDER_SANITIZERS() \
+  if (kSanitized) GTEST_SKIP() << "whole-scenario reproduction: run in the Release build only"
 
 }  // namespace
 
 TEST(CliRepro, Fig3QuickWritesBothCasesAndAReport) {
-  skipUnderSanitizers();
+  SKIP_UNDER_SANITIZERS();
   const auto dir = scratchDirectory("repro-fig3");
   const auto result = runCli("repro fig3 --quick --out '" + (dir / "f3").string() + "'", dir);
   ASSERT_EQ(result.exitCode, 0) << result.err;
@@ -33,7 +37,7 @@ TEST(CliRepro, Fig3QuickWritesBothCasesAndAReport) {
 }
 
 TEST(CliRepro, Fig10_11QuickWritesTableFourAndHeadline) {
-  skipUnderSanitizers();
+  SKIP_UNDER_SANITIZERS();
   const auto dir = scratchDirectory("repro-fig10");
   const auto result = runCli("repro fig10-11 --quick --runs 1 --threads 2 --out '" + (dir / "f10").string() + "'", dir);
   ASSERT_EQ(result.exitCode, 0) << result.err;
