@@ -84,6 +84,22 @@ void BM_FadingDrawsProductMethod(benchmark::State& state) {
   state.counters["draws_per_s"] = benchmark::Counter(4096.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// One step's fading of an N-UAV swarm: N rows of N draws (m = 2, product method).
+void BM_FadingDrawsSwarmStep(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const GammaSampler sampler(2.0, 0.5);
+  std::vector<double> row(n);
+  Rng rng(3);
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < n; ++j) {
+      sampler.fill(rng, row);
+      benchmark::DoNotOptimize(row.data());
+    }
+  }
+  state.counters["draws_per_s"] =
+      benchmark::Counter(static_cast<double>(n) * static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void BM_FadingDrawsGeneralMethod(benchmark::State& state) {
   const GammaSampler sampler(2.0, 0.5);
   std::vector<double> out(4096);
@@ -113,6 +129,7 @@ BENCHMARK(BM_LinkTermsFadedGains)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchma
 BENCHMARK(BM_ChannelStepNoFading)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ChannelStepFading)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FadingDrawsProductMethod)->Arg(1)->Arg(2)->Arg(5);
+BENCHMARK(BM_FadingDrawsSwarmStep)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FadingDrawsGeneralMethod);
 BENCHMARK(BM_FadingDrawsNonInteger);
 BENCHMARK_MAIN();
