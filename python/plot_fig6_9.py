@@ -106,25 +106,65 @@ def main(directory):
         fig.savefig(os.path.join(directory, filename), dpi=130)
         plt.close(fig)
 
-    # Fig. 9b: distances and mean gains against time (constant here: geometry held over the slot).
-    fig, axes = plt.subplots(1, n, figsize=(6 * n, 4.2), squeeze=False)
-    for ax, slot in zip(axes[0], slots):
+    # Fig. 9b: distances and mean gains against time (the engine's predicted
+    # geometry for a time-varying slot; flat for held and constructed slots),
+    # their relative change, and the power at the Fig. 9a levels with the
+    # geometry as predicted and frozen at t = 0.
+    fig, axes = plt.subplots(3, n, figsize=(6 * n, 11.5), squeeze=False)
+    for k, slot in enumerate(slots):
         header, data = read_csv(os.path.join(directory, slot["id"], "geometry.csv"))
         col = {h: i for i, h in enumerate(header)}
-        ax.plot(data[:, 0], data[:, col["d_link_m"]], "r-", label="d(X_i, X_i') of the representative link")
-        ax.plot(data[:, 0], data[:, col["d_nearest_mean_m"]], "r--", label="mean nearest-neighbour distance")
+        t = data[:, 0]
+        varying = slot.get("time_varying", False)
+        ax = axes[0][k]
+        ax.plot(t, data[:, col["d_link_m"]], "r-", label="d(X_i, X_i') of the representative link, g^(-1/alpha)")
+        top = data[:, col["d_link_m"]].max()
+        if "d_nearest_mean_m" in col:
+            ax.plot(t, data[:, col["d_nearest_mean_m"]], "r--", label="mean nearest-neighbour distance")
+            top = max(top, data[:, col["d_nearest_mean_m"]].max())
         ax.set_xlabel("t (s)")
         ax.set_ylabel("distance (m)", color="r")
-        ax.set_ylim(0, 1.3 * data[:, col["d_nearest_mean_m"]].max())
+        ax.set_ylim(0, 1.3 * top)
         twin = ax.twinx()
-        twin.semilogy(data[:, 0], data[:, col["g_bar_uav"]], "b-", label="g-bar^U")
-        twin.semilogy(data[:, 0], data[:, col["g_bar_jammer"]], "k-", label="g-bar^J")
+        twin.semilogy(t, data[:, col["g_bar_uav"]], "b-", label="g-bar^U")
+        twin.semilogy(t, data[:, col["g_bar_jammer"]], "k-", label="g-bar^J")
         twin.set_ylabel("mean channel gain")
         lines = ax.get_legend_handles_labels()
         more = twin.get_legend_handles_labels()
         ax.legend(lines[0] + more[0], lines[1] + more[1], fontsize=7, loc="center left")
-        ax.set_title(slot_title(slot) + " (geometry held constant)")
-    fig.suptitle("Fig. 9b: nearest-neighbour distance and mean gains vs time", fontsize=10)
+        ax.set_title(slot_title(slot) + ("" if varying else " (geometry held constant)"), fontsize=9)
+
+        ax = axes[1][k]
+        for name, style, label in [("d_link_m", "r-", "d_link"), ("g_bar_uav", "b-", "g-bar^U"),
+                                   ("g_bar_jammer", "k-", "g-bar^J"), ("kappa", "g--", "kappa")]:
+            series = data[:, col[name]]
+            ax.plot(t, series / series[0], style, label=label)
+        ax.axhline(1.0, color="0.7", lw=0.8)
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("value / value at t = 0")
+        ax.legend(fontsize=7)
+        ax.set_title("relative change over the slot", fontsize=9)
+
+        ax = axes[2][k]
+        ax.plot(t, data[:, col["p_levels_w"]], "m-", label="p at the Fig. 9a levels (mean), geometry as predicted")
+        ax.plot(t, data[:, col["p_levels_frozen_w"]], "c--", label="the same, geometry frozen at t = 0")
+        ax.plot(t, data[:, col["p_bar_w"]], "m:", lw=0.9, label="p-bar, geometry as predicted")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("power (W)")
+        test = slot.get("fig9b", {})
+        series = {s["name"]: s for s in test.get("series", [])}
+        if varying and series:
+            def r(name):
+                value = series[name]["r_increments"]
+                return "n/a" if value is None else f"{value:.2f}"
+            frozen = test["total_variation_p_levels_frozen_w"]
+            total = test["total_variation_p_levels_w"]
+            ax.set_title(f"r(increments of p, of d_link / g-bar^U / g-bar^J) = {r('d_link')} / {r('g-bar^U')} / "
+                         f"{r('g-bar^J')}; TV frozen/predicted = {frozen / total if total > 0 else 0:.2f}", fontsize=8)
+        else:
+            ax.set_title("power at the Fig. 9a levels (constant geometry)", fontsize=9)
+        ax.legend(fontsize=7)
+    fig.suptitle("Fig. 9b: nearest-neighbour distance and mean gains vs time " + suffix, fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(directory, "fig9b_geometry.png"), dpi=130)
     plt.close(fig)
