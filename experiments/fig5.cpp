@@ -44,7 +44,8 @@ int run(const CommonOptions& options) {
                           aggregates[0].meanInterference.mean <= aggregates[2].meanInterference.mean;
   const bool overlapping = aggregates[0].meanInterferenceDbm.high >= aggregates[1].meanInterferenceDbm.low &&
                            aggregates[1].meanInterferenceDbm.high >= aggregates[0].meanInterferenceDbm.low;
-  report += std::string("\nVerdict: CETA ") + (cetaLowest ? "has" : "does not have") +
+  report += std::string("\n**Verdict:** ") + (cetaLowest && !overlapping ? "reproduced" : "differs") + ": CETA " +
+            (cetaLowest ? "has" : "does not have") +
             " the lowest mean interference here" +
             (overlapping ? " (the CETA and k-means intervals overlap)" : "") + ".\n\n![Fig. 5](fig5.png)\n";
   io::writeJson(out / "fig5.json", json);

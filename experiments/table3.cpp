@@ -236,7 +236,10 @@ int runTable3(const Options& options) {
   io::writeJson(directory / "summary.json", summary);
 
   std::string markdown = "# Table III: sub-swarm division (SPEC §7, T3)\n\n";
-  markdown += "Scenario `" + scenario.config.name + "` (" + options.scenario + "), seed " + std::to_string(seed) +
+  std::string scenarioFile = options.scenario;
+  const std::string sourcePrefix = std::string(SWARMTRACK_SOURCE_DIR) + "/";
+  if (scenarioFile.rfind(sourcePrefix, 0) == 0) scenarioFile = scenarioFile.substr(sourcePrefix.size());
+  markdown += "Scenario `" + scenario.config.name + "` (" + scenarioFile + "), seed " + std::to_string(seed) +
               ", " + std::to_string(options.runs) + " deployments of N = " + std::to_string(scenario.uavCount()) +
               " UAVs into M = " + std::to_string(groups) +
               " sub-swarms; every method sees the same deployments. Ours: mean [95 % confidence interval of the "
