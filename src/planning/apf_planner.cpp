@@ -68,18 +68,8 @@ ApfPlanner::ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& 
 }
 
 PlannerMemory ApfPlanner::initialMemory(int uavCount) const {
-  const auto n = static_cast<std::size_t>(uavCount);
-  PlannerMemory memory;
-  memory.previousDirection = Points::Zero(uavCount, 3);
-  memory.recent.assign(n, {});
+  PlannerMemory memory = PlannerMemory::sized(uavCount);
   for (auto& ring : memory.recent) ring.reserve(static_cast<std::size_t>(window_));
-  memory.recentHead.assign(n, 0);
-  memory.balanceEvents.assign(n, 0);
-  memory.paths.assign(n, {});
-  memory.pathCursor.assign(n, 0);
-  memory.escapeRemaining.assign(n, 0);
-  memory.escapeDirection = Points::Zero(uavCount, 3);
-  memory.planStatus.assign(n, 0);
   return memory;
 }
 

@@ -21,17 +21,8 @@ SamplingPlanner::SamplingPlanner(std::string_view name, const config::PlanningCo
     : name_(name), rrt_(config.rrt), search_(search) {}
 
 PlannerMemory SamplingPlanner::initialMemory(int uavCount) const {
-  const auto n = static_cast<std::size_t>(uavCount);
-  PlannerMemory memory;
-  memory.previousDirection = Points::Zero(uavCount, 3);
-  memory.recent.assign(n, {});
-  memory.recentHead.assign(n, 0);
-  memory.balanceEvents.assign(n, 0);
-  memory.paths.assign(n, {});
-  memory.pathCursor.assign(n, 0);
-  memory.escapeRemaining.assign(n, 0);
-  memory.escapeDirection = Points::Zero(uavCount, 3);
-  memory.planStatus.assign(n, kPlanNone);
+  PlannerMemory memory = PlannerMemory::sized(uavCount);
+  memory.planStatus.assign(static_cast<std::size_t>(uavCount), kPlanNone);
   return memory;
 }
 

@@ -47,6 +47,9 @@ struct PlannerMemory {
   Points escapeDirection;            ///< APF: N x 3 escape direction e of the current escape (tangent escape)
   std::vector<int> planStatus;       ///< sampling planners: 0 not planned, 1 exact, 2 approximate, 3 failed (holds)
   CellList cells;                    ///< scratch neighbour grid (rebuilt each step), kept to avoid re-allocation
+
+  /// Every per-UAV field sized for `uavCount` UAVs and zeroed (no history, no path, no escape).
+  static PlannerMemory sized(int uavCount);
 };
 
 /// Moves every UAV at most L per step.
