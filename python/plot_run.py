@@ -18,7 +18,8 @@ from matplotlib.patches import Rectangle  # noqa: E402
 def read_csv(path):
     with open(path) as handle:
         rows = list(csv.DictReader(handle))
-    return {key: np.array([float(row[key]) for row in rows]) for key in rows[0]} if rows else {}
+    # Empty cells (e.g. SINR at a step where no link transmits) read as NaN.
+    return {key: np.array([float(row[key]) if row[key] != "" else np.nan for row in rows]) for key in rows[0]} if rows else {}
 
 
 def load_yaml_obstacles(path):

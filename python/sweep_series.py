@@ -8,7 +8,8 @@ import numpy as np
 def load_column(path, name):
     with open(path) as handle:
         reader = csv.DictReader(handle)
-        return np.array([float(row[name]) for row in reader])
+        # Empty cells (SINR at a step where no link transmits) read as NaN and are left out of means.
+        return np.array([float(row[name]) if row[name] != "" else np.nan for row in reader])
 
 
 def mean_series(run_glob, column, linear_to_db=False):

@@ -154,6 +154,8 @@ RunResult Engine::run(const RunOptions& options) const {
 
     // (b) power: solve each channel's slot.
     std::vector<SlotRecord> slotRecords(static_cast<std::size_t>(channels));
+    // A channel with fewer than two UAVs has no link: nothing to solve, its UAVs stay silent.
+    std::vector<unsigned char> planned(static_cast<std::size_t>(channels), 0);
     for (int c = 0; c < channels; ++c) {
       std::vector<double> channelEnergies;
       for (int i = 0; i < n; ++i) {
@@ -161,6 +163,13 @@ RunResult Engine::run(const RunOptions& options) const {
       }
       slotRecords[static_cast<std::size_t>(c)].slot = slot;
       slotRecords[static_cast<std::size_t>(c)].channel = c;
+      const auto& channelGeometry = geometry[static_cast<std::size_t>(c)];
+      if (channelGeometry.population < 2 ||
+          std::any_of(channelGeometry.linkGain.begin(), channelGeometry.linkGain.end(), [](double g) { return !(g > 0.0); })) {
+        slotRecords[static_cast<std::size_t>(c)].power.note = "no link on this channel: not solved, its UAVs are silent";
+        continue;
+      }
+      planned[static_cast<std::size_t>(c)] = 1;
       slotRecords[static_cast<std::size_t>(c)].power =
           policies[static_cast<std::size_t>(c)]->planSlot(geometry[static_cast<std::size_t>(c)], channelEnergies);
       if (options.onSlotPlanned) {
@@ -195,7 +204,12 @@ RunResult Engine::run(const RunOptions& options) const {
         const double ownGain =
             params.nakagamiOmega *
             pathGainFromSquared((s.world.uavs.row(i) - s.world.uavs.row(j)).squaredNorm(), params.alpha, params.dRef);
-        const auto& policy = *policies[static_cast<std::size_t>(params.perSubswarm ? s.channel[i] : 0)];
+        const auto channelIndex = static_cast<std::size_t>(params.perSubswarm ? s.channel[i] : 0);
+        if (planned[channelIndex] == 0) {  // e.g. moved by a re-association onto a channel not solved this slot
+          s.power[i] = 0.0;
+          continue;
+        }
+        const auto& policy = *policies[channelIndex];
         s.power[i] = policy.powerFromComponents(y, energy.energies()[i], ownGain, s.interferenceUav[i], s.jamming[i]);
       }
       channelModel.evaluateWithReceivers(s.world.uavs, s.world.jammers, s.power, s.channel, fadingRng, s.links);
@@ -310,11 +324,15 @@ RunResult Engine::run(const RunOptions& options) const {
   double interference = 0.0;
   double jamming = 0.0;
   double sinrDb = 0.0;
+  int sinrSteps = 0;  // steps with at least one transmitting link (SINR is undefined otherwise)
   double outage = 0.0;
   for (const auto& record : result.steps) {
     interference += record.channel.meanInterference;
     jamming += record.channel.meanJamming;
-    sinrDb += record.channel.meanSinrDb;
+    if (record.channel.transmitting > 0) {
+      sinrDb += record.channel.meanSinrDb;
+      ++sinrSteps;
+    }
     outage += record.channel.outageFraction;
   }
   const double count = static_cast<double>(std::max<std::size_t>(result.steps.size(), 1));
@@ -322,7 +340,7 @@ RunResult Engine::run(const RunOptions& options) const {
   summary.meanInterferenceDbm = wattsToDbm(summary.meanInterference);
   summary.meanJamming = jamming / count;
   summary.meanJammingDbm = wattsToDbm(summary.meanJamming);
-  summary.meanSinrDb = sinrDb / count;
+  summary.meanSinrDb = sinrSteps > 0 ? sinrDb / sinrSteps : 0.0;
   summary.meanOutage = outage / count;
   summary.finalKRep = s.gains.kRep;
   summary.finalKJam = s.gains.kJam;

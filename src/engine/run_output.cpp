@@ -53,12 +53,19 @@ void writeRun(const std::filesystem::path& directory, const RunResult& result) {
                   "reassociated", "switches", "collisions_uav_uav", "collisions_uav_obstacle",
                   "collisions_uav_jammer"});
   for (const auto& r : result.steps) {
-    steps.row({static_cast<double>(r.step), r.time, r.channel.meanInterference, r.channel.meanInterferenceDbm,
-               r.channel.meanInterferenceUav, r.channel.meanJamming, r.channel.meanSinrDb, r.channel.meanSinrLinear,
-               r.channel.outageFraction, r.channel.silentFraction, r.meanPower, r.meanEnergy, r.kRep, r.kJam,
-               r.meanTargetDistance, r.withinReach, static_cast<double>(r.reassociated),
-               static_cast<double>(r.switches), static_cast<double>(r.collisionsUavUav),
-               static_cast<double>(r.collisionsUavObstacle), static_cast<double>(r.collisionsUavJammer)});
+    std::vector<std::string> cells;
+    for (double v : {static_cast<double>(r.step), r.time, r.channel.meanInterference, r.channel.meanInterferenceDbm,
+                     r.channel.meanInterferenceUav, r.channel.meanJamming, r.channel.meanSinrDb,
+                     r.channel.meanSinrLinear, r.channel.outageFraction, r.channel.silentFraction, r.meanPower,
+                     r.meanEnergy, r.kRep, r.kJam, r.meanTargetDistance, r.withinReach,
+                     static_cast<double>(r.reassociated), static_cast<double>(r.switches),
+                     static_cast<double>(r.collisionsUavUav), static_cast<double>(r.collisionsUavObstacle),
+                     static_cast<double>(r.collisionsUavJammer)}) {
+      cells.push_back(io::formatCell(v));
+    }
+    // SINR is a mean over transmitting links: a step where no link transmits has none (empty cells).
+    if (r.channel.transmitting == 0) cells[6] = cells[7] = "";
+    steps.rowText(cells);
   }
   io::CsvTable slots({"slot", "channel", "kappa", "iterations", "residual", "mass_error", "converged",
                   "mean_interference_uav_w", "mean_jamming_w", "k_rep_next", "k_jam_next"});

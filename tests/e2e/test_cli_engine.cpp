@@ -180,3 +180,28 @@ TEST(Scenarios, TheFourApproachesDifferOnlyInAlgorithmLines) {
   }
   for (std::size_t k = 1; k < normalised.size(); ++k) EXPECT_EQ(normalised[0], normalised[k]);
 }
+
+TEST(CliRun, AChannelWithoutLinksIsNotSolvedAndItsUavIsSilent) {
+  const auto dir = scratchDirectory("run-lonely");
+  const auto result = runCli("run '" + data("lonely.yaml") + "' --seed 1 --quiet --out '" + (dir / "r").string() + "'", dir);
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const std::string summary = readText(dir / "r" / "summary.json");
+  EXPECT_NE(summary.find("no link on this channel"), std::string::npos) << summary;
+  expectFiniteEverywhere(dir);
+}
+
+TEST(CliRun, StepsWithoutTransmittersHaveNoSinr) {
+  // p_max = 0: nobody transmits, so SINR (a mean over transmitting links) is undefined at every step.
+  const auto dir = scratchDirectory("run-silent");
+  const auto result = runCli("run '" + data("silent.yaml") + "' --seed 1 --quiet --out '" + (dir / "r").string() + "'", dir);
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const auto steps = readCsv(dir / "r" / "steps.csv");
+  ASSERT_GT(steps.size(), 2u);
+  const std::size_t sinr = column(steps, "mean_sinr_db");
+  const std::size_t silent = column(steps, "silent_fraction");
+  for (std::size_t r = 1; r < steps.size(); ++r) {
+    EXPECT_EQ(std::stod(steps[r][silent]), 1.0);
+    EXPECT_TRUE(steps[r].size() <= sinr || steps[r][sinr].empty()) << "step " << steps[r][0];
+  }
+  expectFiniteEverywhere(dir);
+}

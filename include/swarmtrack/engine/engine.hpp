@@ -73,7 +73,7 @@ struct RunSummary {
   double meanInterferenceDbm = 0.0;  ///< dBm of that
   double meanJamming = 0.0;          ///< run mean of the per-step mean jamming I^J, W
   double meanJammingDbm = 0.0;       ///< dBm of that
-  double meanSinrDb = 0.0;           ///< run mean of the per-step mean SINR (dB)
+  double meanSinrDb = 0.0;           ///< run mean of the per-step mean SINR (dB), over steps where some link transmits
   double meanOutage = 0.0;           ///< run mean outage fraction
   double finalKRep = 0.0;
   double finalKJam = 0.0;
