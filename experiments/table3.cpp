@@ -1,10 +1,12 @@
 // `swarmtrack repro table3`: Table III (SPEC §7, T3). CETA (both tie rules),
 // k-means (both inits) and FCM on the same deployments: iterations, SSE
 // (eq. 35), silhouette (eq. 36), beside the paper's numbers.
+#include "common.hpp"
 #include "registry.hpp"
 
 #include "swarmtrack/association/comparison.hpp"
 #include "swarmtrack/core/config/scenario.hpp"
+#include "swarmtrack/core/statistics.hpp"
 #include "swarmtrack/io/output.hpp"
 
 #include <algorithm>
@@ -35,15 +37,6 @@ PaperRow paperRow(const std::string& clusterer) {
 }
 
 // Student-t 0.975 quantile (Cornish-Fisher series in 1/nu; < 0.2 % off for nu >= 3).
-double tQuantile975(double nu) {
-  const double z = 1.959963984540054;
-  const double z3 = z * z * z;
-  const double z5 = z3 * z * z;
-  const double z7 = z5 * z * z;
-  return z + (z3 + z) / (4 * nu) + (5 * z5 + 16 * z3 + 3 * z) / (96 * nu * nu) +
-         (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * nu * nu * nu);
-}
-
 // Linear-interpolation percentile (numpy's default).
 double percentile(std::vector<double> values, double p) {
   std::sort(values.begin(), values.end());
@@ -63,17 +56,12 @@ struct Summary {
 };
 
 Summary summarize(const std::vector<double>& values) {
+  const MeanInterval interval = meanInterval(values);
   Summary s;
-  const auto n = static_cast<double>(values.size());
-  for (double v : values) s.mean += v;
-  s.mean /= n;
-  if (values.size() > 1) {
-    for (double v : values) s.sd += (v - s.mean) * (v - s.mean);
-    s.sd = std::sqrt(s.sd / (n - 1));
-  }
-  const double half = values.size() > 1 ? tQuantile975(n - 1) * s.sd / std::sqrt(n) : 0.0;
-  s.ciLow = s.mean - half;
-  s.ciHigh = s.mean + half;
+  s.mean = interval.mean;
+  s.sd = interval.sd;
+  s.ciLow = interval.low;
+  s.ciHigh = interval.high;
   s.p025 = percentile(values, 2.5);
   s.p975 = percentile(values, 97.5);
   return s;
@@ -84,21 +72,13 @@ nlohmann::json toJson(const Summary& s) {
       {"mean", s.mean}, {"sd", s.sd}, {"ci95_of_mean", {s.ciLow, s.ciHigh}}, {"percentile_2.5_97.5", {s.p025, s.p975}}};
 }
 
-std::string fixed(double value, int digits) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(digits);
-  out << value;
-  return out.str();
-}
-
 std::string withInterval(const Summary& s, double scale, int digits) {
-  return fixed(s.mean * scale, digits) + " [" + fixed(s.ciLow * scale, digits) + ", " +
-         fixed(s.ciHigh * scale, digits) + "]";
+  return formatNumber(s.mean * scale, digits) + " [" + formatNumber(s.ciLow * scale, digits) + ", " +
+         formatNumber(s.ciHigh * scale, digits) + "]";
 }
 
 std::string range(const Summary& s, double scale, int digits) {
-  return fixed(s.p025 * scale, digits) + " – " + fixed(s.p975 * scale, digits);
+  return formatNumber(s.p025 * scale, digits) + " – " + formatNumber(s.p975 * scale, digits);
 }
 
 struct Options {
@@ -210,13 +190,13 @@ int runTable3(const Options& options) {
                      {"silhouette_percent", dSc},
                      {"within_10_percent", std::abs(dSse) <= 10.0 && std::abs(dSc) <= 10.0}};
     }
-    table += "| " + settings[m].label + " | " + fixed(paper.iterations, 0) + " | " + withInterval(it, 1.0, 2) + " | " +
-             fixed(paper.sse * 1e-3, 4) + " | " + withInterval(e, 1e-3, 4) + " | " + fixed(paper.silhouette, 4) +
+    table += "| " + settings[m].label + " | " + formatNumber(paper.iterations, 0) + " | " + withInterval(it, 1.0, 2) + " | " +
+             formatNumber(paper.sse * 1e-3, 4) + " | " + withInterval(e, 1e-3, 4) + " | " + formatNumber(paper.silhouette, 4) +
              " | " + withInterval(c, 1.0, 4) + " |\n";
     spread += "| " + settings[m].label + " | " + range(it, 1.0, 0) + " | " + range(e, 1e-3, 3) + " | " +
-              range(c, 1.0, 3) + " | " + (grouped ? fixed(100.0 * missed / runs, 1) + " %" : "–") + " | " +
-              (grouped ? fixed(100.0 * recovered / runs, 1) + " %" : "–") + " | " +
-              (ceta ? fixed(ties / runs, 2) : "–") + " | " + (ceta ? fixed(100.0 * multiTop / runs, 1) + " %" : "–") +
+              range(c, 1.0, 3) + " | " + (grouped ? formatNumber(100.0 * missed / runs, 1) + " %" : "–") + " | " +
+              (grouped ? formatNumber(100.0 * recovered / runs, 1) + " %" : "–") + " | " +
+              (ceta ? formatNumber(ties / runs, 2) : "–") + " | " + (ceta ? formatNumber(100.0 * multiTop / runs, 1) + " %" : "–") +
               " |\n";
   }
 
@@ -249,9 +229,9 @@ int runTable3(const Options& options) {
               "nearest the M centres come from fewer than M launch groups):\n\n" +
               spread;
   markdown += "\nk-means (kmeans++) vs the paper's k-means row: SSE " +
-              fixed(calibration["sse_percent"].get<double>(), 1) + " %, SC " +
-              fixed(calibration["silhouette_percent"].get<double>(), 1) + " %.\n";
-  markdown += "Clustering and metrics took " + fixed(seconds, 2) + " s.\n";
+              formatNumber(calibration["sse_percent"].get<double>(), 1) + " %, SC " +
+              formatNumber(calibration["silhouette_percent"].get<double>(), 1) + " %.\n";
+  markdown += "Clustering and metrics took " + formatNumber(seconds, 2) + " s.\n";
   // Verdict, from the numbers above: the paper ranks CETA first on SSE and SC.
   if (byLabel.count("ceta (index)") != 0 && byLabel.count("kmeans (kmeans++)") != 0 && byLabel.count("fcm") != 0) {
     const auto& [cetaSse, cetaSc] = byLabel.at("ceta (index)");
@@ -260,12 +240,12 @@ int runTable3(const Options& options) {
     const bool sseBest = cetaSse.ciHigh < kmSse.ciLow && cetaSse.ciHigh < fcmSse.ciLow;
     const bool scBest = cetaSc.ciLow > kmSc.ciHigh && cetaSc.ciLow > fcmSc.ciHigh;
     markdown += std::string("\n**Verdict:** ") + (sseBest && scBest ? "reproduced" : "differs") +
-                ". CETA (index) has SSE " + fixed(cetaSse.mean * 1e-3, 3) + "e3 against k-means++ " +
-                fixed(kmSse.mean * 1e-3, 3) + "e3 and FCM " + fixed(fcmSse.mean * 1e-3, 3) + "e3, and SC " +
-                fixed(cetaSc.mean, 3) + " against " + fixed(kmSc.mean, 3) + " and " + fixed(fcmSc.mean, 3) +
+                ". CETA (index) has SSE " + formatNumber(cetaSse.mean * 1e-3, 3) + "e3 against k-means++ " +
+                formatNumber(kmSse.mean * 1e-3, 3) + "e3 and FCM " + formatNumber(fcmSse.mean * 1e-3, 3) + "e3, and SC " +
+                formatNumber(cetaSc.mean, 3) + " against " + formatNumber(kmSc.mean, 3) + " and " + formatNumber(fcmSc.mean, 3) +
                 (sseBest && scBest ? ": best on both, as in the paper" : ": not significantly best on both, unlike the paper") +
-                ". Iterations: CETA 1 as in the paper; k-means " + fixed(iterationsByLabel["kmeans (kmeans++)"], 1) +
-                " and FCM " + fixed(iterationsByLabel["fcm"], 1) +
+                ". Iterations: CETA 1 as in the paper; k-means " + formatNumber(iterationsByLabel["kmeans (kmeans++)"], 1) +
+                " and FCM " + formatNumber(iterationsByLabel["fcm"], 1) +
                 " against the paper's 19 and 70 (our Lloyd and FCM stop at convergence; scikit-learn agrees with our "
                 "k-means count). The k-means++ row matches the paper's k-means row within a few per cent (the "
                 "deployment was calibrated to it, SPEC §1).\n";

@@ -6,8 +6,8 @@
 namespace swarmtrack {
 
 double studentT975(int df) {
-  // Exact table to 30 degrees of freedom, then the Cornish-Fisher expansion
-  // (error < 1e-4 beyond 30).
+  // Exact table to 30 degrees of freedom, then the Cornish-Fisher expansion to
+  // third order (error < 1e-5 beyond 30).
   static constexpr std::array<double, 30> table = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
                                                    2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
                                                    2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
@@ -15,8 +15,12 @@ double studentT975(int df) {
   if (df <= 0) return 0.0;
   if (df <= 30) return table[static_cast<std::size_t>(df - 1)];
   const double z = 1.959963984540054;
+  const double z3 = z * z * z;
+  const double z5 = z3 * z * z;
+  const double z7 = z5 * z * z;
   const double v = df;
-  return z + (z * z * z + z) / (4 * v) + (5 * std::pow(z, 5) + 16 * z * z * z + 3 * z) / (96 * v * v);
+  return z + (z3 + z) / (4 * v) + (5 * z5 + 16 * z3 + 3 * z) / (96 * v * v) +
+         (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v);
 }
 
 MeanInterval meanInterval(std::span<const double> values) {
