@@ -32,12 +32,12 @@ struct RunState {
   LinkState links;
 };
 
-Points goalsOf(const Association& association, const Points& targets) {
-  Points goals(static_cast<Eigen::Index>(association.targetOfUav.size()), 3);
+// Each UAV's target position; `goals` keeps its storage between calls.
+void goalsOf(const Association& association, const Points& targets, Points& goals) {
+  goals.resize(static_cast<Eigen::Index>(association.targetOfUav.size()), 3);
   for (std::size_t i = 0; i < association.targetOfUav.size(); ++i) {
     goals.row(static_cast<Eigen::Index>(i)) = targets.row(association.targetOfUav[i]);
   }
-  return goals;
 }
 
 int countSwitches(const std::vector<int>& before, const std::vector<int>& after) {
@@ -75,7 +75,7 @@ RunResult Engine::run(const RunOptions& options) const {
   s.channel = channelLabels(params, s.association.subswarm, static_cast<std::size_t>(n));
   EnergyBook energy(cfg.power, drawEnergyBudgets(static_cast<std::size_t>(n), cfg.power.energy_max, energyRng));
   s.power.assign(static_cast<std::size_t>(n), 0.0);
-  s.estimates = goalsOf(s.association, s.world.targets);
+  goalsOf(s.association, s.world.targets, s.estimates);
   s.memory = planner_->initialMemory(n);
   s.gains = PlannerGains{cfg.planning.k_rep, cfg.planning.k_jam};
 
@@ -96,6 +96,8 @@ RunResult Engine::run(const RunOptions& options) const {
   input.holdRadius = cfg.world.d_max;
   Points next;
   Points goals;
+  Points truth;                          // each UAV's true target position this step
+  std::vector<unsigned char> received;   // stale_on_outage: received a packet this step
 
   auto recordTrajectory = [&](int step) {
     if (!options.recordTrajectories) return;
@@ -143,7 +145,7 @@ RunResult Engine::run(const RunOptions& options) const {
           g.meanGainJammer.push_back(gains.meanGainJammer);
           g.population = std::max(g.population, gains.population);
         }
-        goals = goalsOf(s.association, targets);
+        goalsOf(s.association, targets, goals);
         predictInput.uavs = &uavs;
         predictInput.goals = &goals;
         predictInput.jammers = &jammers;
@@ -218,12 +220,12 @@ RunResult Engine::run(const RunOptions& options) const {
       record.channel = summarize(s.links, params.sinrThreshold);
 
       // 3. knowledge refresh
-      const Points truth = goalsOf(s.association, s.world.targets);
+      goalsOf(s.association, s.world.targets, truth);
       if (!staleInfo) {
         s.estimates = truth;
       } else {
         const double senseRadius2 = cfg.engine.sense_radius * cfg.engine.sense_radius;
-        std::vector<unsigned char> received(static_cast<std::size_t>(n), 0);
+        received.assign(static_cast<std::size_t>(n), 0);
         for (int i = 0; i < n; ++i) {
           const Index j = s.links.receiver[i];
           if (j != kNoIndex && s.power[i] > 0.0 && s.links.sinr[i] >= params.sinrThreshold) received[j] = 1;
@@ -277,11 +279,11 @@ RunResult Engine::run(const RunOptions& options) const {
       }
 
       // 7. completion check: every UAV within d_max of its (true) target
-      const Points targetsNow = goalsOf(s.association, s.world.targets);
+      if (record.reassociated != 0) goalsOf(s.association, s.world.targets, truth);  // targets changed
       double distanceSum = 0.0;
       int within = 0;
       for (int i = 0; i < n; ++i) {
-        const double d = (s.world.uavs.row(i) - targetsNow.row(i)).norm();
+        const double d = (s.world.uavs.row(i) - truth.row(i)).norm();
         distanceSum += d;
         within += d <= cfg.world.d_max ? 1 : 0;
       }
