@@ -22,11 +22,11 @@ namespace {
 struct RunState {
   WorldState world;
   Association association;
-  std::vector<int> channel;          // channel label per UAV
-  std::vector<double> power;           // p_i this step
+  std::vector<int> channel;             // channel label per UAV
+  std::vector<double> power;            // p_i this step
   std::vector<double> interferenceUav;  // last measured I^U per link
   std::vector<double> jamming;          // last measured I^J per link
-  Points estimates;                  // each UAV's knowledge of its target's position
+  Points estimates;                     // each UAV's knowledge of its target's position
   PlannerMemory memory;
   PlannerGains gains;
   LinkState links;
@@ -39,6 +39,19 @@ void goalsOf(const Association& association, const Points& targets, Points& goal
     goals.row(static_cast<Eigen::Index>(i)) = targets.row(association.targetOfUav[i]);
   }
 }
+
+// The slot as the prediction flew it. Under perfect information and without a
+// re-association the execution flies exactly this path (same inputs, the same
+// planner, a copy of the same stream), so it takes these moves and receivers
+// instead of computing them twice.
+struct PredictedPath {
+  std::vector<Points> uavs;                   // positions before sub-slot y's move, y = 0..Y
+  std::vector<Points> goals;                  // the goals of sub-slot y's move
+  std::vector<Points> jammers;                // the jammers at sub-slot y's move
+  std::vector<std::vector<Index>> receivers;  // nearest receivers before sub-slot y's move
+  PlannerMemory memoryAfter;                  // planner memory after the Y moves
+  Rng rngAfter;                               // planner stream after the Y moves
+};
 
 int countSwitches(const std::vector<int>& before, const std::vector<int>& after) {
   int switches = 0;
@@ -96,8 +109,8 @@ RunResult Engine::run(const RunOptions& options) const {
   input.holdRadius = cfg.world.d_max;
   Points next;
   Points goals;
-  Points truth;                          // each UAV's true target position this step
-  std::vector<unsigned char> received;   // stale_on_outage: received a packet this step
+  Points truth;                         // each UAV's true target position this step
+  std::vector<unsigned char> received;  // stale_on_outage: received a packet this step
 
   auto recordTrajectory = [&](int step) {
     if (!options.recordTrajectories) return;
@@ -114,7 +127,11 @@ RunResult Engine::run(const RunOptions& options) const {
   int step = 0;
   int totalSwitches = 0;
   bool completed = false;
-  std::vector<Index> predictedReceivers;
+  PredictedPath path;
+  path.uavs.resize(static_cast<std::size_t>(subslots) + 1);
+  path.goals.resize(static_cast<std::size_t>(subslots));
+  path.jammers.resize(static_cast<std::size_t>(subslots));
+  path.receivers.resize(static_cast<std::size_t>(subslots));
   for (int slot = 0; step < maxSteps && !completed; ++slot) {
     energy.beginSlot();
 
@@ -126,33 +143,52 @@ RunResult Engine::run(const RunOptions& options) const {
       g.stepDuration = dt;
     }
     {
-      Points uavs = s.world.uavs;
-      PlannerMemory memory = s.memory;
-      Rng predictRng = plannerRng;  // a copy: prediction must not shift the run's stream
-      Points targets;
-      Points jammers;
+      WorldState ahead = s.world;  // targets advance exactly as the execution advances them
+      path.memoryAfter = s.memory;
+      path.rngAfter = plannerRng;  // a copy: prediction must not shift the run's stream
       PlanningInput predictInput = input;
       predictInput.gains = s.gains;
+      path.uavs[0] = s.world.uavs;
       for (int y = 0; y < subslots; ++y) {
-        s.world.predictTargets(y + 1, dt, targets, jammers);
-        findReceivers(uavs, s.channel, predictedReceivers);
+        const auto k = static_cast<std::size_t>(y);
+        ahead.advanceTargets(dt);
+        path.jammers[k] = ahead.jammers;
+        findReceivers(path.uavs[k], s.channel, path.receivers[k]);
         for (int c = 0; c < channels; ++c) {
-          const MeanFieldGains gains =
-              exactMeanGains(uavs, jammers, predictedReceivers, s.channel, params.perSubswarm ? c : -1, params);
+          const MeanFieldGains gains = exactMeanGains(path.uavs[k], ahead.jammers, path.receivers[k], s.channel,
+                                                      params.perSubswarm ? c : -1, params);
           auto& g = geometry[static_cast<std::size_t>(c)];
           g.linkGain.push_back(gains.linkGain);
           g.meanGainUav.push_back(gains.meanGainUav);
           g.meanGainJammer.push_back(gains.meanGainJammer);
           g.population = std::max(g.population, gains.population);
         }
-        goalsOf(s.association, targets, goals);
-        predictInput.uavs = &uavs;
-        predictInput.goals = &goals;
-        predictInput.jammers = &jammers;
-        planner_->step(predictInput, memory, next, predictRng);
-        uavs = next;
+        goalsOf(s.association, ahead.targets, path.goals[k]);
+        predictInput.uavs = &path.uavs[k];
+        predictInput.goals = &path.goals[k];
+        predictInput.jammers = &path.jammers[k];
+        planner_->step(predictInput, path.memoryAfter, path.uavs[k + 1], path.rngAfter);
       }
     }
+    // The execution reuses the predicted moves while its inputs are the
+    // predicted ones (same positions, goals, jammers, gains and channels):
+    // `followed` moves of this slot are taken from `path`, and s.memory and
+    // plannerRng stand at the slot start until `leavePath` catches them up.
+    bool following = options.reusePrediction;
+    int followed = 0;
+    auto leavePath = [&] {
+      if (!following) return;
+      following = false;
+      for (int k = 0; k < followed; ++k) {
+        const auto kk = static_cast<std::size_t>(k);
+        PlanningInput replay = input;
+        replay.gains = s.gains;
+        replay.uavs = &path.uavs[kk];
+        replay.goals = &path.goals[kk];
+        replay.jammers = &path.jammers[kk];
+        planner_->step(replay, s.memory, next, plannerRng);
+      }
+    };
 
     // (b) power: solve each channel's slot.
     std::vector<SlotRecord> slotRecords(static_cast<std::size_t>(channels));
@@ -167,8 +203,10 @@ RunResult Engine::run(const RunOptions& options) const {
       slotRecords[static_cast<std::size_t>(c)].channel = c;
       const auto& channelGeometry = geometry[static_cast<std::size_t>(c)];
       if (channelGeometry.population < 2 ||
-          std::any_of(channelGeometry.linkGain.begin(), channelGeometry.linkGain.end(), [](double g) { return !(g > 0.0); })) {
-        slotRecords[static_cast<std::size_t>(c)].power.note = "no link on this channel: not solved, its UAVs are silent";
+          std::any_of(channelGeometry.linkGain.begin(), channelGeometry.linkGain.end(),
+                      [](double g) { return !(g > 0.0); })) {
+        slotRecords[static_cast<std::size_t>(c)].power.note =
+            "no link on this channel: not solved, its UAVs are silent";
         continue;
       }
       planned[static_cast<std::size_t>(c)] = 1;
@@ -196,7 +234,11 @@ RunResult Engine::run(const RunOptions& options) const {
       s.world.advanceTargets(dt);
 
       // 2. powers from each UAV's own link and last measured interference, then SINR
-      findReceivers(s.world.uavs, s.channel, s.links.receiver);
+      if (following) {
+        s.links.receiver = path.receivers[static_cast<std::size_t>(y)];
+      } else {
+        findReceivers(s.world.uavs, s.channel, s.links.receiver);
+      }
       for (int i = 0; i < n; ++i) {
         const Index j = s.links.receiver[i];
         if (j == kNoIndex) {
@@ -248,12 +290,19 @@ RunResult Engine::run(const RunOptions& options) const {
       record.meanEnergy = energySum / n;
 
       // 5. plan and move UAVs
-      input.uavs = &s.world.uavs;
-      input.goals = &s.estimates;
-      input.jammers = &s.world.jammers;
-      input.gains = s.gains;
-      planner_->step(input, s.memory, next, plannerRng);
-      s.world.uavs = next;
+      const auto k = static_cast<std::size_t>(y);
+      if (following && s.estimates == path.goals[k] && s.world.jammers == path.jammers[k]) {
+        s.world.uavs = path.uavs[k + 1];
+        ++followed;
+      } else {
+        leavePath();
+        input.uavs = &s.world.uavs;
+        input.goals = &s.estimates;
+        input.jammers = &s.world.jammers;
+        input.gains = s.gains;
+        planner_->step(input, s.memory, next, plannerRng);
+        s.world.uavs = next;
+      }
       const CollisionCounts collisions =
           countCollisions(s.world.uavs, scenario_.obstacles, s.world.jammers, cfg.world.r_collide, collisionCells);
       record.collisionsUavUav = collisions.uavUav;
@@ -262,6 +311,7 @@ RunResult Engine::run(const RunOptions& options) const {
 
       // 6. association trigger
       if (reassociationNeeded(s.association, cfg.association, s.world.uavs, s.world.targets)) {
+        leavePath();  // channels and goals change: the rest of the slot is planned live
         Association fresh = associate(*clusterer_, cfg.association, s.world.uavs, s.world.targets, associationRng);
         record.reassociated = 1;
         record.switches = countSwitches(s.association.targetOfUav, fresh.targetOfUav);
@@ -303,6 +353,13 @@ RunResult Engine::run(const RunOptions& options) const {
       result.steps.push_back(record);
       if (step % cfg.engine.trajectory_decimation == 0 || completed || step == maxSteps) recordTrajectory(step);
     }
+
+    if (following && followed == subslots) {  // the whole slot flew the predicted path
+      std::swap(s.memory, path.memoryAfter);
+      plannerRng = path.rngAfter;
+      following = false;
+    }
+    leavePath();  // a slot cut short by completion or max_steps
 
     // (d) adapt k_rep, k_jam from the slot's average interference (eqs. 31-33).
     const double averageUav = slotSteps > 0 ? slotInterferenceUav / slotSteps : 0.0;

@@ -17,7 +17,10 @@ void WorldState::advanceTargets(double dt) {
 }
 
 void WorldState::predictTargets(int steps, double dt, Points& targetsOut, Points& jammersOut) const {
-  targetsOut = targets + targetVelocities * (dt * steps);
+  // Step by step, as advanceTargets moves them, so that a prediction is
+  // bitwise what the execution will see.
+  targetsOut = targets;
+  for (int k = 0; k < steps; ++k) targetsOut += targetVelocities * dt;
   jammersOut = targetsOut + jammerOffsets;
 }
 

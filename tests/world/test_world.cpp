@@ -84,8 +84,9 @@ TEST(World, TargetsAndJammersMoveTogether) {
   EXPECT_EQ(s.step, 10);
   EXPECT_LT((s.targets - (start + s.targetVelocities * 1.0)).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((s.jammers - s.targets - offsets).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT((predictedTargets - s.targets).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT((predictedJammers - s.jammers).cwiseAbs().maxCoeff(), 1e-9);
+  // A prediction is bitwise what the execution sees (the engine relies on it).
+  EXPECT_TRUE(predictedTargets == s.targets);
+  EXPECT_TRUE(predictedJammers == s.jammers);
 }
 
 TEST(World, ClusteredDeploymentHasGroupsOfTheConfiguredSpread) {

@@ -24,20 +24,20 @@ namespace swarmtrack {
 
 /// Swarm quantities of one step.
 struct StepRecord {
-  int step = 0;                      ///< 1-based step index
-  double time = 0.0;                 ///< s
-  SwarmMetrics channel;              ///< interference, SINR, outage
-  double meanPower = 0.0;            ///< W
-  double meanEnergy = 0.0;           ///< J
-  double kRep = 0.0;                 ///< k_rep in force this step
-  double kJam = 0.0;                 ///< k_jam in force this step
-  double meanTargetDistance = 0.0;   ///< mean UAV distance to its target, m
-  double withinReach = 0.0;          ///< fraction of UAVs within d_max of their target
-  int reassociated = 0;              ///< 1 when the association was re-run this step
-  int switches = 0;                  ///< UAVs whose target changed this step
-  int collisionsUavUav = 0;          ///< pairs closer than r_collide
-  int collisionsUavObstacle = 0;     ///< UAVs inside a box
-  int collisionsUavJammer = 0;       ///< UAV-jammer pairs closer than r_collide
+  int step = 0;                     ///< 1-based step index
+  double time = 0.0;                ///< s
+  SwarmMetrics channel;             ///< interference, SINR, outage
+  double meanPower = 0.0;           ///< W
+  double meanEnergy = 0.0;          ///< J
+  double kRep = 0.0;                ///< k_rep in force this step
+  double kJam = 0.0;                ///< k_jam in force this step
+  double meanTargetDistance = 0.0;  ///< mean UAV distance to its target, m
+  double withinReach = 0.0;         ///< fraction of UAVs within d_max of their target
+  int reassociated = 0;             ///< 1 when the association was re-run this step
+  int switches = 0;                 ///< UAVs whose target changed this step
+  int collisionsUavUav = 0;         ///< pairs closer than r_collide
+  int collisionsUavObstacle = 0;    ///< UAVs inside a box
+  int collisionsUavJammer = 0;      ///< UAV-jammer pairs closer than r_collide
 };
 
 /// One slot's power solve and gain adaptation.
@@ -54,14 +54,14 @@ struct SlotRecord {
 /// A re-association event.
 struct AssociationEvent {
   int step = 0;
-  int switches = 0;       ///< UAVs whose target changed
-  bool initial = false;   ///< the association before the first step
+  int switches = 0;      ///< UAVs whose target changed
+  bool initial = false;  ///< the association before the first step
 };
 
 struct RunSummary {
   std::string scenario;
   std::uint64_t seed = 0;
-  int completionStep = 0;        ///< first step at which every UAV is within d_max (max_steps if never)
+  int completionStep = 0;  ///< first step at which every UAV is within d_max (max_steps if never)
   bool completed = false;
   int steps = 0;                 ///< steps simulated
   double averageSwitches = 0.0;  ///< target switches per UAV over the run (Table IV)
@@ -77,7 +77,7 @@ struct RunSummary {
   double meanOutage = 0.0;           ///< run mean outage fraction
   double finalKRep = 0.0;
   double finalKJam = 0.0;
-  double wallSeconds = 0.0;      ///< not part of the deterministic output
+  double wallSeconds = 0.0;  ///< not part of the deterministic output
 };
 
 /// A decimated trajectory sample.
@@ -101,6 +101,10 @@ struct RunOptions {
   std::uint64_t seed = 1;
   std::uint64_t run = 0;
   bool recordTrajectories = true;
+  /// Take the execution's moves and receivers from the slot's prediction
+  /// while its inputs match (a speed-up only: the output is byte-identical
+  /// either way, which tests check).
+  bool reusePrediction = true;
   /// Called after each slot with (steps done, max steps); may print progress.
   std::function<void(int, int)> progress;
   /// Called after each slot's power solve with (slot, channel, the predicted

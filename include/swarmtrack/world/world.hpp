@@ -34,7 +34,8 @@ struct WorldState {
 
   /// Moves targets and jammers one step of dt seconds.
   void advanceTargets(double dt);
-  /// Target and jammer positions `steps` steps ahead (deterministic).
+  /// Target and jammer positions `steps` steps ahead: bitwise what `steps`
+  /// calls of advanceTargets give.
   void predictTargets(int steps, double dt, Points& targetsOut, Points& jammersOut) const;
 };
 
