@@ -59,12 +59,72 @@ struct SubsetCloud {
   }
 };
 
-using SubsetTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SubsetCloud>, SubsetCloud,
-                                                       3, std::size_t>;
+using SubsetTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SubsetCloud>, SubsetCloud, 3, std::size_t>;
 
 // Below this many members a brute-force scan beats building a tree
 // (N = 100: the scan is ~10x faster than building and querying a KD-tree).
 constexpr std::size_t kTreeThreshold = 512;
+
+// For each slot a of the count points (x, y, z), the slot of its nearest other
+// point, the first minimum on ties (so the lower slot). Each of kLanes lanes
+// keeps the first minimum of its residue class b = lane (mod kLanes); the
+// lowest slot among the lanes holding the overall minimum is then the first
+// minimum of the whole row. Written so that the lane loop vectorises (compare
+// and blend); the clones only widen the vectors: the same IEEE operations
+// without contraction, so every clone gives the same slots.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void nearestSlots(const double* x, const double* y,
+                                                                               const double* z, std::size_t count,
+                                                                               std::size_t* nearest) {
+  constexpr std::size_t kLanes = 8;
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  const std::size_t whole = count - count % kLanes;
+  for (std::size_t a = 0; a < count; ++a) {
+    const double ax = x[a];
+    const double ay = y[a];
+    const double az = z[a];
+    double laneBest[kLanes];
+    std::size_t laneSlot[kLanes];
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      laneBest[l] = kInfinity;
+      laneSlot[l] = count;
+    }
+    for (std::size_t b = 0; b < whole; b += kLanes) {
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        const std::size_t slot = b + l;
+        const double dx = x[slot] - ax;
+        const double dy = y[slot] - ay;
+        const double dz = z[slot] - az;
+        const double d2 = slot == a ? kInfinity : dx * dx + dy * dy + dz * dz;
+        const bool better = d2 < laneBest[l];
+        laneBest[l] = better ? d2 : laneBest[l];
+        laneSlot[l] = better ? slot : laneSlot[l];
+      }
+    }
+    for (std::size_t slot = whole; slot < count; ++slot) {
+      const std::size_t l = slot - whole;
+      const double dx = x[slot] - ax;
+      const double dy = y[slot] - ay;
+      const double dz = z[slot] - az;
+      const double d2 = slot == a ? kInfinity : dx * dx + dy * dy + dz * dz;
+      if (d2 < laneBest[l]) {
+        laneBest[l] = d2;
+        laneSlot[l] = slot;
+      }
+    }
+    double best = kInfinity;
+    std::size_t bestSlot = count;
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      if (laneBest[l] < best || (laneBest[l] == best && laneSlot[l] < bestSlot)) {
+        best = laneBest[l];
+        bestSlot = laneSlot[l];
+      }
+    }
+    // Every other distance infinite (not for finite positions): the lowest
+    // other slot, as a plain first-minimum scan gives.
+    nearest[a] = bestSlot == count ? (a == 0 ? 1 : 0) : bestSlot;
+  }
+}
 
 void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::vector<Index>& receiver) {
   const std::size_t count = members.size();
@@ -74,40 +134,15 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
   }
   if (count < kTreeThreshold) {
     // Structure-of-arrays scan; the first minimum wins, so ties go to the lower index.
-    std::vector<double> x, y, z;  // three small allocations per call; the scan is O(count^2)
-    x.resize(count);
-    y.resize(count);
-    z.resize(count);
+    std::vector<double> x(count), y(count), z(count);  // small allocations per call; the scan is O(count^2)
     for (std::size_t a = 0; a < count; ++a) {
       x[a] = uavs(members[a], 0);
       y[a] = uavs(members[a], 1);
       z[a] = uavs(members[a], 2);
     }
-    std::vector<double> d2(count);
-    for (std::size_t a = 0; a < count; ++a) {
-      // Squared distances in one vectorised pass, then a branch-light argmin
-      // (the first minimum wins, so ties go to the lower index).
-      const double ax = x[a];
-      const double ay = y[a];
-      const double az = z[a];
-#pragma omp simd
-      for (std::size_t b = 0; b < count; ++b) {
-        const double dx = x[b] - ax;
-        const double dy = y[b] - ay;
-        const double dz = z[b] - az;
-        d2[b] = dx * dx + dy * dy + dz * dz;
-      }
-      d2[a] = std::numeric_limits<double>::infinity();
-      std::size_t bestSlot = 0;
-      double best = d2[0];
-      for (std::size_t b = 1; b < count; ++b) {
-        if (d2[b] < best) {
-          best = d2[b];
-          bestSlot = b;
-        }
-      }
-      receiver[static_cast<std::size_t>(members[a])] = members[bestSlot];
-    }
+    std::vector<std::size_t> nearest(count);
+    nearestSlots(x.data(), y.data(), z.data(), count, nearest.data());
+    for (std::size_t a = 0; a < count; ++a) receiver[static_cast<std::size_t>(members[a])] = members[nearest[a]];
     return;
   }
   SubsetCloud cloud{&uavs, &members};
@@ -247,9 +282,9 @@ void ChannelModel::evaluateWithReceivers(const Points& uavs, const Points& jamme
                               c.power.data() + self + 1, fading == nullptr ? nullptr : fading + self + 1,
                               count - self - 1, rx, ry, rz, params_.alpha, params_.dRef);
     receivedTotal_[j] = total * (params_.fading ? 1.0 : params_.nakagamiOmega);
-    const double jam = sumReceivedPower(jammerX_.data(), jammerY_.data(), jammerZ_.data(), jammerPower_.data(),
-                                        params_.fading ? jammerFading_.data() : nullptr, m, rx, ry, rz, params_.alpha,
-                                        params_.dRef);
+    const double jam =
+        sumReceivedPower(jammerX_.data(), jammerY_.data(), jammerZ_.data(), jammerPower_.data(),
+                         params_.fading ? jammerFading_.data() : nullptr, m, rx, ry, rz, params_.alpha, params_.dRef);
     receivedJamming_[j] = jam * (params_.fading ? 1.0 : params_.nakagamiOmega);
     // Links ending at j: their own gain uses this row's fading.
     for (int k = linksStart_[j]; k < linksStart_[j + 1]; ++k) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 using namespace swarmtrack;
@@ -64,8 +65,8 @@ TEST(Gain, KernelMatchesNaiveSum) {
     }
     EXPECT_NEAR(sumReceivedPower(x.data(), y.data(), z.data(), p.data(), nullptr, n, 0, 0, 1, alpha, 1.0), naive,
                 1e-12 * naive);
-    EXPECT_NEAR(sumReceivedPower(x.data(), y.data(), z.data(), p.data(), h.data(), n, 0, 0, 1, alpha, 1.0),
-                naiveFaded, 1e-12 * naiveFaded);
+    EXPECT_NEAR(sumReceivedPower(x.data(), y.data(), z.data(), p.data(), h.data(), n, 0, 0, 1, alpha, 1.0), naiveFaded,
+                1e-12 * naiveFaded);
   }
 }
 
@@ -101,8 +102,8 @@ TEST(Channel, HandComputedFourUavsSharedChannel) {
   EXPECT_NEAR(links.sinr[3], (0.02 / 256.0) / (interference3 + jamAtU1 + 1e-8), 1e-12);
 
   const SwarmMetrics metrics = summarize(links, std::pow(10.0, 0.3));
-  const double meanTotal = (interference0 + jamAtU1 + interference1 + jamAtU0 + interference2 + jamAtU0 +
-                            interference3 + jamAtU1) / 4.0;
+  const double meanTotal =
+      (interference0 + jamAtU1 + interference1 + jamAtU0 + interference2 + jamAtU0 + interference3 + jamAtU1) / 4.0;
   EXPECT_NEAR(metrics.meanInterference, meanTotal, 1e-15);
   EXPECT_NEAR(metrics.meanInterferenceDbm, 10.0 * std::log10(meanTotal) + 30.0, 1e-12);
   double sinrMean = 0.0;
@@ -137,7 +138,7 @@ TEST(Channel, HandComputedFourUavsPerSubswarmChannels) {
   for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(links.interferenceUav[i], 0.0);
   EXPECT_NEAR(links.jamming[0], 0.4 / 169.0, 1e-15);
   EXPECT_NEAR(links.jamming[2], 0.4 / (36.0 + 9.0) / (36.0 + 9.0), 1e-15);  // J to U3: d^2 = 45
-  EXPECT_NEAR(links.signal[2], 0.08 / (52.0 * 52.0), 1e-15);             // U2-U3: d^2 = 52
+  EXPECT_NEAR(links.signal[2], 0.08 / (52.0 * 52.0), 1e-15);                // U2-U3: d^2 = 52
   EXPECT_NEAR(links.sinr[2], (0.08 / 2704.0) / (0.4 / 2025.0 + 1e-8), 1e-12);
 }
 
@@ -225,6 +226,39 @@ TEST(Channel, NearestReceiverMatchesBruteForceOnLargeSwarm) {
   }
 }
 
+TEST(Channel, NearestReceiverScanBreaksTiesToTheLowerIndex) {
+  // Points on an integer lattice (exact squared distances, many ties), in a
+  // shuffled order, for every remainder of the scan's 8 lanes; one channel and
+  // two. The scan must give the naive first minimum: the lower index on a tie.
+  Rng rng(11);
+  for (int n : {2, 3, 7, 8, 9, 15, 16, 17, 31, 100, 101}) {
+    Points uavs(n, 3);
+    for (int i = 0; i < n; ++i) {
+      uavs.row(i) << std::floor(rng.uniform(0, 4)), std::floor(rng.uniform(0, 4)), std::floor(rng.uniform(0, 2));
+    }
+    for (int channels : {1, 2}) {
+      std::vector<int> channel(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) channel[static_cast<std::size_t>(i)] = i % channels;
+      std::vector<Index> receiver;
+      findReceivers(uavs, channel, receiver);
+      for (int i = 0; i < n; ++i) {
+        double best = std::numeric_limits<double>::infinity();
+        Index bestIndex = kNoIndex;
+        for (int j = 0; j < n; ++j) {
+          if (j == i || channel[static_cast<std::size_t>(j)] != channel[static_cast<std::size_t>(i)]) continue;
+          const double d = (uavs.row(i) - uavs.row(j)).squaredNorm();
+          if (d < best) {
+            best = d;
+            bestIndex = j;
+          }
+        }
+        ASSERT_EQ(receiver[static_cast<std::size_t>(i)], bestIndex)
+            << "n " << n << ", channels " << channels << ", UAV " << i;
+      }
+    }
+  }
+}
+
 TEST(MeanField, ExactGainsOnTheFourUavExample) {
   const FourUavs w;
   std::vector<Index> receiver;
@@ -289,8 +323,8 @@ TEST(MeanField, TwoProbeErrorShrinksWithProbesUnderFading) {
     const int repetitions = 40;
     for (int r = 0; r < repetitions; ++r) {
       Rng probeRng = Rng::stream(5, static_cast<std::uint64_t>(r), "probes");
-      total += estimateMeanGains(uavs, jammers, receiver, channel, -1, params, 0.1, 0.05, probes, probeRng)
-                   .relativeErrorUav;
+      total +=
+          estimateMeanGains(uavs, jammers, receiver, channel, -1, params, 0.1, 0.05, probes, probeRng).relativeErrorUav;
     }
     return total / repetitions;
   };
@@ -300,8 +334,8 @@ TEST(MeanField, TwoProbeErrorShrinksWithProbesUnderFading) {
   RecordProperty("relative_error_1_probe", std::to_string(error1));
   RecordProperty("relative_error_8_probes", std::to_string(error8));
   RecordProperty("relative_error_32_probes", std::to_string(error32));
-  std::printf("Prop. 1 estimator, mean relative error of g-bar^U: 1 pair %.4f, 8 pairs %.4f, 32 pairs %.4f\n",
-              error1, error8, error32);
+  std::printf("Prop. 1 estimator, mean relative error of g-bar^U: 1 pair %.4f, 8 pairs %.4f, 32 pairs %.4f\n", error1,
+              error8, error32);
   EXPECT_LT(error8, error1);
   EXPECT_LT(error32, error8);
   EXPECT_LT(error32, 0.5 * error1);
