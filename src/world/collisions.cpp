@@ -4,6 +4,48 @@
 
 namespace swarmtrack {
 
+namespace {
+
+// Below this many UAVs an all-pairs scan of the coordinate columns is faster
+// than building the cell list (bench_planning BM_CountCollisions).
+constexpr Index kPairScanLimit = 512;
+
+// Pairs i < j closer than sqrt(r2), from the N x 3 column-major coordinates;
+// perUav (may be null) gets +1 for both UAVs of each pair. The inner count
+// vectorises; the clones only widen it (integer counts, the same comparisons).
+__attribute__((target_clones("avx512f", "avx2", "default"))) int countClosePairs(const double* x, const double* y,
+                                                                                 const double* z, Index n, double r2,
+                                                                                 std::vector<int>* perUav) {
+  int total = 0;
+  for (Index i = 0; i + 1 < n; ++i) {
+    const double xi = x[i];
+    const double yi = y[i];
+    const double zi = z[i];
+    int row = 0;
+    for (Index j = i + 1; j < n; ++j) {
+      const double dx = x[j] - xi;
+      const double dy = y[j] - yi;
+      const double dz = z[j] - zi;
+      row += dx * dx + dy * dy + dz * dz < r2 ? 1 : 0;  // "closer than": strictly
+    }
+    total += row;
+    if (row > 0 && perUav != nullptr) {
+      for (Index j = i + 1; j < n; ++j) {
+        const double dx = x[j] - xi;
+        const double dy = y[j] - yi;
+        const double dz = z[j] - zi;
+        if (dx * dx + dy * dy + dz * dz < r2) {
+          ++(*perUav)[static_cast<std::size_t>(i)];
+          ++(*perUav)[static_cast<std::size_t>(j)];
+        }
+      }
+    }
+  }
+  return total;
+}
+
+}  // namespace
+
 CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obstacles, const Points& jammers,
                                 double rCollide, CellList& scratch, std::vector<int>* perUav) {
   if (!(rCollide > 0.0)) throw std::invalid_argument("countCollisions: r_collide must be positive");
@@ -12,15 +54,19 @@ CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obst
   CollisionCounts counts;
   const double r2 = rCollide * rCollide;
 
-  scratch.build(uavs, rCollide);
-  scratch.forEachPair(rCollide, [&](Index i, Index j, double d2) {
-    if (d2 >= r2) return;  // "closer than": strictly
-    ++counts.uavUav;
-    if (perUav != nullptr) {
-      ++(*perUav)[static_cast<std::size_t>(i)];
-      ++(*perUav)[static_cast<std::size_t>(j)];
-    }
-  });
+  if (n < kPairScanLimit) {
+    counts.uavUav = countClosePairs(uavs.col(0).data(), uavs.col(1).data(), uavs.col(2).data(), n, r2, perUav);
+  } else {
+    scratch.build(uavs, rCollide);
+    scratch.forEachPair(rCollide, [&](Index i, Index j, double d2) {
+      if (d2 >= r2) return;  // "closer than": strictly
+      ++counts.uavUav;
+      if (perUav != nullptr) {
+        ++(*perUav)[static_cast<std::size_t>(i)];
+        ++(*perUav)[static_cast<std::size_t>(j)];
+      }
+    });
+  }
 
   for (Index i = 0; i < n; ++i) {
     const Vec3 p = uavs.row(i).transpose();

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace swarmtrack {
 namespace {
 
@@ -50,18 +52,32 @@ TEST(Collisions, ThreeUavsInContactMakeThreePairs) {
 }
 
 TEST(Collisions, UavPairsEqualBruteForceOnARandomSwarm) {
-  Rng rng(21);
-  Points uavs(400, 3);
-  for (int i = 0; i < 400; ++i) {
-    for (int a = 0; a < 3; ++a) uavs(i, a) = rng.uniform(0.0, 12.0);
+  // 400 UAVs take the all-pairs scan, 1500 the cell list; both must count
+  // every pair (and each UAV's share) as a naive double loop does.
+  for (const int n : {400, 1500}) {
+    Rng rng(21);
+    const double side = 12.0 * std::cbrt(n / 400.0);  // the same density
+    Points uavs(n, 3);
+    for (int i = 0; i < n; ++i) {
+      for (int a = 0; a < 3; ++a) uavs(i, a) = rng.uniform(0.0, side);
+    }
+    int expected = 0;
+    std::vector<int> expectedPerUav(static_cast<std::size_t>(n), 0);
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        if ((uavs.row(i) - uavs.row(j)).norm() < 0.5) {
+          ++expected;
+          ++expectedPerUav[static_cast<std::size_t>(i)];
+          ++expectedPerUav[static_cast<std::size_t>(j)];
+        }
+      }
+    }
+    ASSERT_GT(expected, 10);
+    CellList scratch;
+    std::vector<int> perUav;
+    EXPECT_EQ(countCollisions(uavs, {}, Points(0, 3), 0.5, scratch, &perUav).uavUav, expected) << "n " << n;
+    EXPECT_EQ(perUav, expectedPerUav) << "n " << n;
   }
-  int expected = 0;
-  for (int i = 0; i < 400; ++i) {
-    for (int j = i + 1; j < 400; ++j) expected += (uavs.row(i) - uavs.row(j)).norm() < 0.5 ? 1 : 0;
-  }
-  ASSERT_GT(expected, 10);
-  CellList scratch;
-  EXPECT_EQ(countCollisions(uavs, {}, Points(0, 3), 0.5, scratch).uavUav, expected);
 }
 
 }  // namespace

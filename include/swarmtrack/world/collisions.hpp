@@ -1,6 +1,7 @@
 #pragma once
 // Collision counting (SPEC §1): counted, never ignored.
-//   UAV–UAV     closer than r_collide (each pair once; via a cell list, no all-pairs)
+//   UAV–UAV     closer than r_collide (each pair once; an all-pairs scan of
+//               the coordinate columns below 512 UAVs, a cell list above)
 //   UAV–box     the UAV is in the closed box (distance 0: on the surface or inside)
 //   UAV–jammer  closer than r_collide
 // One call counts one instant; the engine sums over steps, so a pair that
@@ -30,7 +31,8 @@ struct CollisionCounts {
 };
 
 /// Counts the collisions of one configuration. `scratch` is rebuilt over
-/// `uavs` (cell size r_collide) and kept by the caller to avoid allocation.
+/// `uavs` (cell size r_collide) when the cell list is used, and kept by the
+/// caller to avoid allocation.
 /// When `perUav` is given (resized to N), perUav[i] += the collisions UAV i is
 /// part of (a UAV pair counts for both UAVs).
 CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obstacles, const Points& jammers,
