@@ -34,6 +34,10 @@ if(SWARMTRACK_WERROR)
 endif()
 # errno is never read; letting the compiler drop it allows vectorised log/exp (libmvec).
 add_compile_options(-fno-math-errno)
+# No fused multiply-add unless written: the AVX clones of the scans (receivers,
+# neighbours, collisions) then compute exactly what the baseline code does.
+# The two -ffast-math kernels below keep contraction (their flag comes later).
+add_compile_options(-ffp-contract=off)
 if(SWARMTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -76,4 +80,4 @@ if(SWARMTRACK_BUILD_BENCH)
 endif()
 
 # The vector-maths kernels only: fast-math is what makes glibc declare its SIMD log.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/vector_math.cpp ${PROJECT_SOURCE_DIR}/src/channel/gain_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/vector_math.cpp ${PROJECT_SOURCE_DIR}/src/channel/gain_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-ffp-contract=fast")

@@ -93,7 +93,7 @@ void ApfPlanner::step(const PlanningInput& input, PlannerMemory& memory, Points&
   params.kRep = input.gains.kRep;
   params.kJam = input.gains.kJam;
   next.resize(n, 3);
-  if (n > 1) memory.cells.build(uavs, params.d0Uav);
+  if (n > 1) memory.neighbours.build(uavs, params.d0Uav);
 
   for (Index i = 0; i < n; ++i) {
     const auto slot = static_cast<std::size_t>(i);
@@ -108,9 +108,8 @@ void ApfPlanner::step(const PlanningInput& input, PlannerMemory& memory, Points&
     }
     FieldAccumulator accumulator(params, x, goal);
     if (n > 1) {
-      memory.cells.forEachNeighbour(i, params.d0Uav, [&](Index, double dx, double dy, double dz, double d2) {
-        accumulator.addUavDelta(Vec3(dx, dy, dz), d2);
-      });
+      memory.neighbours.forEachNeighbour(
+          i, [&](Index, double dx, double dy, double dz, double d2) { accumulator.addUavDelta(Vec3(dx, dy, dz), d2); });
     }
     for (const Box& box : obstacles) accumulator.addObstacle(box);
     if (params.jammerTerms) {
@@ -215,7 +214,7 @@ Vec3 ApfPlanner::slide(Index i, const Vec3& x, const Vec3& direction, const Vec3
       }
     }
     if (input.uavs->rows() > 1) {
-      memory.cells.forEachNeighbour(i, params.d0Uav, [&](Index, double dx, double dy, double dz, double d2) {
+      memory.neighbours.forEachNeighbour(i, [&](Index, double dx, double dy, double dz, double d2) {
         if (d2 == 0.0) return;
         const Vec3 away = Vec3(dx, dy, dz) / std::sqrt(d2);
         project(away);

@@ -1,12 +1,15 @@
-// CellList: the neighbour sets equal brute force on random swarms.
+// CellList and NeighbourLists: the neighbour sets equal brute force on random swarms.
 #include "swarmtrack/world/cell_list.hpp"
 #include "swarmtrack/core/rng.hpp"
+#include "swarmtrack/world/neighbour_lists.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <set>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -130,6 +133,53 @@ TEST(CellList, RejectsBadInput) {
   int calls = 0;
   cells.forEachNear(Vec3::Zero(), 1.0, [&](Index, double, double, double, double) { ++calls; });
   EXPECT_EQ(calls, 0);
+}
+
+// The scan and the cell list give the same lists, entry for entry and bit for
+// bit (index order, the same deltas), and both equal brute force.
+void expectListsMatch(const Points& points, double radius) {
+  NeighbourLists scan;
+  NeighbourLists cells;
+  scan.buildWith(points, radius, false);
+  cells.buildWith(points, radius, true);
+  for (Index i = 0; i < static_cast<Index>(points.rows()); ++i) {
+    std::vector<Index> fromScan;
+    std::vector<std::pair<Index, std::array<double, 4>>> scanEntries;
+    std::vector<std::pair<Index, std::array<double, 4>>> cellEntries;
+    scan.forEachNeighbour(i, [&](Index j, double dx, double dy, double dz, double d2) {
+      fromScan.push_back(j);
+      scanEntries.push_back({j, {dx, dy, dz, d2}});
+    });
+    cells.forEachNeighbour(i, [&](Index j, double dx, double dy, double dz, double d2) {
+      cellEntries.push_back({j, {dx, dy, dz, d2}});
+    });
+    ASSERT_EQ(fromScan, bruteNeighbours(points, i, radius)) << "point " << i << " r " << radius;
+    ASSERT_EQ(scanEntries, cellEntries) << "point " << i << " r " << radius;
+    for (const auto& [j, e] : scanEntries) {
+      EXPECT_EQ(e[0], points(i, 0) - points(j, 0));
+      EXPECT_EQ(e[3], e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    }
+  }
+}
+
+TEST(NeighbourLists, ScanAndCellListGiveTheSameOrderedLists) {
+  Rng rng(12);
+  for (int n : {1, 2, 50, 300}) {
+    const Points points = uniformSwarm(n, 40.0, rng);
+    expectListsMatch(points, 5.0);
+    expectListsMatch(points, 2.5);
+  }
+  expectListsMatch(clusteredSwarm(200, rng), 5.0);  // coincident points, cell boundaries
+}
+
+TEST(NeighbourLists, RejectsABadRadiusAndNonFinitePoints) {
+  NeighbourLists lists;
+  Points points(2, 3);
+  points << 0.0, 0.0, 0.0, 1.0, 0.0, 0.0;
+  EXPECT_THROW(lists.build(points, 0.0), std::invalid_argument);
+  points(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(lists.buildWith(points, 1.0, false), std::invalid_argument);
+  EXPECT_THROW(lists.buildWith(points, 1.0, true), std::invalid_argument);
 }
 
 }  // namespace

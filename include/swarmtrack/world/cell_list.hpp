@@ -30,7 +30,8 @@ class CellList {
 
   /// Calls f(j, dx, dy, dz, d2) for every point j with |p_j - p|^2 <= radius^2,
   /// where (dx, dy, dz) = p - p_j and d2 its squared norm. Any radius works;
-  /// radius <= cellSize visits at most 8 cells. Order: deterministic (by
+  /// radius <= cellSize / 2 visits at most 8 cells, radius <= cellSize at
+  /// most 27. Order: deterministic (by
   /// bucket, then by index).
   template <class F>
   void forEachNear(const Vec3& p, double radius, F&& f) const {

@@ -1,0 +1,55 @@
+#pragma once
+// Every point's neighbours within a fixed radius, built once per step and
+// read by the planners. The lists are in index order whatever the method, so
+// a force summed over them does not depend on how they were found: below
+// `kScanLimit` points an all-pairs scan of the coordinate columns (cheaper
+// than hashing at the paper's N = 100), above it the cell list.
+
+#include "swarmtrack/core/types.hpp"
+#include "swarmtrack/world/cell_list.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace swarmtrack {
+
+class NeighbourLists {
+ public:
+  /// Below this many points the lists come from the all-pairs scan.
+  static constexpr Index kScanLimit = 256;
+
+  /// Lists, for every point i of `points` (N x 3, finite), the points j != i
+  /// with |p_i - p_j|^2 <= radius^2 (radius > 0, m), ascending in j. Storage
+  /// is reused between builds. Throws std::invalid_argument as CellList does.
+  void build(const Points& points, double radius);
+
+  /// Forces the cell list (true) or the scan (false) whatever N; for tests
+  /// and benchmarks that compare the two.
+  void buildWith(const Points& points, double radius, bool useCells);
+
+  [[nodiscard]] Index size() const { return static_cast<Index>(start_.empty() ? 0 : start_.size() - 1); }
+
+  /// Calls f(j, dx, dy, dz, d2) for each neighbour j of point i, ascending in
+  /// j, with (dx, dy, dz) = p_i - p_j and d2 its squared norm.
+  template <class F>
+  void forEachNeighbour(Index i, F&& f) const {
+    const auto end = start_[static_cast<std::size_t>(i) + 1];
+    for (auto k = start_[static_cast<std::size_t>(i)]; k < end; ++k) f(index_[k], dx_[k], dy_[k], dz_[k], d2_[k]);
+  }
+
+ private:
+  void append(Index j, double dx, double dy, double dz, double d2);
+
+  std::vector<std::uint32_t> start_;  ///< point i's neighbours are entries [start[i], start[i+1])
+  std::vector<Index> index_;
+  std::vector<double> dx_, dy_, dz_, d2_;
+  std::vector<double> row_;  ///< scan: squared distances of one row
+  struct Found {
+    Index j;
+    double dx, dy, dz, d2;
+  };
+  std::vector<Found> found_;  ///< cell list: one point's neighbours before sorting
+  CellList cells_;
+};
+
+}  // namespace swarmtrack
