@@ -67,15 +67,14 @@ using SubsetTree =
 constexpr std::size_t kTreeThreshold = 512;
 
 // For each slot a of the count points (x, y, z), the slot of its nearest other
-// point, the first minimum on ties (so the lower slot). Each of kLanes lanes
-// keeps the first minimum of its residue class b = lane (mod kLanes); the
-// lowest slot among the lanes holding the overall minimum is then the first
-// minimum of the whole row. Written so that the lane loop vectorises (compare
-// and blend); the clones only widen the vectors: the same IEEE operations
-// without contraction, so every clone gives the same slots.
+// point, the first minimum on ties (so the lower slot). Three passes per row,
+// each a loop the compiler vectorises or a short scalar scan: the squared
+// distances, their minimum (kLanes running minima, then across the lanes),
+// and the first slot holding it. The clones only widen the vectors: the same
+// IEEE operations without contraction, so every clone gives the same slots.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void nearestSlots(const double* x, const double* y,
                                                                                const double* z, std::size_t count,
-                                                                               std::size_t* nearest) {
+                                                                               double* row, std::size_t* nearest) {
   constexpr std::size_t kLanes = 8;
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   const std::size_t whole = count - count % kLanes;
@@ -83,46 +82,24 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void nearestSlots(c
     const double ax = x[a];
     const double ay = y[a];
     const double az = z[a];
-    double laneBest[kLanes];
-    std::size_t laneSlot[kLanes];
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      laneBest[l] = kInfinity;
-      laneSlot[l] = count;
+    for (std::size_t b = 0; b < count; ++b) {
+      const double dx = x[b] - ax;
+      const double dy = y[b] - ay;
+      const double dz = z[b] - az;
+      row[b] = dx * dx + dy * dy + dz * dz;
     }
+    row[a] = kInfinity;
+    double lane[kLanes];
+    for (double& v : lane) v = kInfinity;
     for (std::size_t b = 0; b < whole; b += kLanes) {
-      for (std::size_t l = 0; l < kLanes; ++l) {
-        const std::size_t slot = b + l;
-        const double dx = x[slot] - ax;
-        const double dy = y[slot] - ay;
-        const double dz = z[slot] - az;
-        const double d2 = slot == a ? kInfinity : dx * dx + dy * dy + dz * dz;
-        const bool better = d2 < laneBest[l];
-        laneBest[l] = better ? d2 : laneBest[l];
-        laneSlot[l] = better ? slot : laneSlot[l];
-      }
-    }
-    for (std::size_t slot = whole; slot < count; ++slot) {
-      const std::size_t l = slot - whole;
-      const double dx = x[slot] - ax;
-      const double dy = y[slot] - ay;
-      const double dz = z[slot] - az;
-      const double d2 = slot == a ? kInfinity : dx * dx + dy * dy + dz * dz;
-      if (d2 < laneBest[l]) {
-        laneBest[l] = d2;
-        laneSlot[l] = slot;
-      }
+      for (std::size_t l = 0; l < kLanes; ++l) lane[l] = std::min(lane[l], row[b + l]);
     }
     double best = kInfinity;
-    std::size_t bestSlot = count;
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      if (laneBest[l] < best || (laneBest[l] == best && laneSlot[l] < bestSlot)) {
-        best = laneBest[l];
-        bestSlot = laneSlot[l];
-      }
-    }
-    // Every other distance infinite (not for finite positions): the lowest
-    // other slot, as a plain first-minimum scan gives.
-    nearest[a] = bestSlot == count ? (a == 0 ? 1 : 0) : bestSlot;
+    for (double v : lane) best = std::min(best, v);
+    for (std::size_t b = whole; b < count; ++b) best = std::min(best, row[b]);
+    std::size_t slot = 0;
+    while (row[slot] != best) ++slot;  // found: best is one of the row's values
+    nearest[a] = slot;
   }
 }
 
@@ -140,8 +117,9 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
       y[a] = uavs(members[a], 1);
       z[a] = uavs(members[a], 2);
     }
+    std::vector<double> row(count);
     std::vector<std::size_t> nearest(count);
-    nearestSlots(x.data(), y.data(), z.data(), count, nearest.data());
+    nearestSlots(x.data(), y.data(), z.data(), count, row.data(), nearest.data());
     for (std::size_t a = 0; a < count; ++a) receiver[static_cast<std::size_t>(members[a])] = members[nearest[a]];
     return;
   }
