@@ -40,7 +40,8 @@ void allPairs(benchmark::State& state, bool withFading) {
     benchmark::DoNotOptimize(total);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n * n));
-  state.counters["link_terms_per_s"] = benchmark::Counter(static_cast<double>(n * n), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["link_terms_per_s"] =
+      benchmark::Counter(static_cast<double>(n * n), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_LinkTermsNoFading(benchmark::State& state) { allPairs(state, false); }
@@ -67,8 +68,8 @@ void evaluateStep(benchmark::State& state, bool withFading) {
     model.evaluate(uavs, jammers, power, channel, rng, links);
     benchmark::DoNotOptimize(links.sinr.data());
   }
-  state.counters["link_terms_per_s"] =
-      benchmark::Counter(static_cast<double>(n) * static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["link_terms_per_s"] = benchmark::Counter(static_cast<double>(n) * static_cast<double>(n),
+                                                          benchmark::Counter::kIsIterationInvariantRate);
 }
 void BM_ChannelStepNoFading(benchmark::State& state) { evaluateStep(state, false); }
 void BM_ChannelStepFading(benchmark::State& state) { evaluateStep(state, true); }
@@ -96,8 +97,8 @@ void BM_FadingDrawsSwarmStep(benchmark::State& state) {
       benchmark::DoNotOptimize(row.data());
     }
   }
-  state.counters["draws_per_s"] =
-      benchmark::Counter(static_cast<double>(n) * static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["draws_per_s"] = benchmark::Counter(static_cast<double>(n) * static_cast<double>(n),
+                                                     benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_FadingDrawsGeneralMethod(benchmark::State& state) {
@@ -124,6 +125,23 @@ void BM_FadingDrawsNonInteger(benchmark::State& state) {
 
 }  // namespace
 
+// Nearest receivers of one step, shared channel (all-pairs scan below 512
+// UAVs, KD-tree above). Items = UAVs.
+void BM_FindReceivers(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Swarm swarm(n);
+  Points uavs(static_cast<Eigen::Index>(n), 3);
+  for (std::size_t k = 0; k < n; ++k) uavs.row(static_cast<Eigen::Index>(k)) << swarm.x[k], swarm.y[k], swarm.z[k];
+  const std::vector<int> channel(n, 0);
+  std::vector<Index> receiver;
+  for (auto _ : state) {
+    findReceivers(uavs, channel, receiver);
+    benchmark::DoNotOptimize(receiver.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n));
+}
+
+BENCHMARK(BM_FindReceivers)->Arg(100)->Arg(400)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LinkTermsNoFading)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LinkTermsFadedGains)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ChannelStepNoFading)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
