@@ -44,13 +44,15 @@ void fpkStep(std::span<const double> m, std::span<const double> p, double dt, do
   const double d = nu * nu * dt / (2.0 * energyStep * energyStep);
   // Downward flux through face z+1/2: advection of the upper node's mass plus
   // diffusion; none through the outer faces (zero flux), so mass is conserved.
-  double below = 0.0;  // flux through face z−1/2
-  for (std::size_t z = 0; z + 1 < n; ++z) {
-    const double above = r * p[z + 1] * m[z + 1] + d * (m[z + 1] - m[z]);
-    out[z] = m[z] + above - below;
-    below = above;
-  }
-  out[n - 1] = m[n - 1] - below;
+  // Each interior node evaluates both its faces (the same expression, so the
+  // same value as carrying it over), which lets the loop vectorise.
+  const double* mIn = m.data();
+  const double* pIn = p.data();
+  double* mOut = out.data();
+  const auto flux = [&](std::size_t z) { return r * pIn[z + 1] * mIn[z + 1] + d * (mIn[z + 1] - mIn[z]); };
+  mOut[0] = mIn[0] + flux(0) - 0.0;
+  for (std::size_t z = 1; z + 1 < n; ++z) mOut[z] = mIn[z] + flux(z) - flux(z - 1);
+  mOut[n - 1] = mIn[n - 1] - flux(n - 2);
 }
 
 void hjbStep(std::span<const double> u, std::span<const double> p, std::span<const double> cost, double dt,
@@ -229,6 +231,164 @@ void MfgSolver::forward(const MfgProblem& problem, std::span<const double> m0, b
   }
 }
 
+namespace {
+
+// staticEquilibrium for `selection: highest` once h is known not to be
+// monotone (the engine's case). It returns bit for bit what the generic walk
+// below returns for highest, with less work: one pass computes every node's
+// thresholds (kept for the later pieces), the first piece of the walk and
+// the scan's event lists together (the scan's starting classes are the first
+// piece's, summed in the same order); the scan then merges the two lists
+// lazily when both are already in order (the merged list is sorted exactly
+// then), and sorts the merged list, as before, when not.
+double highestRoot(std::span<const double> m, std::span<const double> c, double a, double pMax, double energyStep,
+                   EquilibriumWorkspace& workspace) {
+  using Event = std::pair<double, int>;
+  const std::size_t n = m.size();
+  const double inverseA = 1.0 / a;
+  if (workspace.onAt.size() < n) workspace.onAt.resize(n);
+  if (workspace.fullAt.size() < n) workspace.fullAt.resize(n);
+  if (workspace.on.size() < n) workspace.on.resize(n);
+  if (workspace.full.size() < n) workspace.full.resize(n);
+  double* onAt = workspace.onAt.data();
+  double* fullAt = workspace.fullAt.data();
+  Event* onEvents = workspace.on.data();
+  Event* fullEvents = workspace.full.data();
+  std::size_t onCount = 0;
+  std::size_t fullCount = 0;
+  bool inOrder = true;  // both lists descending
+  double lastOn = std::numeric_limits<double>::infinity();
+  double lastFull = std::numeric_limits<double>::infinity();
+  for (std::size_t z = 1; z < n; ++z) {
+    onAt[z] = -c[z] * inverseA;            // a x + c = 0
+    fullAt[z] = (pMax - c[z]) * inverseA;  // a x + c = p_max
+  }
+  // Classes just below x = p_max: S, C the mass and Σ m c of the unclipped
+  // nodes, P the p_max-weighted mass of the saturated ones; `next` the
+  // first kink below p_max.
+  double s = 0.0;
+  double cSum = 0.0;
+  double saturated = 0.0;
+  double next = 0.0;
+  for (std::size_t z = 1; z < n; ++z) {
+    if (m[z] == 0.0) continue;
+    const double on = onAt[z];
+    const double full = fullAt[z];
+    const int node = static_cast<int>(z);
+    if (full < pMax) {
+      saturated += m[z] * pMax;
+      next = std::max(next, full);
+      if (full > 0.0) {
+        inOrder = inOrder && !(full > lastFull);
+        lastFull = full;
+        fullEvents[fullCount++] = Event(full, 2 * node + 1);
+      }
+      if (on > 0.0) {
+        inOrder = inOrder && !(on > lastOn);
+        lastOn = on;
+        onEvents[onCount++] = Event(on, 2 * node);
+      }
+    } else if (on < pMax) {
+      s += m[z];
+      cSum += m[z] * c[z];
+      next = std::max(next, on);
+      if (on > 0.0) {
+        inOrder = inOrder && !(on > lastOn);
+        lastOn = on;
+        onEvents[onCount++] = Event(on, 2 * node);
+      }
+    }
+  }
+  // Fast path: the first few pieces from p_max down, each summed afresh.
+  double edge = pMax;
+  for (int piece = 0; piece < 4; ++piece) {
+    double pieceS = s;
+    double pieceC = cSum;
+    double pieceSaturated = saturated;
+    if (piece > 0) {
+      pieceS = 0.0;
+      pieceC = 0.0;
+      pieceSaturated = 0.0;
+      next = 0.0;
+      for (std::size_t z = 1; z < n; ++z) {
+        if (m[z] == 0.0) continue;
+        const double full = fullAt[z];
+        if (full < edge) {
+          pieceSaturated += m[z] * pMax;
+          next = std::max(next, full);
+        } else {
+          const double on = onAt[z];
+          if (on < edge) {
+            pieceS += m[z];
+            pieceC += m[z] * c[z];
+            next = std::max(next, on);
+          }
+        }
+      }
+    }
+    const double hEdge = energyStep * (a * pieceS * edge + pieceC + pieceSaturated) - edge;
+    const double hNext = energyStep * (a * pieceS * next + pieceC + pieceSaturated) - next;
+    if (hNext >= 0.0) {
+      if (hEdge == hNext) return std::clamp(edge, 0.0, pMax);
+      return std::clamp(edge + (next - edge) * hEdge / (hEdge - hNext), 0.0, pMax);
+    }
+    if (next <= 0.0) break;
+    edge = next;
+  }
+  // Sorted scan over every kink from p_max down, with running sums.
+  auto h = [&](double x) { return energyStep * (a * s * x + cSum + saturated) - x; };
+  double from = pMax;
+  // One piece ending at `to` (0 after the last event); true when the root is in it.
+  auto piece = [&](double to, double& root) {
+    const double hFrom = h(from);
+    const double hTo = h(to);
+    if (hTo >= 0.0) {
+      root = hFrom == hTo ? std::clamp(from, 0.0, pMax)
+                          : std::clamp(from + (to - from) * hFrom / (hFrom - hTo), 0.0, pMax);
+      return true;
+    }
+    return false;
+  };
+  auto cross = [&](const Event& event) {
+    const auto z = static_cast<std::size_t>(event.second) >> 1U;
+    if ((event.second & 1) != 0) {  // leaving saturation downwards
+      saturated -= m[z] * pMax;
+      s += m[z];
+      cSum += m[z] * c[z];
+    } else {
+      s -= m[z];
+      cSum -= m[z] * c[z];
+    }
+    from = event.first;
+  };
+  double root = 0.0;
+  if (inOrder) {
+    // std::merge's order: the full list's head first only when strictly greater.
+    std::size_t i = 0;
+    std::size_t j = 0;
+    while (i < onCount || j < fullCount) {
+      const Event& event =
+          j < fullCount && (i == onCount || fullEvents[j].first > onEvents[i].first) ? fullEvents[j++] : onEvents[i++];
+      if (piece(event.first, root)) return root;
+      cross(event);
+    }
+  } else {
+    const auto before = [](const Event& l, const Event& r) { return l.first > r.first; };
+    auto& events = workspace.events;
+    events.resize(onCount + fullCount);
+    std::merge(onEvents, onEvents + onCount, fullEvents, fullEvents + fullCount, events.begin(), before);
+    std::sort(events.begin(), events.end(), before);
+    for (const Event& event : events) {
+      if (piece(event.first, root)) return root;
+      cross(event);
+    }
+  }
+  if (piece(0.0, root)) return root;
+  return 0.0;  // unreachable for h(0) ≥ 0 ≥ h(p_max), kept for rounding
+}
+
+}  // namespace
+
 double staticEquilibrium(std::span<const double> m, std::span<const double> c, double a, double pMax, double energyStep,
                          MfgSolverSettings::Selection selection, double hint, EquilibriumWorkspace& workspace) {
   const std::size_t n = m.size();
@@ -284,6 +444,7 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
     }
     return x;
   }
+  if (selection == MfgSolverSettings::Selection::highest) return highestRoot(m, c, a, pMax, energyStep, workspace);
   if (!nearest) {
     // Fast path: walk the first few pieces from the starting end with one
     // O(n) pass each (class of every node just inside the edge, and the next

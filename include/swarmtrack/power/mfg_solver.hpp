@@ -156,6 +156,7 @@ std::vector<double> uniformDensity(double energyMax, int energyIntervals);
 /// Scratch space for staticEquilibrium (no allocation once sized).
 struct EquilibriumWorkspace {
   std::vector<std::pair<double, int>> on, full, events;
+  std::vector<double> onAt, fullAt;  ///< per node: where a x + c reaches 0 and p_max (highest selection)
 };
 
 /// One sub-slot's static equilibrium: a root in [0, p_max] of
