@@ -235,12 +235,13 @@ namespace {
 
 // staticEquilibrium for `selection: highest` once h is known not to be
 // monotone (the engine's case). It returns bit for bit what the generic walk
-// below returns for highest, with less work: one pass computes every node's
-// thresholds (kept for the later pieces), the first piece of the walk and
-// the scan's event lists together (the scan's starting classes are the first
-// piece's, summed in the same order); the scan then merges the two lists
-// lazily when both are already in order (the merged list is sorted exactly
-// then), and sorts the merged list, as before, when not.
+// below returns for highest, with less work: every node's thresholds are
+// computed once (one vectorised loop) and kept for all passes; the scan
+// starts from the first piece's sums (its starting classes are the first
+// piece's, summed in the same order), builds its event lists only when the
+// walk fails, merges the two lists lazily when both are already in order
+// (the merged list is sorted exactly then), and sorts the merged list, as
+// before, when not.
 double highestRoot(std::span<const double> m, std::span<const double> c, double a, double pMax, double energyStep,
                    EquilibriumWorkspace& workspace) {
   using Event = std::pair<double, int>;
@@ -272,30 +273,16 @@ double highestRoot(std::span<const double> m, std::span<const double> c, double 
   double next = 0.0;
   for (std::size_t z = 1; z < n; ++z) {
     if (m[z] == 0.0) continue;
-    const double on = onAt[z];
     const double full = fullAt[z];
-    const int node = static_cast<int>(z);
     if (full < pMax) {
       saturated += m[z] * pMax;
       next = std::max(next, full);
-      if (full > 0.0) {
-        inOrder = inOrder && !(full > lastFull);
-        lastFull = full;
-        fullEvents[fullCount++] = Event(full, 2 * node + 1);
-      }
-      if (on > 0.0) {
-        inOrder = inOrder && !(on > lastOn);
-        lastOn = on;
-        onEvents[onCount++] = Event(on, 2 * node);
-      }
-    } else if (on < pMax) {
-      s += m[z];
-      cSum += m[z] * c[z];
-      next = std::max(next, on);
-      if (on > 0.0) {
-        inOrder = inOrder && !(on > lastOn);
-        lastOn = on;
-        onEvents[onCount++] = Event(on, 2 * node);
+    } else {
+      const double on = onAt[z];
+      if (on < pMax) {
+        s += m[z];
+        cSum += m[z] * c[z];
+        next = std::max(next, on);
       }
     }
   }
@@ -335,7 +322,31 @@ double highestRoot(std::span<const double> m, std::span<const double> c, double 
     if (next <= 0.0) break;
     edge = next;
   }
-  // Sorted scan over every kink from p_max down, with running sums.
+  // Sorted scan over every kink from p_max down, with running sums starting
+  // from the first piece's. Event lists in node order, as the generic scan
+  // builds them for highest.
+  for (std::size_t z = 1; z < n; ++z) {
+    if (m[z] == 0.0) continue;
+    const double on = onAt[z];
+    const double full = fullAt[z];
+    const int node = static_cast<int>(z);
+    if (full < pMax) {
+      if (full > 0.0) {
+        inOrder = inOrder && !(full > lastFull);
+        lastFull = full;
+        fullEvents[fullCount++] = Event(full, 2 * node + 1);
+      }
+      if (on > 0.0) {
+        inOrder = inOrder && !(on > lastOn);
+        lastOn = on;
+        onEvents[onCount++] = Event(on, 2 * node);
+      }
+    } else if (on < pMax && on > 0.0) {
+      inOrder = inOrder && !(on > lastOn);
+      lastOn = on;
+      onEvents[onCount++] = Event(on, 2 * node);
+    }
+  }
   auto h = [&](double x) { return energyStep * (a * s * x + cSum + saturated) - x; };
   double from = pMax;
   // One piece ending at `to` (0 after the last event); true when the root is in it.
