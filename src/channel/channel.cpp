@@ -216,7 +216,6 @@ void ChannelModel::evaluateWithReceivers(const Points& uavs, const Points& jamme
   jammerY_.assign(jammers.col(1).data(), jammers.col(1).data() + m);
   jammerZ_.assign(jammers.col(2).data(), jammers.col(2).data() + m);
   jammerPower_.assign(m, params_.jammerPower);
-  jammerFading_.resize(m);
 
   // Links grouped by receiver (counting sort), so each receiver row is visited once.
   linksStart_.assign(n + 1, 0);
@@ -234,9 +233,19 @@ void ChannelModel::evaluateWithReceivers(const Points& uavs, const Points& jamme
   receivedTotal_.assign(n, 0.0);
   receivedJamming_.assign(n, 0.0);
 
-  // Signal gains need the receiver row's fading, so keep the row per receiver:
-  // link i's h is fadingRow_[slot of i] while row j is current.
-  std::vector<double>& row = fadingRow_;
+  // The step's fading in one bulk draw: for each receiver row in order, one
+  // gain per channel member, then one per jammer. Signal gains need the
+  // receiver row's fading: link i's h is row[slot of i] while row j is current.
+  if (params_.fading) {
+    std::size_t draws = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (linksStart_[j] != linksStart_[j + 1])
+        draws += channels_[static_cast<std::size_t>(channel[j])].members.size() + m;
+    }
+    fadingRow_.resize(draws);
+    fadingSampler_.fillBulk(rng, fadingRow_);
+  }
+  std::size_t nextDraw = 0;
   for (std::size_t j = 0; j < n; ++j) {
     if (linksStart_[j] == linksStart_[j + 1]) continue;
     const auto& c = channels_[static_cast<std::size_t>(channel[j])];
@@ -246,13 +255,13 @@ void ChannelModel::evaluateWithReceivers(const Points& uavs, const Points& jamme
     const double ry = uavs(static_cast<Eigen::Index>(j), 1);
     const double rz = uavs(static_cast<Eigen::Index>(j), 2);
     const double* fading = nullptr;
+    const double* jammerFading = nullptr;
     if (params_.fading) {
-      row.resize(count);
-      fadingSampler_.fill(rng, row);
-      fading = row.data();
-      jammerFading_.resize(m);
-      fadingSampler_.fill(rng, jammerFading_);
+      fading = fadingRow_.data() + nextDraw;
+      jammerFading = fading + count;
+      nextDraw += count + m;
     }
+    const double* row = fading;
     // Everyone on the channel but j itself: the ranges before and after j.
     double total = sumReceivedPower(c.x.data(), c.y.data(), c.z.data(), c.power.data(), fading, self, rx, ry, rz,
                                     params_.alpha, params_.dRef);
@@ -260,9 +269,8 @@ void ChannelModel::evaluateWithReceivers(const Points& uavs, const Points& jamme
                               c.power.data() + self + 1, fading == nullptr ? nullptr : fading + self + 1,
                               count - self - 1, rx, ry, rz, params_.alpha, params_.dRef);
     receivedTotal_[j] = total * (params_.fading ? 1.0 : params_.nakagamiOmega);
-    const double jam =
-        sumReceivedPower(jammerX_.data(), jammerY_.data(), jammerZ_.data(), jammerPower_.data(),
-                         params_.fading ? jammerFading_.data() : nullptr, m, rx, ry, rz, params_.alpha, params_.dRef);
+    const double jam = sumReceivedPower(jammerX_.data(), jammerY_.data(), jammerZ_.data(), jammerPower_.data(),
+                                        jammerFading, m, rx, ry, rz, params_.alpha, params_.dRef);
     receivedJamming_[j] = jam * (params_.fading ? 1.0 : params_.nakagamiOmega);
     // Links ending at j: their own gain uses this row's fading.
     for (int k = linksStart_[j]; k < linksStart_[j + 1]; ++k) {

@@ -1,7 +1,10 @@
 #include "swarmtrack/core/distributions.hpp"
 
+#include "swarmtrack/core/wide_rng.hpp"
+
 #include "swarmtrack/core/vector_math.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -67,6 +70,28 @@ void GammaSampler::fill(Rng& rng, std::span<double> out) const {
     double product = rng.uniformPositive();
     for (int k = 1; k < integerShape_; ++k) product *= rng.uniformPositive();
     data[i] = product;
+  }
+  scaledLogInPlace(data, n, -scale_);
+}
+
+void GammaSampler::fillBulk(Rng& rng, std::span<double> out) const {
+  if (integerShape_ == 0) {
+    fill(rng, out);
+    return;
+  }
+  WideRng wide(rng());
+  double* data = out.data();
+  const std::size_t n = out.size();
+  wide.fillUniformPositive(data, n);
+  // Further factors of the product in chunks, without allocating.
+  constexpr std::size_t kChunk = 256;
+  double factor[kChunk];
+  for (int k = 1; k < integerShape_; ++k) {
+    for (std::size_t start = 0; start < n; start += kChunk) {
+      const std::size_t count = std::min(kChunk, n - start);
+      wide.fillUniformPositive(factor, count);
+      for (std::size_t i = 0; i < count; ++i) data[start + i] *= factor[i];
+    }
   }
   scaledLogInPlace(data, n, -scale_);
 }

@@ -1,5 +1,6 @@
 #include "swarmtrack/core/distributions.hpp"
 #include "swarmtrack/core/rng.hpp"
+#include "swarmtrack/core/wide_rng.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 
 using swarmtrack::GammaSampler;
 using swarmtrack::Rng;
+using swarmtrack::WideRng;
 
 TEST(Rng, SameStreamSameNumbers) {
   Rng a = Rng::stream(42, 3, "fading");
@@ -97,6 +99,63 @@ TEST_P(NakagamiMoments, MeanAndVarianceWithinStatisticalBound) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, NakagamiMoments, ::testing::Values(0.5, 1.0, 2.0, 5.0, 2.5));
+
+// The bulk path (eight xoshiro lanes) draws the same distribution: the same
+// moment bounds, on a span whose length is not a multiple of the lanes.
+TEST_P(NakagamiMoments, BulkDrawsHaveTheSameMoments) {
+  const double m = GetParam();
+  const GammaSampler sampler(m, 1.0 / m);
+  Rng rng = Rng::stream(2025, 0, "nakagami-bulk-test");
+  const int n = 400003;
+  std::vector<double> draws(n);
+  sampler.fillBulk(rng, draws);
+  double sum = 0.0;
+  for (double h : draws) {
+    ASSERT_GT(h, 0.0);
+    ASSERT_TRUE(std::isfinite(h));
+    sum += h;
+  }
+  const double mean = sum / n;
+  double squares = 0.0;
+  for (double h : draws) squares += (h - mean) * (h - mean);
+  const double variance = squares / (n - 1);
+  const double expectedVariance = 1.0 / m;
+  EXPECT_NEAR(mean, 1.0, 5.0 * std::sqrt(expectedVariance / n)) << "m = " << m;
+  EXPECT_NEAR(variance, expectedVariance, 5.0 * expectedVariance * std::sqrt((2.0 + 6.0 / m) / n)) << "m = " << m;
+}
+
+TEST(WideRng, SeededLanesAreDistinctUniformAndDeterministic) {
+  WideRng a(7);
+  WideRng b(7);
+  WideRng c(8);
+  std::vector<double> x(8003), y(8003), z(8003);
+  a.fillUniformPositive(x.data(), x.size());
+  b.fillUniformPositive(y.data(), y.size());
+  c.fillUniformPositive(z.data(), z.size());
+  EXPECT_EQ(x, y);
+  EXPECT_NE(x, z);
+  // Every lane its own sequence: no two lanes give the same first values.
+  for (std::size_t l = 0; l < WideRng::kLanes; ++l) {
+    for (std::size_t k = l + 1; k < WideRng::kLanes; ++k) EXPECT_NE(x[l], x[k]);
+  }
+  double sum = 0.0;
+  for (double u : x) {
+    ASSERT_GT(u, 0.0);
+    ASSERT_LE(u, 1.0);
+    sum += u;
+  }
+  EXPECT_NEAR(sum / static_cast<double>(x.size()), 0.5, 5.0 * std::sqrt(1.0 / 12.0 / static_cast<double>(x.size())));
+}
+
+TEST(GammaSampler, BulkTakesOneValueOfTheStream) {
+  const GammaSampler sampler(2.0, 0.5);
+  Rng a(5);
+  Rng b(5);
+  std::vector<double> draws(1000);
+  sampler.fillBulk(a, draws);
+  b();
+  EXPECT_EQ(a.state(), b.state());
+}
 
 TEST(GammaSampler, IntegerShapeUsesProductMethod) {
   EXPECT_TRUE(GammaSampler(2.0, 0.5).usesProductMethod());

@@ -80,12 +80,12 @@ class ChannelModel {
   ChannelParams params_;
   GammaSampler fadingSampler_;
   std::vector<ChannelMembers> channels_;
-  std::vector<int> slotInChannel_;   // position of UAV i in its channel's arrays
-  std::vector<double> fadingRow_;    // h for one receiver row
-  std::vector<double> jammerX_, jammerY_, jammerZ_, jammerPower_, jammerFading_;
+  std::vector<int> slotInChannel_;  // position of UAV i in its channel's arrays
+  std::vector<double> fadingRow_;   // the step's h: per receiver row, its channel members then the jammers
+  std::vector<double> jammerX_, jammerY_, jammerZ_, jammerPower_;
   std::vector<double> receivedTotal_;  // R_j: power from all on j's channel but j
   std::vector<double> receivedJamming_;
-  std::vector<int> linksStart_;        // CSR: links ending at j are linksByReceiver_[start[j], start[j+1])
+  std::vector<int> linksStart_;  // CSR: links ending at j are linksByReceiver_[start[j], start[j+1])
   std::vector<Index> linksByReceiver_;
   std::vector<int> fillCursor_;
 };

@@ -26,6 +26,12 @@ class GammaSampler {
   /// vectorised pass.
   void fill(Rng& rng, std::span<double> out) const;
 
+  /// Fills `out` with independent draws of the same distribution, not the
+  /// numbers of fill: takes one value from `rng` to seed a WideRng and, for
+  /// an integer shape, draws the uniforms eight lanes at a time (several times
+  /// faster for long spans). A non-integer shape falls back to fill.
+  void fillBulk(Rng& rng, std::span<double> out) const;
+
   /// Always the general Marsaglia–Tsang method (for benchmarks and tests).
   double drawGeneral(Rng& rng) const;
 
