@@ -3,6 +3,7 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -276,8 +277,9 @@ void ChannelModel::evaluateWithReceivers(const Points& uavs, const Points& jamme
     for (int k = linksStart_[j]; k < linksStart_[j + 1]; ++k) {
       const Index i = linksByReceiver_[static_cast<std::size_t>(k)];
       const auto ti = static_cast<std::size_t>(i);
-      const double d = (uavs.row(i) - uavs.row(static_cast<Eigen::Index>(j))).norm();
-      const double mean = params_.nakagamiOmega * pathGain(d, params_.alpha, params_.dRef);
+      const double d2 = (uavs.row(i) - uavs.row(static_cast<Eigen::Index>(j))).squaredNorm();
+      const double d = std::sqrt(d2);
+      const double mean = params_.nakagamiOmega * pathGainFromSquared(d2, params_.alpha, params_.dRef);
       const double h = params_.fading ? row[static_cast<std::size_t>(slotInChannel_[ti])] / params_.nakagamiOmega : 1.0;
       links.distance[ti] = d;
       links.meanGain[ti] = mean;

@@ -2,7 +2,8 @@
 
 #include "swarmtrack/core/rng.hpp"
 
-#include <bit>
+#include <algorithm>
+#include <cstring>
 
 namespace swarmtrack {
 
@@ -18,53 +19,55 @@ WideRng::WideRng(std::uint64_t seed) {
 
 namespace {
 
-constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+// Eight 64-bit lanes as one GCC vector: the compiler lowers each operation
+// to the widest instructions of the clone (one AVX-512 register, two AVX2, four SSE2).
+using Lanes = std::uint64_t __attribute__((vector_size(64)));
 
-// `blocks` xoshiro256++ steps of every lane, block b's outputs at out[8b..8b+7]
-// as uniforms in (0, 1]: 52 bits under the exponent of 1 give [1, 2), and
-// 2 - u is exact.
+// `blocks` xoshiro256++ steps of every lane; block b's outputs go to
+// bits[8b..8b+7] as the bit patterns of doubles in [1, 2) (52 random bits
+// under the exponent of 1). Integer operations only.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void stepLanes(std::uint64_t* s0, std::uint64_t* s1,
                                                                             std::uint64_t* s2, std::uint64_t* s3,
-                                                                            double* out, std::size_t blocks) {
-  constexpr std::size_t kLanes = WideRng::kLanes;
-  std::uint64_t a[kLanes], b[kLanes], c[kLanes], d[kLanes];
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    a[l] = s0[l];
-    b[l] = s1[l];
-    c[l] = s2[l];
-    d[l] = s3[l];
-  }
+                                                                            std::uint64_t* bits, std::size_t blocks) {
+  Lanes a;
+  Lanes b;
+  Lanes c;
+  Lanes d;
+  std::memcpy(&a, s0, sizeof(Lanes));
+  std::memcpy(&b, s1, sizeof(Lanes));
+  std::memcpy(&c, s2, sizeof(Lanes));
+  std::memcpy(&d, s3, sizeof(Lanes));
   for (std::size_t block = 0; block < blocks; ++block) {
-    double* o = out + block * kLanes;
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      const std::uint64_t result = rotl(a[l] + d[l], 23) + a[l];
-      const std::uint64_t t = b[l] << 17;
-      c[l] ^= a[l];
-      d[l] ^= b[l];
-      b[l] ^= c[l];
-      a[l] ^= d[l];
-      c[l] ^= t;
-      d[l] = rotl(d[l], 45);
-      o[l] = 2.0 - std::bit_cast<double>((result >> 12) | 0x3ff0000000000000ULL);
-    }
+    const Lanes sum = a + d;
+    const Lanes result = ((sum << 23) | (sum >> 41)) + a;
+    const Lanes t = b << 17;
+    c ^= a;
+    d ^= b;
+    b ^= c;
+    a ^= d;
+    c ^= t;
+    d = (d << 45) | (d >> 19);
+    const Lanes pattern = (result >> 12) | 0x3ff0000000000000ULL;
+    std::memcpy(bits + block * WideRng::kLanes, &pattern, sizeof(Lanes));
   }
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    s0[l] = a[l];
-    s1[l] = b[l];
-    s2[l] = c[l];
-    s3[l] = d[l];
-  }
+  std::memcpy(s0, &a, sizeof(Lanes));
+  std::memcpy(s1, &b, sizeof(Lanes));
+  std::memcpy(s2, &c, sizeof(Lanes));
+  std::memcpy(s3, &d, sizeof(Lanes));
 }
 
 }  // namespace
 
 void WideRng::fillUniformPositive(double* out, std::size_t n) {
-  const std::size_t whole = n / kLanes;
-  stepLanes(s0_, s1_, s2_, s3_, out, whole);
-  if (whole * kLanes < n) {
-    double block[kLanes];
-    stepLanes(s0_, s1_, s2_, s3_, block, 1);
-    for (std::size_t i = whole * kLanes, l = 0; i < n; ++i, ++l) out[i] = block[l];
+  // Chunks of bit patterns, copied into the doubles (memcpy: no aliasing
+  // question), then u in [1, 2) -> 2 - u in (0, 1], exact.
+  constexpr std::size_t kChunkBlocks = 32;
+  std::uint64_t bits[kChunkBlocks * kLanes];
+  for (std::size_t start = 0; start < n; start += kChunkBlocks * kLanes) {
+    const std::size_t count = std::min(n - start, kChunkBlocks * kLanes);
+    stepLanes(s0_, s1_, s2_, s3_, bits, (count + kLanes - 1) / kLanes);  // a partial last block: its first lanes
+    std::memcpy(out + start, bits, count * sizeof(double));
+    for (std::size_t i = start; i < start + count; ++i) out[i] = 2.0 - out[i];
   }
 }
 
