@@ -2,7 +2,6 @@
 
 #include "swarmtrack/core/rng.hpp"
 
-#include <algorithm>
 #include <cstring>
 
 namespace swarmtrack {
@@ -23,12 +22,14 @@ namespace {
 // to the widest instructions of the clone (one AVX-512 register, two AVX2, four SSE2).
 using Lanes = std::uint64_t __attribute__((vector_size(64)));
 
+using DoubleLanes = double __attribute__((vector_size(64)));
+
 // `blocks` xoshiro256++ steps of every lane; block b's outputs go to
-// bits[8b..8b+7] as the bit patterns of doubles in [1, 2) (52 random bits
-// under the exponent of 1). Integer operations only.
+// out[8b..8b+7] as uniforms in (0, 1]: 52 random bits under the exponent of 1
+// make a double u in [1, 2), and 2 - u is exact.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void stepLanes(std::uint64_t* s0, std::uint64_t* s1,
                                                                             std::uint64_t* s2, std::uint64_t* s3,
-                                                                            std::uint64_t* bits, std::size_t blocks) {
+                                                                            double* out, std::size_t blocks) {
   Lanes a;
   Lanes b;
   Lanes c;
@@ -48,7 +49,10 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void stepLanes(std:
     c ^= t;
     d = (d << 45) | (d >> 19);
     const Lanes pattern = (result >> 12) | 0x3ff0000000000000ULL;
-    std::memcpy(bits + block * WideRng::kLanes, &pattern, sizeof(Lanes));
+    DoubleLanes u;
+    std::memcpy(&u, &pattern, sizeof(Lanes));
+    const DoubleLanes uniform = 2.0 - u;
+    std::memcpy(out + block * WideRng::kLanes, &uniform, sizeof(DoubleLanes));
   }
   std::memcpy(s0, &a, sizeof(Lanes));
   std::memcpy(s1, &b, sizeof(Lanes));
@@ -59,15 +63,12 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void stepLanes(std:
 }  // namespace
 
 void WideRng::fillUniformPositive(double* out, std::size_t n) {
-  // Chunks of bit patterns, copied into the doubles (memcpy: no aliasing
-  // question), then u in [1, 2) -> 2 - u in (0, 1], exact.
-  constexpr std::size_t kChunkBlocks = 32;
-  std::uint64_t bits[kChunkBlocks * kLanes];
-  for (std::size_t start = 0; start < n; start += kChunkBlocks * kLanes) {
-    const std::size_t count = std::min(n - start, kChunkBlocks * kLanes);
-    stepLanes(s0_, s1_, s2_, s3_, bits, (count + kLanes - 1) / kLanes);  // a partial last block: its first lanes
-    std::memcpy(out + start, bits, count * sizeof(double));
-    for (std::size_t i = start; i < start + count; ++i) out[i] = 2.0 - out[i];
+  const std::size_t whole = n / kLanes;
+  stepLanes(s0_, s1_, s2_, s3_, out, whole);
+  if (whole * kLanes < n) {  // a partial last block: its first lanes
+    double block[kLanes];
+    stepLanes(s0_, s1_, s2_, s3_, block, 1);
+    std::memcpy(out + whole * kLanes, block, (n - whole * kLanes) * sizeof(double));
   }
 }
 
