@@ -1,9 +1,11 @@
 #include "swarmtrack/engine/sweep.hpp"
 
 #include "swarmtrack/engine/run_output.hpp"
+#include "swarmtrack/io/output.hpp"
 
 #include <omp.h>
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -23,6 +25,26 @@ SweepResult runSweep(const std::vector<config::ScenarioConfig>& scenarios, const
     if (!names.insert(scenario.name).second) {
       throw std::invalid_argument("sweep: two scenarios are both named '" + scenario.name +
                                   "'; names must be unique (they name the output folders)");
+    }
+  }
+  // A folder's finished runs are resumed only for the configuration that
+  // made them: each scenario folder keeps the resolved config it was run
+  // with, and a different one is refused rather than mixed in.
+  for (const auto& scenario : scenarios) {
+    const auto folder = out / scenario.name;
+    const auto stamp = folder / "sweep-config.yaml";
+    const std::string resolved = config::toYaml(scenario);
+    if (std::filesystem::exists(stamp)) {
+      std::ifstream in(stamp);
+      std::stringstream previous;
+      previous << in.rdbuf();
+      if (previous.str() != resolved) {
+        throw std::invalid_argument("sweep: " + folder.string() + " holds runs of a different configuration of '" +
+                                    scenario.name + "'; choose another --out or delete that folder");
+      }
+    } else {
+      std::filesystem::create_directories(folder);
+      io::writeFileAtomically(stamp, resolved);
     }
   }
   std::vector<Engine> engines;
@@ -93,8 +115,7 @@ std::vector<SweepAggregate> aggregateSweep(const std::vector<config::ScenarioCon
     a.averageSwitches = collect([](const RunSummary& r) { return r.averageSwitches; });
     a.reassociations = collect([](const RunSummary& r) { return static_cast<double>(r.reassociations); });
     a.collisionsUavUav = collect([](const RunSummary& r) { return static_cast<double>(r.collisionsUavUav); });
-    a.collisionsUavObstacle =
-        collect([](const RunSummary& r) { return static_cast<double>(r.collisionsUavObstacle); });
+    a.collisionsUavObstacle = collect([](const RunSummary& r) { return static_cast<double>(r.collisionsUavObstacle); });
     a.collisionsUavJammer = collect([](const RunSummary& r) { return static_cast<double>(r.collisionsUavJammer); });
     a.meanInterference = collect([](const RunSummary& r) { return r.meanInterference; });
     a.meanInterferenceDbm = collect([](const RunSummary& r) { return r.meanInterferenceDbm; });
@@ -150,8 +171,9 @@ void writeSweepAggregate(const std::filesystem::path& out, const std::vector<Swe
                 " | " + cell(a.collisionsUavObstacle, 1) + " | " + cell(a.collisionsUavJammer, 1) + " |\n";
   }
   io::writeJson(out / "aggregate.json", json);
-  io::writeFileAtomically(out / "aggregate.md",
-                          "Mean [95 % interval] over seeds; collisions are step-pairs summed over a run.\n\n" + markdown);
+  io::writeFileAtomically(
+      out / "aggregate.md",
+      "Mean [95 % interval] over seeds; collisions are step-pairs summed over a run.\n\n" + markdown);
   io::CsvTable runs({"scenario", "seed", "completion_step", "completed", "average_switches", "reassociations",
                      "mean_interference_w", "mean_interference_dbm", "mean_sinr_db", "mean_outage",
                      "collisions_uav_uav", "collisions_uav_obstacle", "collisions_uav_jammer"});

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include <sstream>
@@ -55,7 +57,8 @@ void expectFiniteEverywhere(const std::filesystem::path& directory) {
 TEST(CliRun, SmallScenarioCompletesDeterministicallyAtTheFirstStepItHolds) {
   const auto dir = scratchDirectory("run-small");
   for (const char* name : {"a", "b"}) {
-    const auto result = runCli("run '" + data("small.yaml") + "' --seed 5 --quiet --out '" + (dir / name).string() + "'", dir);
+    const auto result =
+        runCli("run '" + data("small.yaml") + "' --seed 5 --quiet --out '" + (dir / name).string() + "'", dir);
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_NE(result.out.find("completed"), std::string::npos);
   }
@@ -79,8 +82,12 @@ TEST(CliRun, SmallScenarioCompletesDeterministicallyAtTheFirstStepItHolds) {
 
 TEST(CliRun, DifferentSeedsDiffer) {
   const auto dir = scratchDirectory("run-seeds");
-  ASSERT_EQ(runCli("run '" + data("small.yaml") + "' --seed 1 --quiet --out '" + (dir / "a").string() + "'", dir).exitCode, 0);
-  ASSERT_EQ(runCli("run '" + data("small.yaml") + "' --seed 2 --quiet --out '" + (dir / "b").string() + "'", dir).exitCode, 0);
+  ASSERT_EQ(
+      runCli("run '" + data("small.yaml") + "' --seed 1 --quiet --out '" + (dir / "a").string() + "'", dir).exitCode,
+      0);
+  ASSERT_EQ(
+      runCli("run '" + data("small.yaml") + "' --seed 2 --quiet --out '" + (dir / "b").string() + "'", dir).exitCode,
+      0);
   EXPECT_NE(readText(dir / "a" / "steps.csv"), readText(dir / "b" / "steps.csv"));
 }
 
@@ -91,8 +98,9 @@ TEST(CliRun, PerfectInformationBaselinesFlyIdenticalTrajectories) {
   std::vector<std::string> trajectories;
   for (const char* variant : {"coop06", "fpc", "uniform"}) {
     const auto out = dir / variant;
-    const auto result =
-        runCli("run '" + data(std::string("small-") + variant + ".yaml") + "' --seed 3 --quiet --out '" + out.string() + "'", dir);
+    const auto result = runCli(
+        "run '" + data(std::string("small-") + variant + ".yaml") + "' --seed 3 --quiet --out '" + out.string() + "'",
+        dir);
     ASSERT_EQ(result.exitCode, 0) << result.err;
     trajectories.push_back(readText(out / "trajectories.csv"));
     ASSERT_FALSE(trajectories.back().empty());
@@ -105,7 +113,8 @@ TEST(CliRun, PerfectInformationBaselinesFlyIdenticalTrajectories) {
 
 TEST(CliRun, TargetCrossingTriggersReassociationAndCountsSwitches) {
   const auto dir = scratchDirectory("run-crossing");
-  const auto result = runCli("run '" + data("crossing.yaml") + "' --seed 1 --quiet --out '" + (dir / "r").string() + "'", dir);
+  const auto result =
+      runCli("run '" + data("crossing.yaml") + "' --seed 1 --quiet --out '" + (dir / "r").string() + "'", dir);
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const auto summary = nlohmann::json::parse(readText(dir / "r" / "summary.json"));
   EXPECT_GE(summary["reassociations"].get<int>(), 1) << summary.dump(2);
@@ -143,7 +152,11 @@ TEST(CliSweep, ResultsDoNotDependOnThreadsAndResume) {
     EXPECT_EQ(readText(dir / "t1" / run / "steps.csv"), readText(dir / "t2" / run / "steps.csv")) << run;
   }
   // One run equals the same seed run alone.
-  ASSERT_EQ(runCli("run '" + data("small.yaml") + "' --seed 2 --quiet --no-trajectories --out '" + (dir / "alone").string() + "'", dir).exitCode, 0);
+  ASSERT_EQ(runCli("run '" + data("small.yaml") + "' --seed 2 --quiet --no-trajectories --out '" +
+                       (dir / "alone").string() + "'",
+                   dir)
+                .exitCode,
+            0);
   EXPECT_EQ(readText(dir / "alone" / "steps.csv"), readText(dir / "t1" / "small" / "seed-2" / "steps.csv"));
   // A rerun skips finished runs.
   const auto again = runCli("sweep " + files + " --seeds 1..3 --threads 2 --out '" + (dir / "t1").string() + "'", dir);
@@ -151,11 +164,21 @@ TEST(CliSweep, ResultsDoNotDependOnThreadsAndResume) {
   EXPECT_NE(again.out.find("6 resumed"), std::string::npos) << again.out;
   EXPECT_EQ(readText(dir / "t1" / "runs.csv"), readText(dir / "t2" / "runs.csv"));
   expectFiniteEverywhere(dir / "t1");
+  // A changed configuration under the same name is not resumed into the old runs.
+  {
+    std::ofstream changed(dir / "small.yaml");
+    changed << readText(data("small.yaml")) << "\nseed: 7\n";
+  }
+  const auto mixed =
+      runCli("sweep '" + (dir / "small.yaml").string() + "' --seeds 1..3 --out '" + (dir / "t1").string() + "'", dir);
+  EXPECT_EQ(mixed.exitCode, 2) << mixed.err;
+  EXPECT_NE(mixed.err.find("different configuration"), std::string::npos) << mixed.err;
 }
 
 TEST(CliSweep, BadSeedRangeIsBadInput) {
   const auto dir = scratchDirectory("sweep-bad");
-  const auto result = runCli("sweep '" + data("small.yaml") + "' --seeds 5..2 --out '" + (dir / "o").string() + "'", dir);
+  const auto result =
+      runCli("sweep '" + data("small.yaml") + "' --seeds 5..2 --out '" + (dir / "o").string() + "'", dir);
   EXPECT_EQ(result.exitCode, 2);
   EXPECT_NE(result.err.find("--seeds = 5..2"), std::string::npos) << result.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "o"));
@@ -183,7 +206,8 @@ TEST(Scenarios, TheFourApproachesDifferOnlyInAlgorithmLines) {
 
 TEST(CliRun, AChannelWithoutLinksIsNotSolvedAndItsUavIsSilent) {
   const auto dir = scratchDirectory("run-lonely");
-  const auto result = runCli("run '" + data("lonely.yaml") + "' --seed 1 --quiet --out '" + (dir / "r").string() + "'", dir);
+  const auto result =
+      runCli("run '" + data("lonely.yaml") + "' --seed 1 --quiet --out '" + (dir / "r").string() + "'", dir);
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const std::string summary = readText(dir / "r" / "summary.json");
   EXPECT_NE(summary.find("no link on this channel"), std::string::npos) << summary;
@@ -193,7 +217,8 @@ TEST(CliRun, AChannelWithoutLinksIsNotSolvedAndItsUavIsSilent) {
 TEST(CliRun, StepsWithoutTransmittersHaveNoSinr) {
   // p_max = 0: nobody transmits, so SINR (a mean over transmitting links) is undefined at every step.
   const auto dir = scratchDirectory("run-silent");
-  const auto result = runCli("run '" + data("silent.yaml") + "' --seed 1 --quiet --out '" + (dir / "r").string() + "'", dir);
+  const auto result =
+      runCli("run '" + data("silent.yaml") + "' --seed 1 --quiet --out '" + (dir / "r").string() + "'", dir);
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const auto steps = readCsv(dir / "r" / "steps.csv");
   ASSERT_GT(steps.size(), 2u);
