@@ -267,52 +267,36 @@ double highestRoot(std::span<const double> m, std::span<const double> c, double 
   // Classes just below x = p_max: S, C the mass and Σ m c of the unclipped
   // nodes, P the p_max-weighted mass of the saturated ones; `next` the
   // first kink below p_max.
+  // The classes of the nodes just below `edge`, summed in node order.
+  auto classify = [&](double edge, double& mass, double& weighted, double& full, double& kink) {
+    mass = 0.0;
+    weighted = 0.0;
+    full = 0.0;
+    kink = 0.0;
+    for (std::size_t z = 1; z < n; ++z) {
+      if (m[z] == 0.0) continue;
+      if (fullAt[z] < edge) {
+        full += m[z] * pMax;
+        kink = std::max(kink, fullAt[z]);
+      } else if (onAt[z] < edge) {
+        mass += m[z];
+        weighted += m[z] * c[z];
+        kink = std::max(kink, onAt[z]);
+      }
+    }
+  };
   double s = 0.0;
   double cSum = 0.0;
   double saturated = 0.0;
   double next = 0.0;
-  for (std::size_t z = 1; z < n; ++z) {
-    if (m[z] == 0.0) continue;
-    const double full = fullAt[z];
-    if (full < pMax) {
-      saturated += m[z] * pMax;
-      next = std::max(next, full);
-    } else {
-      const double on = onAt[z];
-      if (on < pMax) {
-        s += m[z];
-        cSum += m[z] * c[z];
-        next = std::max(next, on);
-      }
-    }
-  }
+  classify(pMax, s, cSum, saturated, next);
   // Fast path: the first few pieces from p_max down, each summed afresh.
   double edge = pMax;
   for (int piece = 0; piece < 4; ++piece) {
     double pieceS = s;
     double pieceC = cSum;
     double pieceSaturated = saturated;
-    if (piece > 0) {
-      pieceS = 0.0;
-      pieceC = 0.0;
-      pieceSaturated = 0.0;
-      next = 0.0;
-      for (std::size_t z = 1; z < n; ++z) {
-        if (m[z] == 0.0) continue;
-        const double full = fullAt[z];
-        if (full < edge) {
-          pieceSaturated += m[z] * pMax;
-          next = std::max(next, full);
-        } else {
-          const double on = onAt[z];
-          if (on < edge) {
-            pieceS += m[z];
-            pieceC += m[z] * c[z];
-            next = std::max(next, on);
-          }
-        }
-      }
-    }
+    if (piece > 0) classify(edge, pieceS, pieceC, pieceSaturated, next);
     const double hEdge = energyStep * (a * pieceS * edge + pieceC + pieceSaturated) - edge;
     const double hNext = energyStep * (a * pieceS * next + pieceC + pieceSaturated) - next;
     if (hNext >= 0.0) {

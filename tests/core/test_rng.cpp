@@ -76,39 +76,9 @@ TEST(Rng, NormalMoments) {
 // kurtosis (excess 6/m): SE = sigma^2 sqrt((2 + 6/m)/n).
 class NakagamiMoments : public ::testing::TestWithParam<double> {};
 
-TEST_P(NakagamiMoments, MeanAndVarianceWithinStatisticalBound) {
-  const double m = GetParam();
-  const double omega = 1.0;
-  const GammaSampler sampler(m, omega / m);
-  Rng rng = Rng::stream(2024, 0, "nakagami-test");
-  const int n = 400000;
-  std::vector<double> draws(n);
-  sampler.fill(rng, draws);
-  double sum = 0.0;
-  for (double h : draws) {
-    ASSERT_GT(h, 0.0);
-    sum += h;
-  }
-  const double mean = sum / n;
-  double squares = 0.0;
-  for (double h : draws) squares += (h - mean) * (h - mean);
-  const double variance = squares / (n - 1);
-  const double expectedVariance = omega * omega / m;
-  EXPECT_NEAR(mean, omega, 5.0 * std::sqrt(expectedVariance / n)) << "m = " << m;
-  EXPECT_NEAR(variance, expectedVariance, 5.0 * expectedVariance * std::sqrt((2.0 + 6.0 / m) / n)) << "m = " << m;
-}
-
-INSTANTIATE_TEST_SUITE_P(Shapes, NakagamiMoments, ::testing::Values(0.5, 1.0, 2.0, 5.0, 2.5));
-
-// The bulk path (eight xoshiro lanes) draws the same distribution: the same
-// moment bounds, on a span whose length is not a multiple of the lanes.
-TEST_P(NakagamiMoments, BulkDrawsHaveTheSameMoments) {
-  const double m = GetParam();
-  const GammaSampler sampler(m, 1.0 / m);
-  Rng rng = Rng::stream(2025, 0, "nakagami-bulk-test");
-  const int n = 400003;
-  std::vector<double> draws(n);
-  sampler.fillBulk(rng, draws);
+// Draws of Gamma(m, 1/m): positive, finite, mean 1 and variance 1/m within the bounds.
+void expectNakagamiMoments(const std::vector<double>& draws, double m) {
+  const auto n = static_cast<double>(draws.size());
   double sum = 0.0;
   for (double h : draws) {
     ASSERT_GT(h, 0.0);
@@ -122,6 +92,28 @@ TEST_P(NakagamiMoments, BulkDrawsHaveTheSameMoments) {
   const double expectedVariance = 1.0 / m;
   EXPECT_NEAR(mean, 1.0, 5.0 * std::sqrt(expectedVariance / n)) << "m = " << m;
   EXPECT_NEAR(variance, expectedVariance, 5.0 * expectedVariance * std::sqrt((2.0 + 6.0 / m) / n)) << "m = " << m;
+}
+
+TEST_P(NakagamiMoments, MeanAndVarianceWithinStatisticalBound) {
+  const double m = GetParam();
+  const GammaSampler sampler(m, 1.0 / m);  // Omega = 1
+  Rng rng = Rng::stream(2024, 0, "nakagami-test");
+  std::vector<double> draws(400000);
+  sampler.fill(rng, draws);
+  expectNakagamiMoments(draws, m);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, NakagamiMoments, ::testing::Values(0.5, 1.0, 2.0, 5.0, 2.5));
+
+// The bulk path (eight xoshiro lanes) draws the same distribution: the same
+// moment bounds, on a span whose length is not a multiple of the lanes.
+TEST_P(NakagamiMoments, BulkDrawsHaveTheSameMoments) {
+  const double m = GetParam();
+  const GammaSampler sampler(m, 1.0 / m);
+  Rng rng = Rng::stream(2025, 0, "nakagami-bulk-test");
+  std::vector<double> draws(400003);
+  sampler.fillBulk(rng, draws);
+  expectNakagamiMoments(draws, m);
 }
 
 TEST(WideRng, SeededLanesAreDistinctUniformAndDeterministic) {
