@@ -9,16 +9,14 @@ namespace swarmtrack {
 
 namespace {
 
-// Squared distances from point i to every point, into `row` (the lane loop
-// vectorises; the clones only widen it: the same IEEE operations, no
+// Squared distances from (xi, yi, zi) to the `count` points (x, y, z), into
+// `row` (vectorised; the clones only widen it: the same IEEE operations, no
 // contraction, so the same values as the cell list computes).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void squaredDistances(const double* x, const double* y,
-                                                                                   const double* z, std::size_t n,
-                                                                                   std::size_t i, double* row) {
-  const double xi = x[i];
-  const double yi = y[i];
-  const double zi = z[i];
-  for (std::size_t j = 0; j < n; ++j) {
+__attribute__((target_clones("avx512f", "avx2", "default"))) void squaredDistances(double xi, double yi, double zi,
+                                                                                   const double* x, const double* y,
+                                                                                   const double* z, std::size_t count,
+                                                                                   double* row) {
+  for (std::size_t j = 0; j < count; ++j) {
     const double dx = xi - x[j];
     const double dy = yi - y[j];
     const double dz = zi - z[j];
@@ -75,13 +73,46 @@ void NeighbourLists::buildWith(const Points& points, double radius, bool useCell
       throw std::invalid_argument("NeighbourLists: point " + std::to_string(i) + " is not finite");
     }
   }
+  // Each pair once (j > i), then both entries: x_j - x_i is exactly
+  // -(x_i - x_j) and the squares are equal, so the lists are what a full
+  // scan per point gives. Pairs come ordered by (i, j), so filling the lists
+  // in pair order leaves every list ascending: first the k < i, then the j > i.
   row_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    squaredDistances(x, y, z, n, i, row_.data());
-    for (std::size_t j = 0; j < n; ++j) {
-      if (row_[j] <= r2 && j != i) append(static_cast<Index>(j), x[i] - x[j], y[i] - y[j], z[i] - z[j], row_[j]);
+  pairFirst_.clear();
+  pairSecond_.clear();
+  std::vector<std::uint32_t>& count = cursor_;
+  count.assign(n + 1, 0);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const std::size_t rest = n - i - 1;
+    squaredDistances(x[i], y[i], z[i], x + i + 1, y + i + 1, z + i + 1, rest, row_.data());
+    for (std::size_t k = 0; k < rest; ++k) {
+      if (row_[k] <= r2) {
+        pairFirst_.push_back(static_cast<std::uint32_t>(i));
+        pairSecond_.push_back(static_cast<std::uint32_t>(i + 1 + k));
+        ++count[i + 1];
+        ++count[i + 2 + k];
+      }
     }
-    start_[i + 1] = static_cast<std::uint32_t>(index_.size());
+  }
+  for (std::size_t i = 0; i < n; ++i) start_[i + 1] = start_[i] + count[i + 1];
+  const std::size_t entries = start_[n];
+  index_.resize(entries);
+  dx_.resize(entries);
+  dy_.resize(entries);
+  dz_.resize(entries);
+  d2_.resize(entries);
+  count.assign(start_.begin(), start_.end() - 1);  // now the fill cursor of each list
+  auto put = [&](std::size_t from, std::size_t to) {
+    const std::uint32_t slot = count[from]++;
+    index_[slot] = static_cast<Index>(to);
+    dx_[slot] = x[from] - x[to];
+    dy_[slot] = y[from] - y[to];
+    dz_[slot] = z[from] - z[to];
+    d2_[slot] = dx_[slot] * dx_[slot] + dy_[slot] * dy_[slot] + dz_[slot] * dz_[slot];
+  };
+  for (std::size_t p = 0; p < pairFirst_.size(); ++p) {
+    put(pairFirst_[p], pairSecond_[p]);
+    put(pairSecond_[p], pairFirst_[p]);
   }
 }
 

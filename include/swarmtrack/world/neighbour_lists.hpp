@@ -43,7 +43,9 @@ class NeighbourLists {
   std::vector<std::uint32_t> start_;  ///< point i's neighbours are entries [start[i], start[i+1])
   std::vector<Index> index_;
   std::vector<double> dx_, dy_, dz_, d2_;
-  std::vector<double> row_;  ///< scan: squared distances of one row
+  std::vector<double> row_;                            ///< scan: squared distances of one row
+  std::vector<std::uint32_t> pairFirst_, pairSecond_;  ///< scan: the pairs within the radius, i < j
+  std::vector<std::uint32_t> cursor_;                  ///< scan: counts, then fill cursors
   struct Found {
     Index j;
     double dx, dy, dz, d2;
