@@ -68,39 +68,57 @@ using SubsetTree =
 constexpr std::size_t kTreeThreshold = 512;
 
 // For each slot a of the count points (x, y, z), the slot of its nearest other
-// point, the first minimum on ties (so the lower slot). Three passes per row,
-// each a loop the compiler vectorises or a short scalar scan: the squared
-// distances, their minimum (kLanes running minima, then across the lanes),
-// and the first slot holding it. The clones only widen the vectors: the same
-// IEEE operations without contraction, so every clone gives the same slots.
+// point, the first minimum on ties (so the lower slot). Each pair is measured
+// once: row a holds the distances to the slots b > a; it updates the running
+// "column" minima of those b (candidates arrive in increasing a, so a strict
+// < keeps the lowest), and its own minimum over b > a is compared with a's
+// column minimum over b < a, which wins a tie. The loops are vectorised or
+// short scans; the clones only widen the vectors: the same IEEE operations
+// without contraction, so every clone gives the same slots.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void nearestSlots(const double* x, const double* y,
                                                                                const double* z, std::size_t count,
-                                                                               double* row, std::size_t* nearest) {
+                                                                               double* row, double* columnBest,
+                                                                               std::size_t* columnSlot,
+                                                                               std::size_t* nearest) {
   constexpr std::size_t kLanes = 8;
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
-  const std::size_t whole = count - count % kLanes;
+  for (std::size_t b = 0; b < count; ++b) {
+    columnBest[b] = kInfinity;
+    columnSlot[b] = count;
+  }
   for (std::size_t a = 0; a < count; ++a) {
     const double ax = x[a];
     const double ay = y[a];
     const double az = z[a];
-    for (std::size_t b = 0; b < count; ++b) {
-      const double dx = x[b] - ax;
-      const double dy = y[b] - ay;
-      const double dz = z[b] - az;
-      row[b] = dx * dx + dy * dy + dz * dz;
+    const std::size_t first = a + 1;
+    const std::size_t rest = count - first;
+    for (std::size_t k = 0; k < rest; ++k) {
+      const double dx = x[first + k] - ax;
+      const double dy = y[first + k] - ay;
+      const double dz = z[first + k] - az;
+      row[k] = dx * dx + dy * dy + dz * dz;
     }
-    row[a] = kInfinity;
+    for (std::size_t k = 0; k < rest; ++k) {
+      const bool better = row[k] < columnBest[first + k];
+      columnBest[first + k] = better ? row[k] : columnBest[first + k];
+      columnSlot[first + k] = better ? a : columnSlot[first + k];
+    }
+    const std::size_t whole = rest - rest % kLanes;
     double lane[kLanes];
     for (double& v : lane) v = kInfinity;
-    for (std::size_t b = 0; b < whole; b += kLanes) {
-      for (std::size_t l = 0; l < kLanes; ++l) lane[l] = std::min(lane[l], row[b + l]);
+    for (std::size_t k = 0; k < whole; k += kLanes) {
+      for (std::size_t l = 0; l < kLanes; ++l) lane[l] = std::min(lane[l], row[k + l]);
     }
     double best = kInfinity;
     for (double v : lane) best = std::min(best, v);
-    for (std::size_t b = whole; b < count; ++b) best = std::min(best, row[b]);
-    std::size_t slot = 0;
-    while (row[slot] != best) ++slot;  // found: best is one of the row's values
-    nearest[a] = slot;
+    for (std::size_t k = whole; k < rest; ++k) best = std::min(best, row[k]);
+    if (columnBest[a] <= best) {
+      nearest[a] = columnSlot[a];  // a lower slot; only a < count - 1 can have best finite and lose
+    } else {
+      std::size_t k = 0;
+      while (row[k] != best) ++k;  // found: best is one of the row's values
+      nearest[a] = first + k;
+    }
   }
 }
 
@@ -118,9 +136,9 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
       y[a] = uavs(members[a], 1);
       z[a] = uavs(members[a], 2);
     }
-    std::vector<double> row(count);
-    std::vector<std::size_t> nearest(count);
-    nearestSlots(x.data(), y.data(), z.data(), count, row.data(), nearest.data());
+    std::vector<double> row(count), columnBest(count);
+    std::vector<std::size_t> columnSlot(count), nearest(count);
+    nearestSlots(x.data(), y.data(), z.data(), count, row.data(), columnBest.data(), columnSlot.data(), nearest.data());
     for (std::size_t a = 0; a < count; ++a) receiver[static_cast<std::size_t>(members[a])] = members[nearest[a]];
     return;
   }
