@@ -28,8 +28,10 @@ int run(const CommonOptions& options) {
   writeSweepAggregate(out, aggregates, result, seedList);
 
   std::string report = "# F5: interference with three clusterers in the dynamic approach (Fig. 5)\n\n";
-  report += std::to_string(seeds) + " seeds each. Paper: CETA gives the lowest average total interference "
-            "(its sub-swarms are the most compact).\n\n| clusterer | interference (dBm) | steps | switches/UAV |\n|---|---|---|---|\n";
+  report += std::to_string(seeds) +
+            " seeds each. Paper: CETA gives the lowest average total interference "
+            "(its sub-swarms are the most compact).\n\n| clusterer | interference (dBm) | steps | switches/UAV "
+            "|\n|---|---|---|---|\n";
   nlohmann::json json = nlohmann::json::array();
   for (const auto& a : aggregates) {
     report += "| " + a.scenario.substr(8) + " | " + formatInterval(a.meanInterferenceDbm, 2) + " | " +
@@ -44,10 +46,14 @@ int run(const CommonOptions& options) {
                           aggregates[0].meanInterference.mean <= aggregates[2].meanInterference.mean;
   const bool overlapping = aggregates[0].meanInterferenceDbm.high >= aggregates[1].meanInterferenceDbm.low &&
                            aggregates[1].meanInterferenceDbm.high >= aggregates[0].meanInterferenceDbm.low;
+  std::string finding =
+      cetaLowest ? "has the lowest mean interference here" : "does not have the lowest mean interference here";
+  if (overlapping) {
+    finding += cetaLowest ? ", but not significantly: the CETA and k-means intervals overlap"
+                          : " (the CETA and k-means intervals overlap)";
+  }
   report += std::string("\n**Verdict:** ") + (cetaLowest && !overlapping ? "reproduced" : "differs") + ": CETA " +
-            (cetaLowest ? "has" : "does not have") +
-            " the lowest mean interference here" +
-            (overlapping ? " (the CETA and k-means intervals overlap)" : "") + ".\n\n![Fig. 5](fig5.png)\n";
+            finding + ".\n\n![Fig. 5](fig5.png)\n";
   io::writeJson(out / "fig5.json", json);
   io::writeFileAtomically(out / "report.md", report);
   runPython("plot_fig5.py", {out.string()});
