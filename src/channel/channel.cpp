@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace swarmtrack {
 
@@ -172,6 +173,12 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
 void findReceivers(const Points& uavs, std::span<const int> channel, std::vector<Index>& receiver) {
   const auto n = static_cast<std::size_t>(uavs.rows());
   if (channel.size() != n) throw std::invalid_argument("findReceivers: one channel label per UAV needed");
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    if (!std::isfinite(uavs(row, 0)) || !std::isfinite(uavs(row, 1)) || !std::isfinite(uavs(row, 2))) {
+      throw std::invalid_argument("findReceivers: UAV " + std::to_string(i) + " is not at a finite position");
+    }
+  }
   receiver.assign(n, kNoIndex);
   const int channels = n == 0 ? 0 : *std::max_element(channel.begin(), channel.end()) + 1;
   std::vector<std::vector<Index>> members(static_cast<std::size_t>(std::max(channels, 0)));

@@ -294,6 +294,7 @@ RunResult Engine::run(const RunOptions& options) const {
       if (following && s.estimates == path.goals[k] && s.world.jammers == path.jammers[k]) {
         s.world.uavs = path.uavs[k + 1];
         ++followed;
+        ++result.reusedMoves;
       } else {
         leavePath();
         input.uavs = &s.world.uavs;
@@ -359,7 +360,7 @@ RunResult Engine::run(const RunOptions& options) const {
       plannerRng = path.rngAfter;
       following = false;
     }
-    leavePath();  // a slot cut short by completion or max_steps
+    leavePath();  // a slot cut short by completion or max_steps: the run ends, kept for a consistent state
 
     // (d) adapt k_rep, k_jam from the slot's average interference (eqs. 31-33).
     const double averageUav = slotSteps > 0 ? slotInterferenceUav / slotSteps : 0.0;

@@ -29,23 +29,35 @@ SweepResult runSweep(const std::vector<config::ScenarioConfig>& scenarios, const
   }
   // A folder's finished runs are resumed only for the configuration that
   // made them: each scenario folder keeps the resolved config it was run
-  // with, and a different one is refused rather than mixed in.
+  // with (its top-level seed blanked: a sweep sets the seeds), and a
+  // different one, or runs without a stamp, are refused rather than mixed
+  // in. Every folder is checked before any stamp is written.
+  std::vector<std::string> stamps;
   for (const auto& scenario : scenarios) {
+    config::ScenarioConfig unseeded = scenario;
+    unseeded.seed = 0;
+    stamps.push_back(config::toYaml(unseeded));
     const auto folder = out / scenario.name;
     const auto stamp = folder / "sweep-config.yaml";
-    const std::string resolved = config::toYaml(scenario);
     if (std::filesystem::exists(stamp)) {
       std::ifstream in(stamp);
       std::stringstream previous;
       previous << in.rdbuf();
-      if (previous.str() != resolved) {
+      if (previous.str() != stamps.back()) {
         throw std::invalid_argument("sweep: " + folder.string() + " holds runs of a different configuration of '" +
                                     scenario.name + "'; choose another --out or delete that folder");
       }
-    } else {
-      std::filesystem::create_directories(folder);
-      io::writeFileAtomically(stamp, resolved);
+    } else if (std::filesystem::exists(folder) && !std::filesystem::is_empty(folder)) {
+      throw std::invalid_argument("sweep: " + folder.string() +
+                                  " holds runs without a sweep-config.yaml (their configuration is unknown); "
+                                  "choose another --out or delete that folder");
     }
+  }
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    const auto stamp = out / scenarios[k].name / "sweep-config.yaml";
+    if (std::filesystem::exists(stamp)) continue;
+    std::filesystem::create_directories(stamp.parent_path());
+    io::writeFileAtomically(stamp, stamps[k]);
   }
   std::vector<Engine> engines;
   engines.reserve(scenarios.size());

@@ -40,6 +40,7 @@ int fpkSubsteps(double stepDuration, double energyStep, double pMax, double nu) 
 void fpkStep(std::span<const double> m, std::span<const double> p, double dt, double energyStep, double nu,
              std::span<double> out) {
   const std::size_t n = m.size();
+  if (n < 2) throw std::invalid_argument("fpkStep: needs at least two energy nodes");
   const double r = dt / energyStep;
   const double d = nu * nu * dt / (2.0 * energyStep * energyStep);
   // Downward flux through face z+1/2: advection of the upper node's mass plus
@@ -264,10 +265,9 @@ double highestRoot(std::span<const double> m, std::span<const double> c, double 
     onAt[z] = -c[z] * inverseA;            // a x + c = 0
     fullAt[z] = (pMax - c[z]) * inverseA;  // a x + c = p_max
   }
-  // Classes just below x = p_max: S, C the mass and Σ m c of the unclipped
-  // nodes, P the p_max-weighted mass of the saturated ones; `next` the
-  // first kink below p_max.
-  // The classes of the nodes just below `edge`, summed in node order.
+  // The classes of the nodes just below `edge`, summed in node order: `mass`,
+  // `weighted` the mass and Σ m c of the unclipped nodes, `full` the
+  // p_max-weighted mass of the saturated ones, `kink` the first kink below.
   auto classify = [&](double edge, double& mass, double& weighted, double& full, double& kink) {
     mass = 0.0;
     weighted = 0.0;

@@ -1,6 +1,7 @@
 #include "swarmtrack/world/collisions.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace swarmtrack {
 
@@ -55,6 +56,11 @@ CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obst
   const double r2 = rCollide * rCollide;
 
   if (n < kPairScanLimit) {
+    for (Index i = 0; i < n; ++i) {  // as CellList::build checks on the other path
+      if (!uavs.row(i).allFinite()) {
+        throw std::invalid_argument("countCollisions: UAV " + std::to_string(i) + " is not at a finite position");
+      }
+    }
     counts.uavUav = countClosePairs(uavs.col(0).data(), uavs.col(1).data(), uavs.col(2).data(), n, r2, perUav);
   } else {
     scratch.build(uavs, rCollide);

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 using swarmtrack::GammaSampler;
@@ -137,6 +139,23 @@ TEST(WideRng, SeededLanesAreDistinctUniformAndDeterministic) {
     sum += u;
   }
   EXPECT_NEAR(sum / static_cast<double>(x.size()), 0.5, 5.0 * std::sqrt(1.0 / 12.0 / static_cast<double>(x.size())));
+}
+
+TEST(WideRng, EachLaneIsTheScalarGeneratorOfItsSeed) {
+  // Lane l is seeded by splitmix64 outputs 4l..4l+3 of the seed, which is
+  // Rng(seed + 4 l golden); its uniforms are 2 - u(52 high bits of the output).
+  constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
+  constexpr std::size_t kPerLane = 50;
+  WideRng wide(7);
+  std::vector<double> values(WideRng::kLanes * kPerLane);
+  wide.fillUniformPositive(values.data(), values.size());
+  for (std::size_t l = 0; l < WideRng::kLanes; ++l) {
+    Rng scalar(7 + 4 * l * kGolden);
+    for (std::size_t k = 0; k < kPerLane; ++k) {
+      const double expected = 2.0 - std::bit_cast<double>((scalar() >> 12) | 0x3ff0000000000000ULL);
+      ASSERT_EQ(values[k * WideRng::kLanes + l], expected) << "lane " << l << ", draw " << k;
+    }
+  }
 }
 
 TEST(GammaSampler, BulkTakesOneValueOfTheStream) {

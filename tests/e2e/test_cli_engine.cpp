@@ -166,13 +166,25 @@ TEST(CliSweep, ResultsDoNotDependOnThreadsAndResume) {
   expectFiniteEverywhere(dir / "t1");
   // A changed configuration under the same name is not resumed into the old runs.
   {
+    std::string text = readText(data("small.yaml"));
+    const auto at = text.find("max_steps: 1500");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 15, "max_steps: 1400");
     std::ofstream changed(dir / "small.yaml");
-    changed << readText(data("small.yaml")) << "\nseed: 7\n";
+    changed << text;
   }
   const auto mixed =
       runCli("sweep '" + (dir / "small.yaml").string() + "' --seeds 1..3 --out '" + (dir / "t1").string() + "'", dir);
   EXPECT_EQ(mixed.exitCode, 2) << mixed.err;
   EXPECT_NE(mixed.err.find("different configuration"), std::string::npos) << mixed.err;
+  // Runs without a stamp (an older build's) are not resumed either, and nothing is written.
+  std::filesystem::create_directories(dir / "legacy" / "small" / "seed-1");
+  const auto legacy = runCli("sweep '" + data("small.yaml") + "' '" + data("small-fpc.yaml") +
+                                 "' --seeds 1..2 --out '" + (dir / "legacy").string() + "'",
+                             dir);
+  EXPECT_EQ(legacy.exitCode, 2) << legacy.err;
+  EXPECT_NE(legacy.err.find("without a sweep-config.yaml"), std::string::npos) << legacy.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "legacy" / "small-fpc"));
 }
 
 TEST(CliSweep, BadSeedRangeIsBadInput) {

@@ -72,6 +72,9 @@ TEST(PredictionReuse, DynamicRunIsBitwiseTheSame) {
   const RunResult reused = runWith(scenario, true);
   const RunResult live = runWith(scenario, false);
   ASSERT_GT(reused.steps.size(), 100U);  // several slots, so memory hand-over between slots is exercised
+  // The reuse is in effect (nearly every move from the prediction), and off when asked.
+  EXPECT_GT(reused.reusedMoves, static_cast<int>(reused.steps.size()) * 9 / 10);
+  EXPECT_EQ(live.reusedMoves, 0);
   expectSameRun(reused, live);
 }
 

@@ -95,6 +95,7 @@ struct RunResult {
   std::vector<AssociationEvent> associations;
   std::vector<TrajectorySample> trajectories;  ///< every `trajectory_decimation` steps (and the last)
   std::vector<TrajectorySample> targetTrack;   ///< targets, same decimation (uav = target index)
+  int reusedMoves = 0;  ///< steps whose move came from the slot's prediction (diagnostic, not written)
 };
 
 struct RunOptions {
