@@ -395,8 +395,8 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
   // On each piece, ψ(x) = Δe (a S x + C + P): S, C the mass and Σ m c of the
   // unclipped nodes, P the p_max-weighted mass of the saturated ones. Events
   // move a node between the three classes; kinds: 0 off→on, 1 on→saturated.
-  // `nearest` scans upwards like `lowest` but through every piece.
-  const bool lowest = selection != MfgSolverSettings::Selection::highest;
+  // `highest` has its own scan (highestRoot); `lowest` and `nearest` scan
+  // upwards from 0, `nearest` through every piece.
   const bool nearest = selection == MfgSolverSettings::Selection::nearest;
   const double inverseA = 1.0 / a;
   // Value and slope of h at x (the slope of the piece to the right of x).
@@ -440,48 +440,38 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
     return x;
   }
   if (selection == MfgSolverSettings::Selection::highest) return highestRoot(m, c, a, pMax, energyStep, workspace);
+  // From here on the scan goes upwards from 0 (`lowest`; `nearest` through every piece).
   if (!nearest) {
-    // Fast path: walk the first few pieces from the starting end with one
-    // O(n) pass each (class of every node just inside the edge, and the next
-    // kink); the root is almost always there. Otherwise the sorted scan below.
-    double edge = lowest ? 0.0 : pMax;
+    // Fast path: walk the first few pieces from 0 with one O(n) pass each
+    // (class of every node just above the edge, and the next kink); the root
+    // is almost always there. Otherwise the sorted scan below.
+    double edge = 0.0;
     for (int piece = 0; piece < 4; ++piece) {
       double s = 0.0;
       double cSum = 0.0;
       double saturated = 0.0;
-      double next = lowest ? pMax : 0.0;
+      double next = pMax;
       for (std::size_t z = 1; z < n; ++z) {
         if (m[z] == 0.0) continue;
         const double on = -c[z] * inverseA;
         const double full = (pMax - c[z]) * inverseA;
-        if (lowest) {  // just above the edge
-          if (full <= edge) {
-            saturated += m[z] * pMax;
-          } else if (on <= edge) {
-            s += m[z];
-            cSum += m[z] * c[z];
-            next = std::min(next, full);
-          } else {
-            next = std::min(next, on);
-          }
-        } else {  // just below the edge
-          if (full < edge) {
-            saturated += m[z] * pMax;
-            next = std::max(next, full);
-          } else if (on < edge) {
-            s += m[z];
-            cSum += m[z] * c[z];
-            next = std::max(next, on);
-          }
+        if (full <= edge) {
+          saturated += m[z] * pMax;
+        } else if (on <= edge) {
+          s += m[z];
+          cSum += m[z] * c[z];
+          next = std::min(next, full);
+        } else {
+          next = std::min(next, on);
         }
       }
       const double hEdge = energyStep * (a * s * edge + cSum + saturated) - edge;
       const double hNext = energyStep * (a * s * next + cSum + saturated) - next;
-      if (lowest ? hNext <= 0.0 : hNext >= 0.0) {
+      if (hNext <= 0.0) {
         if (hEdge == hNext) return std::clamp(edge, 0.0, pMax);
         return std::clamp(edge + (next - edge) * hEdge / (hEdge - hNext), 0.0, pMax);
       }
-      if (lowest ? next >= pMax : next <= 0.0) break;
+      if (next >= pMax) break;
       edge = next;
     }
   }
@@ -505,81 +495,59 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
   // is non-decreasing in z (the usual case: the policy rises with energy);
   // otherwise the merged list is sorted below.
   for (std::size_t i = 1; i < n; ++i) {
-    const std::size_t z = lowest ? n - i : i;
+    const std::size_t z = n - i;
     if (m[z] == 0.0) continue;
     const double on = -c[z] * inverseA;            // a x + c = 0
     const double full = (pMax - c[z]) * inverseA;  // a x + c = p_max
     const int node = static_cast<int>(z);
-    if (lowest) {  // class just above x = 0; events in (0, p_max), ascending
-      if (full <= 0.0) {
-        saturated += m[z] * pMax;
-      } else if (on <= 0.0) {
-        s += m[z];
-        cSum += m[z] * c[z];
-        if (full < pMax) fullEvents.emplace_back(full, 2 * node + 1);
-      } else if (on < pMax) {
-        onEvents.emplace_back(on, 2 * node);
-        if (full < pMax) fullEvents.emplace_back(full, 2 * node + 1);
-      }
-    } else {  // class just below x = p_max; events in (0, p_max), descending
-      if (full < pMax) {
-        saturated += m[z] * pMax;
-        if (full > 0.0) fullEvents.emplace_back(full, 2 * node + 1);
-        if (on > 0.0) onEvents.emplace_back(on, 2 * node);
-      } else if (on < pMax) {
-        s += m[z];
-        cSum += m[z] * c[z];
-        if (on > 0.0) onEvents.emplace_back(on, 2 * node);
-      }
+    // Class just above x = 0; events in (0, p_max), ascending.
+    if (full <= 0.0) {
+      saturated += m[z] * pMax;
+    } else if (on <= 0.0) {
+      s += m[z];
+      cSum += m[z] * c[z];
+      if (full < pMax) fullEvents.emplace_back(full, 2 * node + 1);
+    } else if (on < pMax) {
+      onEvents.emplace_back(on, 2 * node);
+      if (full < pMax) fullEvents.emplace_back(full, 2 * node + 1);
     }
   }
-  const auto before = [lowest](const std::pair<double, int>& l, const std::pair<double, int>& r) {
-    return lowest ? l.first < r.first : l.first > r.first;
+  const auto before = [](const std::pair<double, int>& l, const std::pair<double, int>& r) {
+    return l.first < r.first;
   };
   events.resize(onEvents.size() + fullEvents.size());
   std::merge(onEvents.begin(), onEvents.end(), fullEvents.begin(), fullEvents.end(), events.begin(), before);
   if (!std::is_sorted(events.begin(), events.end(), before)) std::sort(events.begin(), events.end(), before);
   auto h = [&](double x) { return energyStep * (a * s * x + cSum + saturated) - x; };
-  double from = lowest ? 0.0 : pMax;
+  double from = 0.0;
   for (std::size_t k = 0; k <= events.size(); ++k) {
-    const double to = k < events.size() ? events[k].first : (lowest ? pMax : 0.0);
+    const double to = k < events.size() ? events[k].first : pMax;
     const double hFrom = h(from);
     const double hTo = h(to);
-    // Lowest: first piece where h reaches ≤ 0; highest: first (going down) where it reaches ≥ 0.
+    // Lowest: the first piece where h reaches ≤ 0.
     if (nearest) {
       if (hFrom == 0.0) offer(from);
       if ((hFrom > 0.0 && hTo < 0.0) || (hFrom < 0.0 && hTo > 0.0)) offer(from + (to - from) * hFrom / (hFrom - hTo));
       if (k == events.size() && hTo == 0.0) offer(to);
-    } else if (lowest ? hTo <= 0.0 : hTo >= 0.0) {
+    } else if (hTo <= 0.0) {
       if (hFrom == hTo) return std::clamp(from, 0.0, pMax);
       return std::clamp(from + (to - from) * hFrom / (hFrom - hTo), 0.0, pMax);
     }
     if (k == events.size()) break;
     const auto z = static_cast<std::size_t>(events[k].second / 2);
     const bool toSaturation = events[k].second % 2 == 1;
-    if (lowest) {
-      if (toSaturation) {
-        s -= m[z];
-        cSum -= m[z] * c[z];
-        saturated += m[z] * pMax;
-      } else {
-        s += m[z];
-        cSum += m[z] * c[z];
-      }
+    if (toSaturation) {
+      s -= m[z];
+      cSum -= m[z] * c[z];
+      saturated += m[z] * pMax;
     } else {
-      if (toSaturation) {  // leaving saturation downwards
-        saturated -= m[z] * pMax;
-        s += m[z];
-        cSum += m[z] * c[z];
-      } else {
-        s -= m[z];
-        cSum -= m[z] * c[z];
-      }
+      s += m[z];
+      cSum += m[z] * c[z];
     }
     from = to;
   }
   if (nearest && bestDistance < std::numeric_limits<double>::infinity()) return std::clamp(best, 0.0, pMax);
-  return lowest ? pMax : 0.0;  // unreachable for h(0) ≥ 0 ≥ h(p_max), kept for rounding
+  return pMax;  // unreachable for h(0) ≥ 0 ≥ h(p_max), kept for rounding
 }
 
 void MfgSolver::evaluate(const MfgProblem& problem, std::span<const double> m0, std::span<const double> meanPowerIn,
