@@ -74,15 +74,29 @@ void evaluateStep(benchmark::State& state, bool withFading) {
 void BM_ChannelStepNoFading(benchmark::State& state) { evaluateStep(state, false); }
 void BM_ChannelStepFading(benchmark::State& state) { evaluateStep(state, true); }
 
-void BM_FadingDrawsProductMethod(benchmark::State& state) {
-  const GammaSampler sampler(static_cast<double>(state.range(0)), 1.0 / static_cast<double>(state.range(0)));
+// 4096 draws per iteration, one at a time (fill) or from the eight-lane bulk path.
+void fillDraws(benchmark::State& state, const GammaSampler& sampler, bool bulk) {
   std::vector<double> out(4096);
   Rng rng(3);
   for (auto _ : state) {
-    sampler.fill(rng, out);
+    if (bulk) {
+      sampler.fillBulk(rng, out);
+    } else {
+      sampler.fill(rng, out);
+    }
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["draws_per_s"] = benchmark::Counter(4096.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_FadingDrawsProductMethod(benchmark::State& state) {
+  const auto m = static_cast<double>(state.range(0));
+  fillDraws(state, GammaSampler(m, 1.0 / m), false);
+}
+
+void BM_FadingDrawsBulk(benchmark::State& state) {
+  const auto m = static_cast<double>(state.range(0));
+  fillDraws(state, GammaSampler(m, 1.0 / m), true);
 }
 
 // One step's fading of an N-UAV swarm: N rows of N draws (m = 2, product method).
@@ -112,18 +126,7 @@ void BM_FadingDrawsGeneralMethod(benchmark::State& state) {
   state.counters["draws_per_s"] = benchmark::Counter(4096.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_FadingDrawsNonInteger(benchmark::State& state) {
-  const GammaSampler sampler(2.5, 0.4);
-  std::vector<double> out(4096);
-  Rng rng(3);
-  for (auto _ : state) {
-    sampler.fill(rng, out);
-    benchmark::DoNotOptimize(out.data());
-  }
-  state.counters["draws_per_s"] = benchmark::Counter(4096.0, benchmark::Counter::kIsIterationInvariantRate);
-}
-
-}  // namespace
+void BM_FadingDrawsNonInteger(benchmark::State& state) { fillDraws(state, GammaSampler(2.5, 0.4), false); }
 
 // Nearest receivers of one step, shared channel (all-pairs scan below 512
 // UAVs, KD-tree above). Items = UAVs.
@@ -141,12 +144,15 @@ void BM_FindReceivers(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(n));
 }
 
+}  // namespace
+
 BENCHMARK(BM_FindReceivers)->Arg(100)->Arg(400)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LinkTermsNoFading)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LinkTermsFadedGains)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ChannelStepNoFading)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ChannelStepFading)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FadingDrawsProductMethod)->Arg(1)->Arg(2)->Arg(5);
+BENCHMARK(BM_FadingDrawsBulk)->Arg(1)->Arg(2)->Arg(5);
 BENCHMARK(BM_FadingDrawsSwarmStep)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FadingDrawsGeneralMethod);
 BENCHMARK(BM_FadingDrawsNonInteger);

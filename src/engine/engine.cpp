@@ -355,12 +355,13 @@ RunResult Engine::run(const RunOptions& options) const {
       if (step % cfg.engine.trajectory_decimation == 0 || completed || step == maxSteps) recordTrajectory(step);
     }
 
-    if (following && followed == subslots) {  // the whole slot flew the predicted path
+    // The whole slot flew the predicted path: the planner state is the
+    // prediction's. (A slot cut short by completion or max_steps ends the
+    // run, so its planner state is never used again and is not caught up.)
+    if (following && followed == subslots) {
       std::swap(s.memory, path.memoryAfter);
       plannerRng = path.rngAfter;
-      following = false;
     }
-    leavePath();  // a slot cut short by completion or max_steps: the run ends, kept for a consistent state
 
     // (d) adapt k_rep, k_jam from the slot's average interference (eqs. 31-33).
     const double averageUav = slotSteps > 0 ? slotInterferenceUav / slotSteps : 0.0;
