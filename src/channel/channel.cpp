@@ -37,6 +37,8 @@ void LinkState::resize(std::size_t n) {
   sinr.assign(n, 0.0);
 }
 
+int channelCount(const ChannelParams& params, int subswarms) { return params.perSubswarm ? subswarms : 1; }
+
 std::vector<int> channelLabels(const ChannelParams& params, std::span<const int> subswarm, std::size_t uavCount) {
   if (!params.perSubswarm) return std::vector<int>(uavCount, 0);
   if (subswarm.size() != uavCount) {

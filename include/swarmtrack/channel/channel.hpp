@@ -48,6 +48,9 @@ struct SwarmMetrics {
 /// the sub-swarm label when per_subswarm.
 std::vector<int> channelLabels(const ChannelParams& params, std::span<const int> subswarm, std::size_t uavCount);
 
+/// How many channels the plan uses for M sub-swarms: 1 when shared, M when per_subswarm.
+int channelCount(const ChannelParams& params, int subswarms);
+
 /// The nearest UAV on the same channel for every UAV (KD-tree per channel).
 void findReceivers(const Points& uavs, std::span<const int> channel, std::vector<Index>& receiver);
 

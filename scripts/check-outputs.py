@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""Checks that a change meant to keep behaviour keeps every output byte-identical.
+
+Runs `swarmtrack run` for seeds 1-5 of every scenarios/*.yaml and compares the
+SHA-256 of steps.csv, slots.csv, summary.json and trajectories.csv with the
+manifest tests/golden/outputs.sha256 (written by --update from a trusted build).
+
+  scripts/check-outputs.py build/release/swarmtrack            # compare, exit 1 on any difference
+  scripts/check-outputs.py build/release/swarmtrack --update   # rewrite the manifest
+"""
+import argparse
+import hashlib
+import pathlib
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+MANIFEST = ROOT / "tests" / "golden" / "outputs.sha256"
+FILES = ("steps.csv", "slots.csv", "summary.json", "trajectories.csv")
+SEEDS = range(1, 6)
+
+
+def run_one(cli, scenario, seed, out):
+    folder = out / f"{scenario.stem}-seed-{seed}"
+    command = [cli, "run", str(scenario), "--seed", str(seed), "--out", str(folder), "--quiet"]
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"check-outputs: {' '.join(command)} exited {done.returncode}:\n{done.stderr}")
+    lines = []
+    for name in FILES:
+        digest = hashlib.sha256((folder / name).read_bytes()).hexdigest()
+        lines.append(f"{digest}  {scenario.stem}/seed-{seed}/{name}")
+    return lines
+
+
+def compute(cli, jobs):
+    scenarios = sorted((ROOT / "scenarios").glob("*.yaml"))
+    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(jobs) as pool:
+        futures = [pool.submit(run_one, cli, s, seed, pathlib.Path(tmp)) for s in scenarios for seed in SEEDS]
+        return [line for future in futures for line in future.result()]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("cli", help="the swarmtrack binary")
+    parser.add_argument("--update", action="store_true", help="rewrite the manifest instead of comparing")
+    parser.add_argument("--jobs", type=int, default=2)
+    args = parser.parse_args()
+    lines = compute(args.cli, args.jobs)
+    if args.update:
+        MANIFEST.write_text("\n".join(lines) + "\n")
+        print(f"check-outputs: wrote {len(lines)} digests to {MANIFEST.relative_to(ROOT)}")
+        return 0
+    expected = MANIFEST.read_text().splitlines()
+    differing = sorted(set(expected) ^ set(lines))
+    names = sorted({line.split("  ", 1)[1] for line in differing})
+    if names:
+        print(f"check-outputs: {len(names)} of {len(expected)} outputs differ from {MANIFEST.relative_to(ROOT)}:")
+        for name in names:
+            print(f"  {name}")
+        return 1
+    print(f"check-outputs: all {len(lines)} outputs byte-identical to the manifest")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
