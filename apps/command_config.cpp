@@ -1,7 +1,7 @@
 // `swarmtrack config FILE`: the fully resolved scenario (defaults filled in).
 #include "commands.hpp"
 
-#include "swarmtrack/core/config/scenario.hpp"
+#include "swarmtrack/engine/scenario_config.hpp"
 
 #include <iostream>
 

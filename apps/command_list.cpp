@@ -26,7 +26,7 @@ void addListCommand(CLI::App& app, Invocation& invocation) {
   auto* command = app.add_subcommand("list", "List the algorithm variants of each family");
   command->callback([&invocation] {
     invocation.run = [] {
-      printFamily("clusterers", "association.clusterer", clustererCatalog());
+      printFamily("clusterers", "association.clusterer", clustererRegistry().entries());
       printFamily("planners", "planning.planner", plannerCatalog());
       printFamily("power policies", "power.policy", powerPolicies());
       return kExitOk;

@@ -36,7 +36,7 @@ int runOnce(const std::string& file, std::optional<std::uint64_t> seedOption, co
   std::cout << "swarmtrack run: scenario '" << s.scenario << "', seed " << s.seed << "\n"
             << "  algorithms      " << cfg.association.clusterer << " + " << cfg.planning.planner << " + "
             << cfg.power.policy << (cfg.engine.adapt_gains ? " + gain adaptation" : "") << ", channel "
-            << cfg.channel.plan << "\n"
+            << config::nameOf(cfg.channel.plan, config::kChannelPlanNames) << "\n"
             << "  completed       " << (s.completed ? "yes" : "no") << " at step " << s.completionStep << " ("
             << s.completionStep * cfg.time.stepDuration() << " s)\n"
             << "  switches/UAV    " << s.averageSwitches << " (" << s.reassociations << " re-associations)\n"

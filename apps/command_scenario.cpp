@@ -4,7 +4,8 @@
 
 #include "swarmtrack/channel/channel.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
-#include "swarmtrack/core/config/scenario.hpp"
+#include "swarmtrack/engine/scenario.hpp"
+#include "swarmtrack/engine/scenario_config.hpp"
 #include "swarmtrack/io/snapshot.hpp"
 #include "swarmtrack/world/world.hpp"
 
@@ -33,23 +34,22 @@ int runScenario(const std::string& file, std::optional<std::uint64_t> seedOption
   const SwarmMetrics metrics = summarize(links, params.sinrThreshold);
   const MeanFieldGains exact = exactMeanGains(state.uavs, state.jammers, links.receiver, channel, -1, params);
   Rng probeRng = Rng::stream(seed, 0, "probes");
-  const MeanGainEstimate estimate =
-      estimateMeanGains(state.uavs, state.jammers, links.receiver, channel, -1, params,
-                        scenario.config.channel.probe_power_1, scenario.config.channel.probe_power_2,
-                        scenario.config.channel.probes, probeRng);
+  const MeanGainEstimate estimate = estimateMeanGains(
+      state.uavs, state.jammers, links.receiver, channel, -1, params, scenario.config.channel.probe_power_1,
+      scenario.config.channel.probe_power_2, scenario.config.channel.probes, probeRng);
 
   const std::filesystem::path directory(out);
-  nlohmann::json world = io::worldToJson(scenario, state);
+  nlohmann::json world = io::worldToJson(scenario.obstacles, state);
   world["scenario"] = scenario.config.name;
   world["seed"] = seed;
   world["run"] = 0;
   io::writeJson(directory / "world.json", world);
-  io::writeWorldCsv(directory, scenario, state);
+  io::writeWorldCsv(directory, scenario.obstacles, state);
   io::linksTable(links).write(directory / "links.csv");
   nlohmann::json snapshot = {{"scenario", scenario.config.name},
                              {"seed", seed},
                              {"power_w", power},
-                             {"fading", scenario.config.channel.fading},
+                             {"fading", config::nameOf(scenario.config.channel.fading, config::kFadingNames)},
                              {"metrics", io::metricsToJson(metrics)},
                              {"mean_gains_exact", io::meanGainsToJson(exact)},
                              {"mean_gains_estimate", io::estimateToJson(estimate)}};

@@ -8,6 +8,7 @@
 #include "swarmtrack/association/fcm.hpp"
 #include "swarmtrack/association/kmeans.hpp"
 #include "swarmtrack/association/metrics.hpp"
+#include "swarmtrack/engine/scenario.hpp"
 #include "swarmtrack/world/world.hpp"
 
 #include <benchmark/benchmark.h>
@@ -20,7 +21,7 @@ using namespace swarmtrack;
 Points deployment(int n, int kind) {
   config::WorldConfig world;
   world.uavs = n;
-  world.deployment.kind = kind == 0 ? "clustered" : "uniform";
+  world.deployment.kind = kind == 0 ? config::DeploymentKind::kClustered : config::DeploymentKind::kUniform;
   Rng rng = Rng::stream(1, 0, "deployment");
   return deployUavs(world, rng);
 }
@@ -48,7 +49,7 @@ void BM_Ceta(benchmark::State& state) {
 }
 void BM_CetaStrict(benchmark::State& state) {
   config::CetaConfig c;
-  c.ties = "strict";
+  c.ties = config::CetaTies::kStrict;
   runClusterer(state, [c] { return std::make_unique<CetaClusterer>(c); });
 }
 void BM_KmeansPlusPlus(benchmark::State& state) {
@@ -56,7 +57,7 @@ void BM_KmeansPlusPlus(benchmark::State& state) {
 }
 void BM_KmeansRandom(benchmark::State& state) {
   config::KmeansConfig c;
-  c.init = "random";
+  c.init = config::KmeansInit::kRandom;
   runClusterer(state, [c] { return std::make_unique<KmeansClusterer>(c); });
 }
 void BM_Fcm(benchmark::State& state) {
@@ -87,7 +88,8 @@ void BM_Table3(benchmark::State& state) {
   const auto runs = static_cast<std::uint64_t>(state.range(0));
   for (auto _ : state) {
     double sse = 0.0;
-    for (std::uint64_t run = 0; run < runs; ++run) sse += compareClusterers(scenario, settings, 1, run).scores[0].sse;
+    for (std::uint64_t run = 0; run < runs; ++run)
+      sse += compareClusterers(scenario.config.world, settings, 1, run).scores[0].sse;
     benchmark::DoNotOptimize(sse);
   }
   // A label, not a counter: the CSV reporter needs every run to share the first run's counters.

@@ -1,14 +1,14 @@
 // Whole runs: one `dynamic` run of the paper scenario to completion (goal
 // < 0.2 s on one core), each approach's run, and the 100-seed x 4-approach
 // sweep on 2 threads (goal < 1 minute). Sweeps write to a temp directory.
-#include "swarmtrack/core/config/scenario.hpp"
 #include "swarmtrack/engine/engine.hpp"
+#include "swarmtrack/engine/scenario_config.hpp"
 #include "swarmtrack/engine/sweep.hpp"
 
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 using namespace swarmtrack;
 
@@ -30,9 +30,8 @@ void runApproach(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(result.summary.meanInterference);
   }
   state.counters["steps"] = steps;
-  state.counters["us_per_step"] =
-      benchmark::Counter(static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
-                                                                benchmark::Counter::kInvert);
+  state.counters["us_per_step"] = benchmark::Counter(
+      static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_RunDynamic(benchmark::State& state) { runApproach(state, "dynamic"); }

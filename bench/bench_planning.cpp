@@ -3,10 +3,10 @@
 // ring and obstacle ring scaled by sqrt(N / 100) so UAVs per area stay fixed.
 // Goals (one core): N = 100 under 50 us, N = 100 000 under 100 ms, linear.
 // Run through scripts/bench.sh, which writes CSV under bench/results/.
-#include "swarmtrack/core/config/world.hpp"
 #include "swarmtrack/planning/planner.hpp"
 #include "swarmtrack/world/cell_list.hpp"
 #include "swarmtrack/world/collisions.hpp"
+#include "swarmtrack/world/config.hpp"
 #include "swarmtrack/world/world.hpp"
 
 #include <benchmark/benchmark.h>

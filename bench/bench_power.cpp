@@ -3,7 +3,8 @@
 // Results: scripts/bench.sh writes CSV under bench/results/ with the machine named.
 #include "swarmtrack/channel/channel.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
-#include "swarmtrack/core/config/scenario.hpp"
+#include "swarmtrack/engine/scenario.hpp"
+#include "swarmtrack/engine/scenario_config.hpp"
 #include "swarmtrack/power/mfg_policy.hpp"
 #include "swarmtrack/power/reference_slots.hpp"
 #include "swarmtrack/power/slot_geometry.hpp"
@@ -49,7 +50,7 @@ Slot makeSlot(int which) {
     gains.meanGainJammer = 1e-4;
   }
   config::PowerConfig power = cfg.power;
-  power.solver.initial_density = "uniform";
+  power.solver.initial_density = config::InitialDensity::kUniform;
   auto policy = makePowerPolicy(power, cfg.channel);
   const auto& mfg = dynamic_cast<const MfgPowerPolicy&>(*policy);
   Slot slot;

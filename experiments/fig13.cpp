@@ -6,8 +6,8 @@
 // and one PNG per case. Geometry and its reasons: docs/model.md §4.
 #include "fig13.hpp"
 
-#include "swarmtrack/core/config/planning.hpp"
 #include "swarmtrack/io/output.hpp"
+#include "swarmtrack/planning/config.hpp"
 #include "swarmtrack/planning/planner.hpp"
 #include "swarmtrack/planning/trajectory_metrics.hpp"
 #include "swarmtrack/world/collisions.hpp"
@@ -110,7 +110,7 @@ std::vector<Run> runs() {
   add("jssct_tangent", "JSSCT-APF, escape tangent", [](auto& p) { p.planner = "jssct"; });
   add("jssct_paper", "JSSCT-APF, escape paper", [](auto& p) {
     p.planner = "jssct";
-    p.escape = "paper";
+    p.escape = config::EscapeRule::kPaper;
   });
   add("jssct_tangent_nojitter", "JSSCT-APF, escape tangent, jitter rule off", [](auto& p) {
     p.planner = "jssct";
@@ -118,7 +118,7 @@ std::vector<Run> runs() {
   });
   add("jssct_paper_nojitter", "JSSCT-APF, escape paper, jitter rule off", [](auto& p) {
     p.planner = "jssct";
-    p.escape = "paper";
+    p.escape = config::EscapeRule::kPaper;
     p.jitter_rule = false;
   });
   // Not in the brief's list: the SPEC's no-progress test (net displacement)
@@ -126,7 +126,7 @@ std::vector<Run> runs() {
   // shows the same planner with the goal-distance test.
   add("jssct_tangent_goalprogress", "JSSCT-APF, escape tangent, no-progress test on goal distance", [](auto& p) {
     p.planner = "jssct";
-    p.balance_progress = "goal";
+    p.balance_progress = config::BalanceProgress::kGoal;
   });
   const auto sampling = [](config::PlanningConfig& p, const char* name) {
     p.planner = name;

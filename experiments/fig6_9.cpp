@@ -24,8 +24,9 @@
 
 #include "swarmtrack/channel/channel.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
-#include "swarmtrack/core/config/scenario.hpp"
 #include "swarmtrack/engine/engine.hpp"
+#include "swarmtrack/engine/scenario.hpp"
+#include "swarmtrack/engine/scenario_config.hpp"
 #include "swarmtrack/io/output.hpp"
 #include "swarmtrack/power/energy.hpp"
 #include "swarmtrack/power/mfg_policy.hpp"
@@ -163,18 +164,20 @@ SlotSetup engineSlot(const config::ScenarioConfig& cfg, std::uint64_t seed, int 
               << " s): geometry per sub-slot from the predicted trajectory, "
               << (channels == 1 ? "one shared channel" : "channel 0 of " + std::to_string(channels));
   setup.description = description.str();
-  setup.energiesSource = "the energies the engine handed to slot " + std::to_string(slotIndex) +
-                         "'s solve (`energy: " + cfg.power.energy + "`" +
-                         (cfg.power.energy == "per_slot" ? ": the UAVs' budgets, reset at each slot start" : "") + ")";
+  setup.energiesSource =
+      "the energies the engine handed to slot " + std::to_string(slotIndex) +
+      "'s solve (`energy: " + config::nameOf(cfg.power.energy, config::kEnergyBookkeepingNames) + "`" +
+      (cfg.power.energy == config::EnergyBookkeeping::kPerSlot ? ": the UAVs' budgets, reset at each slot start" : "") +
+      ")";
   setup.engine = {{"slot", slotIndex},
                   {"channel", 0},
                   {"channels", channels},
                   {"max_steps", runCfg.time.max_steps},
                   {"steps_run", run.summary.steps},
                   {"power_policy", cfg.power.policy},
-                  {"initial_density", cfg.power.solver.initial_density},
+                  {"initial_density", config::nameOf(cfg.power.solver.initial_density, config::kInitialDensityNames)},
                   {"warm_start", cfg.power.solver.warm_start && slotIndex > 0},
-                  {"energy", cfg.power.energy},
+                  {"energy", config::nameOf(cfg.power.energy, config::kEnergyBookkeepingNames)},
                   {"report", reportJson(engineReport)}};
   return setup;
 }
@@ -218,7 +221,7 @@ SlotResult solveSlot(const SlotSetup& setup, const config::ScenarioConfig& cfg, 
     series->assign(series->size(), series->front());
   }
   const MfgSolverSettings settings = MfgPowerPolicy::settingsFrom(cfg.power.solver);
-  result.selection = cfg.power.solver.selection;
+  result.selection = config::nameOf(cfg.power.solver.selection, config::kEquilibriumSelectionNames);
   MfgSolver solver(settings);
   result.solution = solver.solve(result.problem, m0);
   result.frozen = solver.solve(result.frozenProblem, m0);

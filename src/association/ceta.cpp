@@ -299,12 +299,7 @@ std::vector<int> selectCentres(const std::vector<double>& eta, int groups) {
   return order;
 }
 
-CetaClusterer::CetaClusterer(config::CetaConfig config)
-    : config_(std::move(config)), ties_(config_.ties == "strict" ? TieRule::kStrict : TieRule::kIndex) {
-  if (config_.ties != "index" && config_.ties != "strict") {
-    throw std::invalid_argument("ceta.ties: unknown rule '" + config_.ties + "' (index | strict)");
-  }
-}
+CetaClusterer::CetaClusterer(config::CetaConfig config) : config_(std::move(config)), ties_(config_.ties) {}
 
 Clustering CetaClusterer::cluster(const Points& uavs, int groups, Rng& rng) const {
   DensityPeaks peaks;
@@ -350,5 +345,16 @@ Clustering CetaClusterer::cluster(const Points& uavs, int groups, Rng& rng, Dens
   for (int m = 0; m < groups; ++m) result.labels[static_cast<std::size_t>(centreUavs[static_cast<std::size_t>(m)])] = m;
   return result;
 }
+
+namespace association_variants {
+
+ClustererRegistry::Entry cetaEntry() {
+  return {CetaClusterer::kName, CetaClusterer::kDescription,
+          [](const config::AssociationConfig& c) -> std::unique_ptr<Clusterer> {
+            return std::make_unique<CetaClusterer>(c.ceta);
+          }};
+}
+
+}  // namespace association_variants
 
 }  // namespace swarmtrack

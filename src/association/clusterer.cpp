@@ -1,55 +1,28 @@
-// The clusterer registry: one entry per variant, under the name the config uses.
+// The clusterer registry. A new clusterer is one file (defining its
+// `<name>Entry()`) and one line in SWARMTRACK_CLUSTERERS.
 #include "swarmtrack/association/clusterer.hpp"
-
-#include "swarmtrack/association/ceta.hpp"
-#include "swarmtrack/association/fcm.hpp"
-#include "swarmtrack/association/kmeans.hpp"
-
-#include <array>
-#include <stdexcept>
-#include <string>
 
 namespace swarmtrack {
 
-namespace {
+#define SWARMTRACK_CLUSTERERS(X) X(ceta) X(kmeans) X(fcm)
 
-struct Entry {
-  ClustererInfo info;
-  std::unique_ptr<Clusterer> (*make)(const config::AssociationConfig&);
-};
+namespace association_variants {
+#define SWARMTRACK_DECLARE(variant) ClustererRegistry::Entry variant##Entry();
+SWARMTRACK_CLUSTERERS(SWARMTRACK_DECLARE)
+#undef SWARMTRACK_DECLARE
+}  // namespace association_variants
 
-const std::array<Entry, 3> kRegistry{{
-    {{CetaClusterer::kName, CetaClusterer::kDescription},
-     [](const config::AssociationConfig& c) -> std::unique_ptr<Clusterer> {
-       return std::make_unique<CetaClusterer>(c.ceta);
-     }},
-    {{KmeansClusterer::kName, KmeansClusterer::kDescription},
-     [](const config::AssociationConfig& c) -> std::unique_ptr<Clusterer> {
-       return std::make_unique<KmeansClusterer>(c.kmeans);
-     }},
-    {{FcmClusterer::kName, FcmClusterer::kDescription},
-     [](const config::AssociationConfig& c) -> std::unique_ptr<Clusterer> {
-       return std::make_unique<FcmClusterer>(c.fcm);
-     }},
-}};
-
-}  // namespace
-
-std::vector<ClustererInfo> clustererCatalog() {
-  std::vector<ClustererInfo> out;
-  for (const Entry& entry : kRegistry) out.push_back(entry.info);
-  return out;
+const ClustererRegistry& clustererRegistry() {
+#define SWARMTRACK_ENTRY(variant) association_variants::variant##Entry(),
+  static const ClustererRegistry registry{SWARMTRACK_CLUSTERERS(SWARMTRACK_ENTRY)};
+#undef SWARMTRACK_ENTRY
+  return registry;
 }
 
-std::unique_ptr<Clusterer> makeClusterer(std::string_view name, const config::AssociationConfig& config) {
-  for (const Entry& entry : kRegistry) {
-    if (entry.info.name == name) return entry.make(config);
-  }
-  throw std::invalid_argument("association.clusterer: unknown '" + std::string(name) + "' (ceta | kmeans | fcm)");
-}
+std::span<const std::string_view> clustererNames() { return clustererRegistry().names(); }
 
 std::unique_ptr<Clusterer> makeClusterer(const config::AssociationConfig& config) {
-  return makeClusterer(config.clusterer, config);
+  return clustererRegistry().make(config.clusterer, config);
 }
 
 }  // namespace swarmtrack

@@ -1,6 +1,8 @@
 // Table III's comparison loop, shared by `repro table3`, the benchmark and tests.
 #include "swarmtrack/association/comparison.hpp"
 
+#include "swarmtrack/core/streams.hpp"
+
 #include "swarmtrack/association/ceta.hpp"
 #include "swarmtrack/association/metrics.hpp"
 
@@ -20,19 +22,19 @@ std::vector<ClustererSetting> table3Settings(const config::AssociationConfig& ba
   };
   add("ceta (index)", [](config::AssociationConfig& c) {
     c.clusterer = "ceta";
-    c.ceta.ties = "index";
+    c.ceta.ties = config::CetaTies::kIndex;
   });
   add("ceta (strict)", [](config::AssociationConfig& c) {
     c.clusterer = "ceta";
-    c.ceta.ties = "strict";
+    c.ceta.ties = config::CetaTies::kStrict;
   });
   add("kmeans (kmeans++)", [](config::AssociationConfig& c) {
     c.clusterer = "kmeans";
-    c.kmeans.init = "kmeans++";
+    c.kmeans.init = config::KmeansInit::kPlusPlus;
   });
   add("kmeans (random)", [](config::AssociationConfig& c) {
     c.clusterer = "kmeans";
-    c.kmeans.init = "random";
+    c.kmeans.init = config::KmeansInit::kRandom;
   });
   add("fcm", [](config::AssociationConfig& c) { c.clusterer = "fcm"; });
   return settings;
@@ -40,7 +42,7 @@ std::vector<ClustererSetting> table3Settings(const config::AssociationConfig& ba
 
 std::vector<int> launchGroups(const config::WorldConfig& world) {
   std::vector<int> groups;
-  if (world.deployment.kind != "clustered") return groups;
+  if (world.deployment.kind != config::DeploymentKind::kClustered) return groups;
   const int n = world.uavs;
   const int g = world.deployment.groups;
   for (int group = 0; group < g; ++group) {
@@ -76,13 +78,13 @@ PartitionScore scorePartition(const Points& uavs, const Clustering& clustering, 
   return score;
 }
 
-ComparisonRun compareClusterers(const Scenario& scenario, const std::vector<ClustererSetting>& settings,
+ComparisonRun compareClusterers(const config::WorldConfig& world, const std::vector<ClustererSetting>& settings,
                                 std::uint64_t seed, std::uint64_t run) {
   ComparisonRun out;
-  out.uavs = makeInitialState(scenario, seed, run).uavs;
-  const int groups = scenario.targetCount();
-  const std::vector<int> launch = launchGroups(scenario.config.world);
-  const Rng stream = Rng::stream(seed, run, "association");
+  out.uavs = makeInitialState(world, seed, run).uavs;
+  const int groups = world.targets;
+  const std::vector<int> launch = launchGroups(world);
+  const Rng stream = Rng::stream(seed, run, streams::kAssociation);
   for (const ClustererSetting& setting : settings) {
     const std::unique_ptr<Clusterer> clusterer = makeClusterer(setting.config);
     Rng rng = stream;

@@ -136,4 +136,15 @@ Clustering FcmClusterer::cluster(const Points& uavs, int groups, Rng& rng) const
   return result;
 }
 
+namespace association_variants {
+
+ClustererRegistry::Entry fcmEntry() {
+  return {FcmClusterer::kName, FcmClusterer::kDescription,
+          [](const config::AssociationConfig& c) -> std::unique_ptr<Clusterer> {
+            return std::make_unique<FcmClusterer>(c.fcm);
+          }};
+}
+
+}  // namespace association_variants
+
 }  // namespace swarmtrack

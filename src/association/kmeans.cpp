@@ -1,6 +1,8 @@
 // k-means baseline of Table III (paper §IV-A, ref. [04]).
 #include "swarmtrack/association/kmeans.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -201,11 +203,8 @@ Points randomCentres(const Points& points, int groups, Rng& rng) {
 }
 
 KmeansClusterer::KmeansClusterer(config::KmeansConfig config)
-    : config_(std::move(config)), plusPlus_(config_.init == "kmeans++") {
-  if (config_.local_trials < 0) throw std::invalid_argument("kmeans.local_trials must be >= 0");
-  if (config_.init != "kmeans++" && config_.init != "random") {
-    throw std::invalid_argument("kmeans.init: unknown '" + config_.init + "' (kmeans++ | random)");
-  }
+    : config_(std::move(config)), plusPlus_(config_.init == config::KmeansInit::kPlusPlus) {
+  SWARMTRACK_CHECK(config_.local_trials >= 0, "kmeans.local_trials must be >= 0");
 }
 
 Clustering KmeansClusterer::cluster(const Points& uavs, int groups, Rng& rng) const {
@@ -213,5 +212,16 @@ Clustering KmeansClusterer::cluster(const Points& uavs, int groups, Rng& rng) co
       plusPlus_ ? kmeansPlusPlusCentres(uavs, groups, rng, config_.local_trials) : randomCentres(uavs, groups, rng);
   return lloyd(uavs, initial, config_.max_iterations).clustering;
 }
+
+namespace association_variants {
+
+ClustererRegistry::Entry kmeansEntry() {
+  return {KmeansClusterer::kName, KmeansClusterer::kDescription,
+          [](const config::AssociationConfig& c) -> std::unique_ptr<Clusterer> {
+            return std::make_unique<KmeansClusterer>(c.kmeans);
+          }};
+}
+
+}  // namespace association_variants
 
 }  // namespace swarmtrack

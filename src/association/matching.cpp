@@ -125,11 +125,7 @@ Eigen::MatrixXd matchingCost(const Points& uavs, const std::vector<int>& subswar
   return cost;
 }
 
-bool useNearest(const config::AssociationConfig& config) {
-  if (config.match == "nearest") return true;
-  if (config.match == "hungarian") return false;
-  throw std::invalid_argument("association.match: unknown '" + config.match + "' (hungarian | nearest)");
-}
+bool useNearest(const config::AssociationConfig& config) { return config.match == config::MatchRule::kNearest; }
 
 }  // namespace
 

@@ -14,14 +14,14 @@ ChannelParams ChannelParams::fromConfig(const config::ChannelConfig& channel) {
   ChannelParams params;
   params.alpha = channel.path_loss_exponent;
   params.dRef = channel.d_ref;
-  params.fading = channel.fading == "nakagami";
+  params.fading = channel.fading == config::Fading::kNakagami;
   params.nakagamiM = channel.nakagami_m;
   params.nakagamiOmega = channel.nakagami_omega;
   params.noise = channel.noise_power;
   params.sinrThreshold = channel.sinrThresholdLinear();
   params.pMax = channel.p_max;
   params.jammerPower = channel.jammer_power;
-  params.perSubswarm = channel.plan == "per_subswarm";
+  params.perSubswarm = channel.plan == config::ChannelPlan::kPerSubswarm;
   return params;
 }
 

@@ -16,6 +16,12 @@ std::string formatNumber(double value) {
   return std::string(buffer.data(), end);
 }
 
+std::string joinNames(std::span<const std::string_view> names) {
+  std::string out;
+  for (const std::string_view name : names) out.append(out.empty() ? "" : " | ").append(name);
+  return out;
+}
+
 std::string formatValue(const Vec3& value) {
   return "[" + formatNumber(value.x()) + ", " + formatNumber(value.y()) + ", " + formatNumber(value.z()) + "]";
 }
@@ -48,7 +54,8 @@ std::string describe(const Check& check) {
   const bool hasMin = std::isfinite(check.min);
   const bool hasMax = std::isfinite(check.max);
   if (hasMin && hasMax) return "must be in [" + formatNumber(check.min) + ", " + formatNumber(check.max) + "]";
-  if (hasMin) return std::string(check.minExclusive ? "must be greater than " : "must be at least ") + formatNumber(check.min);
+  if (hasMin)
+    return std::string(check.minExclusive ? "must be greater than " : "must be at least ") + formatNumber(check.min);
   return "must be at most " + formatNumber(check.max);
 }
 
@@ -123,22 +130,29 @@ ConfigError YamlReader::errorAt(const std::string& path, const std::string& valu
   return ConfigError(where + ": " + path + " = " + value + ": " + reason);
 }
 
-void YamlReader::choice(const char* key, std::string& value, std::initializer_list<const char*> allowed,
+void YamlReader::choice(const char* key, std::string& value, std::span<const std::string_view> allowed,
                         const char* /*doc*/) {
   std::optional<YAML::Node> child = lookup(key);
   if (!child) return;
   const std::string path = join(key);
   if (!child->IsScalar()) throw errorAtNode(*child, path, "expected one of a fixed set of names");
   const std::string& text = child->Scalar();
-  std::string names;
-  for (const char* name : allowed) {
-    if (text == name) {
-      value = text;
-      return;
-    }
-    names += (names.empty() ? "" : " | ") + std::string(name);
+  if (std::find(allowed.begin(), allowed.end(), text) != allowed.end()) {
+    value = text;
+    return;
   }
-  throw errorAtNode(*child, path, "must be one of: " + names);
+  std::string reason = "must be one of: " + joinNames(allowed);
+  std::string_view best;
+  std::size_t bestDistance = 3;
+  for (const std::string_view candidate : allowed) {
+    const std::size_t distance = editDistance(text, candidate);
+    if (distance < bestDistance) {
+      bestDistance = distance;
+      best = candidate;
+    }
+  }
+  if (!best.empty()) reason += " (did you mean '" + std::string(best) + "'?)";
+  throw errorAtNode(*child, path, reason);
 }
 
 void YamlReader::read(const YAML::Node& node, const std::string& path, double& value, Check check) {
@@ -208,18 +222,17 @@ void YamlReader::read(const YAML::Node& node, const std::string& path, std::stri
 }
 
 void YamlReader::read(const YAML::Node& node, const std::string& path, Vec3& value, Check check) {
-  if (!node.IsSequence() || node.size() != 3) throw errorAtNode(node, path, "expected a list of three numbers [x, y, z]");
+  if (!node.IsSequence() || node.size() != 3)
+    throw errorAtNode(node, path, "expected a list of three numbers [x, y, z]");
   for (int axis = 0; axis < 3; ++axis) {
     read(node[static_cast<std::size_t>(axis)], path + "[" + std::to_string(axis) + "]", value[axis], check);
   }
 }
 
-void YamlWriter::choice(const char* key, const std::string& value, std::initializer_list<const char*> allowed,
+void YamlWriter::choice(const char* key, const std::string& value, std::span<const std::string_view> allowed,
                         const char* doc) {
-  std::string names;
-  for (const char* name : allowed) names += (names.empty() ? "" : " | ") + std::string(name);
   out_ << YAML::Key << key << YAML::Value << value;
-  out_ << YAML::Comment(std::string(doc) + " (" + names + ")");
+  out_ << YAML::Comment(std::string(doc) + " (" + joinNames(allowed) + ")");
 }
 
 void YamlWriter::write(double value) { out_ << formatNumber(value); }

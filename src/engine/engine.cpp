@@ -68,7 +68,7 @@ RunResult Engine::run(const RunOptions& options) const {
   const int subslots = cfg.time.subslots;
   const int maxSteps = cfg.time.max_steps;
   const double dt = cfg.time.stepDuration();
-  const bool staleInfo = cfg.engine.info == "stale_on_outage";
+  const bool staleInfo = cfg.engine.info == config::TargetInfo::kStaleOnOutage;
   const ChannelParams params = ChannelParams::fromConfig(cfg.channel);
 
   Rng associationRng = Rng::stream(options.seed, options.run, "association");

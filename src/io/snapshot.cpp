@@ -12,15 +12,15 @@ nlohmann::json pointsToJson(const Points& points) {
   return rows;
 }
 
-nlohmann::json worldToJson(const Scenario& scenario, const WorldState& state) {
-  nlohmann::json obstacles = nlohmann::json::array();
-  for (const auto& box : scenario.obstacles) obstacles.push_back({{"min", toJson(box.min)}, {"max", toJson(box.max)}});
+nlohmann::json worldToJson(const std::vector<Box>& obstacles, const WorldState& state) {
+  nlohmann::json boxes = nlohmann::json::array();
+  for (const auto& box : obstacles) boxes.push_back({{"min", toJson(box.min)}, {"max", toJson(box.max)}});
   return {{"step", state.step},
           {"uavs", pointsToJson(state.uavs)},
           {"targets", pointsToJson(state.targets)},
           {"target_velocities", pointsToJson(state.targetVelocities)},
           {"jammers", pointsToJson(state.jammers)},
-          {"obstacles", obstacles}};
+          {"obstacles", boxes}};
 }
 
 nlohmann::json metricsToJson(const SwarmMetrics& metrics) {
@@ -59,7 +59,7 @@ CsvTable pointsTable(const Points& points) {
 }
 }  // namespace
 
-void writeWorldCsv(const std::filesystem::path& directory, const Scenario& scenario, const WorldState& state) {
+void writeWorldCsv(const std::filesystem::path& directory, const std::vector<Box>& obstacles, const WorldState& state) {
   pointsTable(state.uavs).write(directory / "uavs.csv");
   pointsTable(state.jammers).write(directory / "jammers.csv");
   CsvTable targets({"id", "x", "y", "z", "vx", "vy", "vz"});
@@ -68,12 +68,12 @@ void writeWorldCsv(const std::filesystem::path& directory, const Scenario& scena
                  state.targetVelocities(i, 0), state.targetVelocities(i, 1), state.targetVelocities(i, 2)});
   }
   targets.write(directory / "targets.csv");
-  CsvTable obstacles({"id", "min_x", "min_y", "min_z", "max_x", "max_y", "max_z"});
-  for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
-    const auto& box = scenario.obstacles[k];
-    obstacles.row({static_cast<double>(k), box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z()});
+  CsvTable boxes({"id", "min_x", "min_y", "min_z", "max_x", "max_y", "max_z"});
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const auto& box = obstacles[k];
+    boxes.row({static_cast<double>(k), box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z()});
   }
-  obstacles.write(directory / "obstacles.csv");
+  boxes.write(directory / "obstacles.csv");
 }
 
 CsvTable linksTable(const LinkState& links) {

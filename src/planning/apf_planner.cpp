@@ -44,8 +44,8 @@ ApfPlanner::ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& 
     : variant_(variant),
       jitterRule_(variant.singularCases && config.jitter_rule),
       escapeEnabled_(variant.singularCases),
-      progressByGoal_(config.balance_progress == "goal"),
-      escape_(config.escape == "paper" ? Escape::Paper : Escape::Tangent),
+      progressByGoal_(config.balance_progress == config::BalanceProgress::kGoal),
+      escape_(config.escape == config::EscapeRule::kPaper ? Escape::Paper : Escape::Tangent),
       slide_(config.escape_slide),
       balanceEpsilon_(config.balance_epsilon),
       window_(config.balance_window),
@@ -62,9 +62,6 @@ ApfPlanner::ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& 
   params_.q = config.q;
   params_.minDistance = config.min_distance;
   params_.jammerTerms = variant.jammerTerms;
-  if (config.escape != "paper" && config.escape != "tangent") {
-    throw std::invalid_argument("planning.escape: unknown escape '" + config.escape + "'");
-  }
 }
 
 PlannerMemory ApfPlanner::initialMemory(int uavCount) const {

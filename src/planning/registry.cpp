@@ -6,6 +6,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace swarmtrack {
 
@@ -60,5 +61,14 @@ std::unique_ptr<Planner> makePlanner(const config::PlanningConfig& config) {
 }
 
 std::span<const PlannerInfo> plannerCatalog() { return kCatalog; }
+
+std::span<const std::string_view> plannerNames() {
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> out;
+    for (const PlannerInfo& info : kCatalog) out.push_back(info.name);
+    return out;
+  }();
+  return names;
+}
 
 }  // namespace swarmtrack

@@ -21,7 +21,7 @@ double stepEnergy(double energy, double power, double dt, double nu, double ener
 EnergyBook::EnergyBook(const config::PowerConfig& power, std::vector<double> budgets)
     : energyMax_(power.energy_max),
       nu_(power.energy_noise),
-      perSlot_(power.energy == "per_slot"),
+      perSlot_(power.energy == config::EnergyBookkeeping::kPerSlot),
       noise_(power.execution_noise),
       budgets_(std::move(budgets)),
       energies_(budgets_) {

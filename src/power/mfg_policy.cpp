@@ -1,39 +1,53 @@
 #include "swarmtrack/power/mfg_policy.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace swarmtrack {
 
+namespace {
+
+MfgSolverSettings::Method methodFrom(config::FixedPointMethod method) {
+  switch (method) {
+    case config::FixedPointMethod::kPicard:
+      return MfgSolverSettings::Method::picard;
+    case config::FixedPointMethod::kDamped:
+      return MfgSolverSettings::Method::damped;
+    case config::FixedPointMethod::kAnderson:
+      return MfgSolverSettings::Method::anderson;
+    case config::FixedPointMethod::kFictitious:
+      return MfgSolverSettings::Method::fictitious;
+  }
+  SWARMTRACK_CHECK(false, "unhandled fixed-point method");
+}
+
+MfgSolverSettings::Selection selectionFrom(config::EquilibriumSelection selection) {
+  switch (selection) {
+    case config::EquilibriumSelection::kHighest:
+      return MfgSolverSettings::Selection::highest;
+    case config::EquilibriumSelection::kLowest:
+      return MfgSolverSettings::Selection::lowest;
+    case config::EquilibriumSelection::kNearest:
+      return MfgSolverSettings::Selection::nearest;
+  }
+  SWARMTRACK_CHECK(false, "unhandled equilibrium selection");
+}
+
+}  // namespace
+
 MfgSolverSettings MfgPowerPolicy::settingsFrom(const config::MfgSolverConfig& solver) {
   MfgSolverSettings settings;
-  if (solver.method == "picard") {
-    settings.method = MfgSolverSettings::Method::picard;
-  } else if (solver.method == "anderson") {
-    settings.method = MfgSolverSettings::Method::anderson;
-  } else if (solver.method == "damped") {
-    settings.method = MfgSolverSettings::Method::damped;
-  } else if (solver.method == "fictitious") {
-    settings.method = MfgSolverSettings::Method::fictitious;
-  } else {
-    throw std::invalid_argument("unknown power.solver.method '" + solver.method + "'");
-  }
+  settings.method = methodFrom(solver.method);
   settings.maxIterations = solver.max_iterations;
   settings.tolerance = solver.tolerance;
   settings.damping = solver.damping;
   settings.andersonMemory = solver.anderson_memory;
   settings.andersonMixing = solver.anderson_mixing;
   settings.instantEquilibrium = solver.instant_equilibrium;
-  if (solver.selection == "highest") {
-    settings.selection = MfgSolverSettings::Selection::highest;
-  } else if (solver.selection == "lowest") {
-    settings.selection = MfgSolverSettings::Selection::lowest;
-  } else if (solver.selection == "nearest") {
-    settings.selection = MfgSolverSettings::Selection::nearest;
-  } else {
-    throw std::invalid_argument("unknown power.solver.selection '" + solver.selection + "'");
-  }
+  settings.selection = selectionFrom(solver.selection);
   return settings;
 }
 
@@ -67,7 +81,7 @@ MfgProblem MfgPowerPolicy::makeProblem(const SlotGeometry& geometry) const {
 SlotReport MfgPowerPolicy::planSlot(const SlotGeometry& geometry, const std::vector<double>& energies) {
   MfgProblem problem = makeProblem(geometry);
   problem.validate();
-  const std::vector<double> m0 = config_.solver.initial_density == "uniform"
+  const std::vector<double> m0 = config_.solver.initial_density == config::InitialDensity::kUniform
                                      ? uniformDensity(problem.energyMax, problem.energyIntervals)
                                      : densityFromEnergies(energies, problem.energyMax, problem.energyIntervals);
   std::vector<double> warm;

@@ -35,6 +35,15 @@ const std::vector<PowerPolicyInfo>& powerPolicies() {
   return infos;
 }
 
+std::span<const std::string_view> powerPolicyNames() {
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> out;
+    for (const auto& entry : entries()) out.push_back(entry.info.name);
+    return out;
+  }();
+  return names;
+}
+
 std::unique_ptr<PowerPolicy> makePowerPolicy(const config::PowerConfig& power, const config::ChannelConfig& channel) {
   for (const auto& entry : entries()) {
     if (entry.info.name == power.policy) return entry.make(power, channel);

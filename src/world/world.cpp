@@ -1,13 +1,17 @@
 #include "swarmtrack/world/world.hpp"
 
+#include "swarmtrack/core/streams.hpp"
+
 #include <cmath>
 #include <numbers>
 
 namespace swarmtrack {
 
-Scenario::Scenario(config::ScenarioConfig cfg) : config(std::move(cfg)) {
-  obstacles.reserve(config.world.obstacles.size());
-  for (const auto& box : config.world.obstacles) obstacles.push_back(Box{box.min, box.max});
+std::vector<Box> obstacleBoxes(const config::WorldConfig& world) {
+  std::vector<Box> boxes;
+  boxes.reserve(world.obstacles.size());
+  for (const auto& box : world.obstacles) boxes.push_back(Box{box.min, box.max});
+  return boxes;
 }
 
 void WorldState::advanceTargets(double dt) {
@@ -28,7 +32,7 @@ Points deployUavs(const config::WorldConfig& world, Rng& rng) {
   const auto& deployment = world.deployment;
   const int n = world.uavs;
   Points uavs(n, 3);
-  if (deployment.kind == "uniform") {
+  if (deployment.kind == config::DeploymentKind::kUniform) {
     for (int i = 0; i < n; ++i) {
       for (int axis = 0; axis < 3; ++axis) {
         uavs(i, axis) = rng.uniform(deployment.box_min[axis], deployment.box_max[axis]);
@@ -72,10 +76,9 @@ Vec3 jammerOffset(const config::JammerConfig& jammer, const Vec3& velocity) {
   return jammer.offset_left * left + jammer.offset_up * Vec3::UnitZ() + jammer.offset_forward * forward;
 }
 
-WorldState makeInitialState(const Scenario& scenario, std::uint64_t seed, std::uint64_t run) {
-  const auto& world = scenario.config.world;
+WorldState makeInitialState(const config::WorldConfig& world, std::uint64_t seed, std::uint64_t run) {
   WorldState state;
-  Rng deploymentRng = Rng::stream(seed, run, "deployment");
+  Rng deploymentRng = Rng::stream(seed, run, streams::kDeployment);
   state.uavs = deployUavs(world, deploymentRng);
 
   const int m = world.targets;
@@ -88,12 +91,14 @@ WorldState makeInitialState(const Scenario& scenario, std::uint64_t seed, std::u
       state.targetVelocities.row(k) = world.target.list[static_cast<std::size_t>(k)].velocity.transpose();
     }
   } else {
-    Rng headingRng = Rng::stream(seed, run, "targets");
+    Rng headingRng = Rng::stream(seed, run, streams::kTargets);
     for (int k = 0; k < m; ++k) {
       const double angle = 2.0 * std::numbers::pi * k / m;
       state.targets.row(k) << world.target.ring_radius * std::cos(angle), world.target.ring_radius * std::sin(angle),
           world.target.altitude;
-      const double heading = world.target.heading == "random" ? headingRng.uniform(0.0, 2.0 * std::numbers::pi) : angle;
+      const double heading = world.target.heading == config::TargetHeading::kRandom
+                                 ? headingRng.uniform(0.0, 2.0 * std::numbers::pi)
+                                 : angle;
       state.targetVelocities.row(k) << world.target.speed * std::cos(heading), world.target.speed * std::sin(heading),
           0.0;
     }

@@ -12,7 +12,7 @@
 namespace swarmtrack {
 namespace {
 
-config::CetaConfig cetaConfig(const std::string& ties, double quantile = 0.02) {
+config::CetaConfig cetaConfig(TieRule ties, double quantile = 0.02) {
   config::CetaConfig c;
   c.ties = ties;
   c.dc_quantile = quantile;
@@ -148,7 +148,7 @@ TEST(Ceta, CellListEqualsBruteForce) {
 
 TEST(Ceta, RecoversWellSeparatedBlobsInAnyOrder) {
   Rng rng(4);
-  const CetaClusterer ceta(cetaConfig("index"));
+  const CetaClusterer ceta(cetaConfig(TieRule::kIndex));
   for (int trial = 0; trial < 5; ++trial) {
     const Points p = test::blobs(5, 30, 1.0, 40.0, rng);
     std::vector<int> truth(150);
@@ -210,26 +210,25 @@ TEST(Ceta, StrictTiesPutTwoCentresInOneGroupIndexDoesNot) {
   std::fill(groupOf.begin() + 10, groupOf.end(), 1);
   std::vector<int> centres;
   DensityPeaks unusedPeaks;
-  const CetaClusterer strict(cetaConfig("strict", 0.18));
+  const CetaClusterer strict(cetaConfig(TieRule::kStrict, 0.18));
   (void)strict.cluster(p, 2, rng, unusedPeaks, centres);
   EXPECT_EQ((std::vector<int>{0, 5}), centres) << "literal eq. (3): both tied cores become centres";
   EXPECT_EQ(groupOf[static_cast<std::size_t>(centres[0])], groupOf[static_cast<std::size_t>(centres[1])]);
 
-  const CetaClusterer index(cetaConfig("index", 0.18));
+  const CetaClusterer index(cetaConfig(TieRule::kIndex, 0.18));
   const Clustering split = index.cluster(p, 2, rng, unusedPeaks, centres);
   EXPECT_EQ((std::vector<int>{0, 10}), centres) << "index rule: p2 counts p1 as denser";
   EXPECT_TRUE(test::samePartition(split.labels, groupOf));
 }
 
 TEST(Ceta, RejectsBadGroupCounts) {
-  const CetaClusterer ceta(cetaConfig("index"));
+  const CetaClusterer ceta(cetaConfig(TieRule::kIndex));
   Rng rng(0);
   const Points p = Points::Random(4, 3);
   EXPECT_THROW(ceta.cluster(p, 0, rng), std::invalid_argument);
   EXPECT_THROW(ceta.cluster(p, 5, rng), std::invalid_argument);
-  config::CetaConfig bad;
-  bad.ties = "sometimes";
-  EXPECT_THROW(CetaClusterer{bad}, std::invalid_argument);
+  // An unknown tie rule never reaches the clusterer: the reader refuses it.
+  EXPECT_THROW((void)config::loadString<config::CetaConfig>("ties: sometimes"), config::ConfigError);
 }
 
 }  // namespace

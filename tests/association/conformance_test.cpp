@@ -57,24 +57,24 @@ TEST(Conformance, EveryClustererReturnsMNonEmptyGroups) {
 }
 
 TEST(Conformance, RegistryListsEveryVariant) {
-  const auto catalog = clustererCatalog();
   std::set<std::string> names;
-  for (const auto& entry : catalog) {
+  for (const auto& entry : clustererRegistry().entries()) {
     names.emplace(entry.name);
     EXPECT_FALSE(entry.description.empty());
-    config::AssociationConfig config;
-    EXPECT_EQ(makeClusterer(entry.name, config)->name(), entry.name);
+    EXPECT_EQ(clustererRegistry().make(entry.name, config::AssociationConfig{})->name(), entry.name);
   }
   EXPECT_EQ(names, (std::set<std::string>{"ceta", "kmeans", "fcm"}));
-  EXPECT_THROW(makeClusterer("dbscan", config::AssociationConfig{}), std::invalid_argument);
+  // The reader refuses an unknown name; past it, an unknown name is a bug.
+  EXPECT_THROW((void)config::loadString<config::AssociationConfig>("clusterer: dbscan"), config::ConfigError);
+  EXPECT_THROW((void)clustererRegistry().make("dbscan", config::AssociationConfig{}), InternalError);
 }
 
 TEST(Conformance, ComparisonIsDeterministic) {
   const Scenario scenario{config::ScenarioConfig{}};
   const auto settings = table3Settings(scenario.config.association);
-  const ComparisonRun a = compareClusterers(scenario, settings, 7, 3);
-  const ComparisonRun b = compareClusterers(scenario, settings, 7, 3);
-  const ComparisonRun other = compareClusterers(scenario, settings, 7, 4);
+  const ComparisonRun a = compareClusterers(scenario.config.world, settings, 7, 3);
+  const ComparisonRun b = compareClusterers(scenario.config.world, settings, 7, 3);
+  const ComparisonRun other = compareClusterers(scenario.config.world, settings, 7, 4);
   EXPECT_EQ(a.uavs, b.uavs);
   EXPECT_NE(a.uavs, other.uavs);
   for (std::size_t m = 0; m < settings.size(); ++m) {

@@ -97,7 +97,7 @@ TEST(Trigger, SilentWhileTargetsMoveAway) {
 TEST(Trigger, NearestRuleUsesThePapersCriterion) {
   const Crossing world;
   config::AssociationConfig config;
-  config.match = "nearest";
+  config.match = config::MatchRule::kNearest;
   Points targets(2, 3);
   targets << -50, 0, 0, 50, 0, 0;
   EXPECT_FALSE(reassociationNeeded(world.association, config, world.uavs, targets));
@@ -105,7 +105,7 @@ TEST(Trigger, NearestRuleUsesThePapersCriterion) {
   targets << -50, 0, 0, -12, 5, 0;
   EXPECT_TRUE(reassociationNeeded(world.association, config, world.uavs, targets));
   // One-to-one: swapping costs 5.39 + 60 > 40 + 22.56, so the assignment stays optimal.
-  config.match = "hungarian";
+  config.match = config::MatchRule::kHungarian;
   EXPECT_FALSE(reassociationNeeded(world.association, config, world.uavs, targets));
 }
 

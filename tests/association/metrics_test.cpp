@@ -45,7 +45,7 @@ TEST(Metrics, KmeansCalibrationOfTheDefaultDeployment) {
   double sc = 0.0;
   const int runs = 200;
   for (int run = 0; run < runs; ++run) {
-    const ComparisonRun r = compareClusterers(scenario, settings, 1, static_cast<std::uint64_t>(run));
+    const ComparisonRun r = compareClusterers(scenario.config.world, settings, 1, static_cast<std::uint64_t>(run));
     sse += r.scores[0].sse / runs;
     sc += r.scores[0].silhouette / runs;
   }

@@ -1,9 +1,10 @@
 #pragma once
 // Shared helpers for the association tests.
 
-#include "swarmtrack/core/config/scenario.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/types.hpp"
+#include "swarmtrack/engine/scenario.hpp"
+#include "swarmtrack/engine/scenario_config.hpp"
 #include "swarmtrack/world/world.hpp"
 
 #include <nlohmann/json.hpp>

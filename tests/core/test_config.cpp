@@ -1,4 +1,4 @@
-#include "swarmtrack/core/config/scenario.hpp"
+#include "swarmtrack/engine/scenario_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +30,7 @@ TEST(Config, DefaultsAreTheSpecValues) {
   EXPECT_DOUBLE_EQ(c.channel.noise_power, 1e-8);
   EXPECT_DOUBLE_EQ(c.channel.p_max, 0.1);
   EXPECT_DOUBLE_EQ(c.channel.jammer_power, 0.4);
-  EXPECT_EQ(c.channel.plan, "shared");
+  EXPECT_EQ(c.channel.plan, ChannelPlan::kShared);
   EXPECT_EQ(c.channel.probes, 8);
   EXPECT_NEAR(c.channel.sinrThresholdLinear(), 1.9952623149688795, 1e-15);
 }
@@ -56,8 +56,11 @@ TEST(Config, RoundTripKeepsUnusualValues) {
   c.channel.noise_power = 1.234567890123e-13;
   c.world.jammer.offset_left = -0.1;
   c.engine.k_max.reset();
-  c.world.target.list = {{{1.5, -2.0, 30.0}, {0.0, 3.0, 0.0}}, {{0, 0, 30}, {1, 1, 0}}, {{5, 5, 5}, {0, 0, 0}},
-                         {{1, 2, 3}, {3, 2, 1}}, {{-1, -1, -1}, {0.1, 0.2, 0.3}}};
+  c.world.target.list = {{{1.5, -2.0, 30.0}, {0.0, 3.0, 0.0}},
+                         {{0, 0, 30}, {1, 1, 0}},
+                         {{5, 5, 5}, {0, 0, 0}},
+                         {{1, 2, 3}, {3, 2, 1}},
+                         {{-1, -1, -1}, {0.1, 0.2, 0.3}}};
   c.world.obstacles.push_back({{0, 0, 0}, {0, 0, 0}});
   const ScenarioConfig back = loadString<ScenarioConfig>(toYaml(c));
   EXPECT_EQ(back, c);
@@ -109,6 +112,4 @@ TEST(Config, SyntaxErrorNamesLine) {
   EXPECT_NE(message.find("YAML syntax error"), std::string::npos) << message;
 }
 
-TEST(Config, MissingFileIsAConfigError) {
-  EXPECT_THROW((void)loadScenario("/nonexistent/path.yaml"), ConfigError);
-}
+TEST(Config, MissingFileIsAConfigError) { EXPECT_THROW((void)loadScenario("/nonexistent/path.yaml"), ConfigError); }

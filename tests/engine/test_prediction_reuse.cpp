@@ -1,8 +1,8 @@
 // The engine takes its execution moves from the slot's prediction while the
 // inputs match (RunOptions::reusePrediction). That is a speed-up only: every
 // recorded quantity must be bitwise what the engine computes without it.
-#include "swarmtrack/core/config/scenario.hpp"
 #include "swarmtrack/engine/engine.hpp"
+#include "swarmtrack/engine/scenario_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -112,14 +112,14 @@ TEST(PredictionReuse, StaleInformationIsBitwiseTheSame) {
   // Estimates differ from the prediction's goals: the execution leaves the
   // predicted path at the first such step.
   auto scenario = data("small.yaml");
-  scenario.engine.info = "stale_on_outage";
+  scenario.engine.info = config::TargetInfo::kStaleOnOutage;
   scenario.engine.sense_radius = 15.0;
   expectSameRun(runWith(scenario, true), runWith(scenario, false));
 }
 
 TEST(PredictionReuse, PerSubswarmChannelsAndSampledPlannerAreBitwiseTheSame) {
   auto scenario = data("small.yaml");
-  scenario.channel.plan = "per_subswarm";
+  scenario.channel.plan = config::ChannelPlan::kPerSubswarm;
   expectSameRun(runWith(scenario, true), runWith(scenario, false));
   scenario.planning.planner = "rrt_connect";  // draws from the planner stream
   scenario.time.max_steps = 300;

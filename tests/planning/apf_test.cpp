@@ -45,12 +45,12 @@ TEST(Apf, TraditionalStallsAtTheSymmetricBalancePoint) {
 TEST(Apf, JssctReachesTheTargetFromTheTraditionalBalancePoint) {
   const auto traditional = makePlanner(plannerConfig("traditional"));
   const Vec3 stall = fly(*traditional, balanceScene(), 400).frames.back().row(0).transpose();
-  for (const char* escape : {"tangent", "paper"}) {
+  for (const auto& escape : config::kEscapeRuleNames) {
     auto config = plannerConfig("jssct");
-    config.escape = escape;
+    config.escape = escape.value;
     const auto f = fly(*makePlanner(config), balanceScene(stall), 300);
-    EXPECT_TRUE(f.reached) << escape;
-    EXPECT_LT(f.steps, 60) << escape;
+    EXPECT_TRUE(f.reached) << escape.name;
+    EXPECT_LT(f.steps, 60) << escape.name;
   }
   // From the start too, with the defaults.
   EXPECT_TRUE(fly(*makePlanner(plannerConfig("jssct")), balanceScene(), 300).reached);
@@ -58,25 +58,25 @@ TEST(Apf, JssctReachesTheTargetFromTheTraditionalBalancePoint) {
 }
 
 TEST(Apf, WithTheJitterRuleOffTheBalanceDetectionFiresAndTheEscapeGetsOut) {
-  for (const char* escape : {"tangent", "paper"}) {
+  for (const auto& escape : config::kEscapeRuleNames) {
     auto config = plannerConfig("jssct");
     config.jitter_rule = false;
-    config.escape = escape;
+    config.escape = escape.value;
     const auto f = fly(*makePlanner(config), balanceScene(), 300);
-    EXPECT_TRUE(f.reached) << escape;
-    EXPECT_GE(f.memory.balanceEvents[0], 1) << escape;
+    EXPECT_TRUE(f.reached) << escape.name;
+    EXPECT_GE(f.memory.balanceEvents[0], 1) << escape.name;
     // Without an escape the same planner oscillates forever: the escape is what gets it out.
     config.escape_steps = 1;
     config.k_ext = 0.0;  // F_ext = 0: the UAV cannot move during an escape step
     const auto stuck = fly(*makePlanner(config), balanceScene(), 300);
-    EXPECT_FALSE(stuck.reached) << escape;
+    EXPECT_FALSE(stuck.reached) << escape.name;
   }
 }
 
 TEST(Apf, PaperEscapePushesThroughThePointObstacleTangentGoesAround) {
   auto config = plannerConfig("jssct");
   config.jitter_rule = false;
-  config.escape = "paper";
+  config.escape = config::EscapeRule::kPaper;
   const auto scene = balanceScene();
   const auto measure = [&](const testing::Flight& f) {
     TrajectoryRecorder recorder(1, 0.5, scene.obstacles);
@@ -86,7 +86,7 @@ TEST(Apf, PaperEscapePushesThroughThePointObstacleTangentGoesAround) {
   };
   const TrajectoryMetrics paper = measure(fly(*makePlanner(config), scene, 300));
   EXPECT_GE(paper.obstacleCrossings, 1);  // eq. (15) along n_im: straight through
-  config.escape = "tangent";
+  config.escape = config::EscapeRule::kTangent;
   const TrajectoryMetrics tangent = measure(fly(*makePlanner(config), scene, 300));
   EXPECT_EQ(tangent.obstacleCrossings, 0);
   EXPECT_GT(tangent.minClearance, 0.5);
@@ -146,14 +146,14 @@ TEST(Apf, WithTheJitterRuleOnNoTurnExceeds90Degrees) {
   swarm.holdRadius = 3.0;
   scenes.push_back(swarm);
   for (const char* name : {"jssct", "sct"}) {
-    for (const char* escape : {"tangent", "paper"}) {
+    for (const auto& escape : config::kEscapeRuleNames) {
       auto config = plannerConfig(name);
-      config.escape = escape;
+      config.escape = escape.value;
       for (std::size_t s = 0; s < scenes.size(); ++s) {
         const auto f = fly(*makePlanner(config), scenes[s], 400);
         for (Index i = 0; i < static_cast<Index>(scenes[s].start.rows()); ++i) {
           EXPECT_LE(testing::maxTurnDegrees(f, i), 90.0 + 1e-9)
-              << name << " " << escape << " scene " << s << " uav " << i;
+              << name << " " << escape.name << " scene " << s << " uav " << i;
         }
       }
     }
@@ -218,7 +218,7 @@ TEST(Apf, GoalProgressTestCatchesTheOrbitTheDisplacementTestMisses) {
   gap.obstacles = testing::gapObstacles();
   auto config = plannerConfig("jssct");
   EXPECT_FALSE(fly(*makePlanner(config), gap, 400).reached);
-  config.balance_progress = "goal";
+  config.balance_progress = config::BalanceProgress::kGoal;
   EXPECT_TRUE(fly(*makePlanner(config), gap, 400).reached);
 }
 

@@ -33,8 +33,8 @@ TEST(Energy, PerSlotResetsAndCarryKeeps) {
   Rng rng(1);
   const std::vector<double> budgets = {0.2, 0.9};
   const std::vector<double> powers = {0.1, 0.05};
-  for (const char* mode : {"per_slot", "carry"}) {
-    power.energy = mode;
+  for (const auto& mode : config::kEnergyBookkeepingNames) {
+    power.energy = mode.value;
     EnergyBook book(power, budgets);
     book.beginSlot();
     for (int step = 0; step < 10; ++step) book.step(powers, 0.1, rng);
@@ -42,7 +42,7 @@ TEST(Energy, PerSlotResetsAndCarryKeeps) {
     EXPECT_NEAR(book.energies()[1], 0.85, 1e-15);
     EXPECT_NEAR(book.consumed(), 0.15, 1e-15);
     book.beginSlot();
-    EXPECT_NEAR(book.energies()[0], std::string(mode) == "per_slot" ? 0.2 : 0.1, 1e-15) << mode;
+    EXPECT_NEAR(book.energies()[0], mode.value == config::EnergyBookkeeping::kPerSlot ? 0.2 : 0.1, 1e-15) << mode.name;
   }
 }
 

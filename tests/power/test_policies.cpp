@@ -1,7 +1,8 @@
 // The power policy variants, their registry and the execution rule (SPEC §5).
 #include "swarmtrack/channel/channel.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
-#include "swarmtrack/core/config/scenario.hpp"
+#include "swarmtrack/engine/scenario.hpp"
+#include "swarmtrack/engine/scenario_config.hpp"
 #include "swarmtrack/power/mfg_policy.hpp"
 #include "swarmtrack/power/power_policy.hpp"
 #include "swarmtrack/power/reference_slots.hpp"
@@ -230,7 +231,7 @@ TEST(FixedPoint, ConvergesOnManyPaperDeployments) {
 TEST(MfgPolicy, Proposition1EstimatorDrivesJamfgLikeExactGains) {
   // Without fading the two-probe estimator recovers ḡ^U, ḡ^J, so the policy is the exact-gain one.
   config::ScenarioConfig cfg = paperConfig();
-  cfg.channel.fading = "none";
+  cfg.channel.fading = config::Fading::kNone;
   cfg.world.jammer.offset_left = 3.0;  // bring jamming into play
   const Scenario scenario(cfg);
   WorldState state = makeInitialState(scenario, cfg.seed, 0);
@@ -273,7 +274,7 @@ TEST(JammedSlot, MassGathersAtZeroAndTheFullLevelEmpties) {
   EXPECT_GT(jamming, 3.0 * (gains.population - 2) * params.pMax * gains.meanGainUav);
   EXPECT_GT(params.sinrThreshold * jamming / gains.linkGain, 10.0 * params.pMax);  // out of reach by jamming alone
   config::PowerConfig power = cfg.power;
-  power.solver.initial_density = "uniform";
+  power.solver.initial_density = config::InitialDensity::kUniform;
   auto owner = makePowerPolicy(power, cfg.channel);
   const SlotReport report = owner->planSlot(constantSlotGeometry(gains, 5, 100, 0.1), {});
   ASSERT_TRUE(report.converged) << report.note;

@@ -1,3 +1,4 @@
+#include "swarmtrack/engine/scenario.hpp"
 #include "swarmtrack/world/box.hpp"
 #include "swarmtrack/world/world.hpp"
 
@@ -9,14 +10,14 @@ using namespace swarmtrack;
 
 TEST(Box, DistanceInsideEdgeCornerOutside) {
   const Box box{Vec3(0, 0, 0), Vec3(2, 4, 6)};
-  EXPECT_DOUBLE_EQ(box.distance(Vec3(1, 1, 1)), 0.0);             // inside
+  EXPECT_DOUBLE_EQ(box.distance(Vec3(1, 1, 1)), 0.0);  // inside
   EXPECT_TRUE(box.contains(Vec3(1, 1, 1)));
-  EXPECT_DOUBLE_EQ(box.distance(Vec3(2, 2, 3)), 0.0);             // on a face
+  EXPECT_DOUBLE_EQ(box.distance(Vec3(2, 2, 3)), 0.0);  // on a face
   EXPECT_TRUE(box.contains(Vec3(2, 2, 3)));
   EXPECT_FALSE(box.containsStrictly(Vec3(2, 2, 3)));
-  EXPECT_DOUBLE_EQ(box.distance(Vec3(5, 2, 3)), 3.0);             // outside a face
-  EXPECT_DOUBLE_EQ(box.distance(Vec3(5, 8, 3)), 5.0);             // outside an edge: (3, 4, 0)
-  EXPECT_DOUBLE_EQ(box.distance(Vec3(-1, -2, -2)), 3.0);          // outside a corner: (1, 2, 2)
+  EXPECT_DOUBLE_EQ(box.distance(Vec3(5, 2, 3)), 3.0);     // outside a face
+  EXPECT_DOUBLE_EQ(box.distance(Vec3(5, 8, 3)), 5.0);     // outside an edge: (3, 4, 0)
+  EXPECT_DOUBLE_EQ(box.distance(Vec3(-1, -2, -2)), 3.0);  // outside a corner: (1, 2, 2)
   EXPECT_DOUBLE_EQ(box.squaredDistance(Vec3(-1, -2, -2)), 9.0);
   EXPECT_FALSE(box.contains(Vec3(-1, -2, -2)));
   EXPECT_TRUE((box.nearestPoint(Vec3(5, 8, 3)) - Vec3(2, 4, 3)).norm() < 1e-15);
@@ -109,7 +110,7 @@ TEST(World, ClusteredDeploymentHasGroupsOfTheConfiguredSpread) {
 
 TEST(World, UniformDeploymentStaysInBox) {
   config::WorldConfig world;
-  world.deployment.kind = "uniform";
+  world.deployment.kind = config::DeploymentKind::kUniform;
   Rng rng(5);
   const Points uavs = deployUavs(world, rng);
   for (Eigen::Index i = 0; i < uavs.rows(); ++i) {

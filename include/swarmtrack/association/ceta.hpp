@@ -10,11 +10,10 @@
 
 namespace swarmtrack {
 
-/// Which UAV counts as "denser" in eq. (3).
-enum class TieRule {
-  kIndex,   ///< j denser than i if rho_j > rho_i, or rho_j == rho_i and j < i (CFSFDP)
-  kStrict,  ///< literal eq. (3): only rho_j > rho_i; every top-density UAV gets its max distance
-};
+/// Which UAV counts as "denser" in eq. (3) (`association.ceta.ties`):
+/// kIndex: j denser than i if rho_j > rho_i, or rho_j == rho_i and j < i (CFSFDP);
+/// kStrict: literal eq. (3), only rho_j > rho_i; every top-density UAV gets its max distance.
+using TieRule = config::CetaTies;
 
 /// How rho and delta are searched. Both give identical results.
 enum class PeakSearch {

@@ -1,8 +1,9 @@
 #pragma once
-// Target association (SPEC §3, Algorithm 1): one interface per family.
-// CONTRACT used by the engine (issue 6); variants may add members, not change these.
+// Target association (SPEC §3, Algorithm 1): the clusterer family (one
+// interface, one registry) and the association built on it.
 
-#include "swarmtrack/core/config/association.hpp"
+#include "swarmtrack/association/config.hpp"
+#include "swarmtrack/core/registry.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/types.hpp"
 
@@ -28,21 +29,12 @@ class Clusterer {
   [[nodiscard]] virtual Clustering cluster(const Points& uavs, int groups, Rng& rng) const = 0;
 };
 
-/// The clusterer named by `association.clusterer` (ceta | kmeans | fcm).
+/// The clusterer variants by config name; each variant's file defines its entry.
+using ClustererRegistry = Registry<Clusterer, const config::AssociationConfig&>;
+const ClustererRegistry& clustererRegistry();
+
+/// The clusterer named by `association.clusterer`, with its tunables.
 std::unique_ptr<Clusterer> makeClusterer(const config::AssociationConfig& config);
-
-/// A registered clusterer: the name the config uses and a one-line description.
-struct ClustererInfo {
-  std::string_view name;
-  std::string_view description;
-};
-
-/// Every registered clusterer, in registration order (for `swarmtrack list`).
-std::vector<ClustererInfo> clustererCatalog();
-
-/// The clusterer registered as `name`, with the tunables in `config`.
-/// Throws std::invalid_argument for an unknown name.
-std::unique_ptr<Clusterer> makeClusterer(std::string_view name, const config::AssociationConfig& config);
 
 /// Sub-swarms matched to targets, and what follows per UAV.
 struct Association {

@@ -47,7 +47,7 @@ struct ComparisonRun {
 /// Deploys run `run` of `seed` (stream "deployment", via makeInitialState)
 /// and clusters it into M = targets groups with every setting; each setting
 /// gets its own copy of stream (seed, run, "association").
-ComparisonRun compareClusterers(const Scenario& scenario, const std::vector<ClustererSetting>& settings,
+ComparisonRun compareClusterers(const config::WorldConfig& world, const std::vector<ClustererSetting>& settings,
                                 std::uint64_t seed, std::uint64_t run);
 
 }  // namespace swarmtrack

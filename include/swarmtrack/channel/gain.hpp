@@ -1,7 +1,7 @@
 #pragma once
 // Path gain of eq. (1) and the vectorised received-power kernel.
 
-#include "swarmtrack/core/config/channel.hpp"
+#include "swarmtrack/channel/config.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -10,16 +10,16 @@ namespace swarmtrack {
 
 /// Channel constants taken from the config once (no string compares in loops).
 struct ChannelParams {
-  double alpha = 4.0;          ///< path loss exponent
-  double dRef = 1.0;           ///< clamp distance, m
-  bool fading = true;          ///< Nakagami-m fading on
-  double nakagamiM = 2.0;      ///< shape m
-  double nakagamiOmega = 1.0;  ///< spread Omega = E[h]
-  double noise = 1e-8;         ///< sigma^2, W
+  double alpha = 4.0;                         ///< path loss exponent
+  double dRef = 1.0;                          ///< clamp distance, m
+  bool fading = true;                         ///< Nakagami-m fading on
+  double nakagamiM = 2.0;                     ///< shape m
+  double nakagamiOmega = 1.0;                 ///< spread Omega = E[h]
+  double noise = 1e-8;                        ///< sigma^2, W
   double sinrThreshold = 1.9952623149688795;  ///< gamma_th, linear
-  double pMax = 0.1;           ///< W
-  double jammerPower = 0.4;    ///< W
-  bool perSubswarm = false;    ///< channel plan
+  double pMax = 0.1;                          ///< W
+  double jammerPower = 0.4;                   ///< W
+  bool perSubswarm = false;                   ///< channel plan
 
   static ChannelParams fromConfig(const config::ChannelConfig& channel);
 };

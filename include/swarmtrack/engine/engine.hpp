@@ -10,6 +10,7 @@
 
 #include "swarmtrack/association/clusterer.hpp"
 #include "swarmtrack/channel/channel.hpp"
+#include "swarmtrack/engine/scenario.hpp"
 #include "swarmtrack/planning/planner.hpp"
 #include "swarmtrack/power/power_policy.hpp"
 #include "swarmtrack/world/world.hpp"

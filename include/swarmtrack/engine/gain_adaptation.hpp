@@ -1,7 +1,7 @@
 #pragma once
 // Repulsion gain adaptation at the end of a slot (eqs. 31-33, SPEC §6 2d).
 
-#include "swarmtrack/core/config/engine.hpp"
+#include "swarmtrack/engine/config.hpp"
 #include "swarmtrack/planning/planner.hpp"
 
 namespace swarmtrack {

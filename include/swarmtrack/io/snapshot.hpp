@@ -12,13 +12,13 @@ namespace swarmtrack::io {
 
 nlohmann::json toJson(const Vec3& v);
 nlohmann::json pointsToJson(const Points& points);
-nlohmann::json worldToJson(const Scenario& scenario, const WorldState& state);
+nlohmann::json worldToJson(const std::vector<Box>& obstacles, const WorldState& state);
 nlohmann::json metricsToJson(const SwarmMetrics& metrics);
 nlohmann::json meanGainsToJson(const MeanFieldGains& gains);
 nlohmann::json estimateToJson(const MeanGainEstimate& estimate);
 
 /// uavs.csv, targets.csv, jammers.csv, obstacles.csv in `directory`.
-void writeWorldCsv(const std::filesystem::path& directory, const Scenario& scenario, const WorldState& state);
+void writeWorldCsv(const std::filesystem::path& directory, const std::vector<Box>& obstacles, const WorldState& state);
 /// One row per link (transmitter).
 CsvTable linksTable(const LinkState& links);
 

@@ -2,9 +2,9 @@
 // Trajectory planning (SPEC §4, Algorithm 2): one interface per family.
 // CONTRACT used by the engine (issue 6); variants may add members, not change these.
 
-#include "swarmtrack/core/config/planning.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/types.hpp"
+#include "swarmtrack/planning/config.hpp"
 #include "swarmtrack/world/box.hpp"
 #include "swarmtrack/world/neighbour_lists.hpp"
 

@@ -11,8 +11,8 @@
 // boundaries. Powers are already clipped to e/Δt, so consumption alone never
 // goes below zero.
 
-#include "swarmtrack/core/config/power.hpp"
 #include "swarmtrack/core/rng.hpp"
+#include "swarmtrack/power/config.hpp"
 
 #include <span>
 #include <vector>

@@ -2,8 +2,8 @@
 // Power control (SPEC §5, Algorithm 3): one interface per family.
 // CONTRACT used by the engine (issue 6); variants may add members, not change these.
 
-#include "swarmtrack/core/config/channel.hpp"
-#include "swarmtrack/core/config/power.hpp"
+#include "swarmtrack/channel/config.hpp"
+#include "swarmtrack/power/config.hpp"
 
 #include <memory>
 #include <string>

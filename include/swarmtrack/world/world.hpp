@@ -1,36 +1,28 @@
 #pragma once
-// The world: an immutable description (Scenario) and the state that changes
-// (WorldState). The engine steps the state, never the scenario.
+// The world: the state that changes (WorldState) and how it starts. The
+// description that does not change is the world config and its obstacles.
 
-#include "swarmtrack/core/config/scenario.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/world/box.hpp"
+#include "swarmtrack/world/config.hpp"
 
 #include <vector>
 
 namespace swarmtrack {
 
-/// What does not change during a run: the config and the obstacles.
-struct Scenario {
-  config::ScenarioConfig config;
-  std::vector<Box> obstacles;
-
-  explicit Scenario(config::ScenarioConfig cfg);
-  [[nodiscard]] int uavCount() const { return config.world.uavs; }
-  [[nodiscard]] int targetCount() const { return config.world.targets; }
-  [[nodiscard]] double stepDuration() const { return config.time.stepDuration(); }
-};
+/// The obstacles of the world config, as boxes.
+std::vector<Box> obstacleBoxes(const config::WorldConfig& world);
 
 /// Everything that moves. Targets fly at constant velocity; jammer m sits at
 /// target m plus its fixed offset.
 struct WorldState {
-  int step = 0;              ///< steps taken since the start
-  Points uavs;               ///< N x 3 UAV positions, m
-  Points targets;            ///< M x 3 target positions, m
-  Points targetVelocities;   ///< M x 3, m/s
-  Points jammerOffsets;      ///< M x 3, jammer minus target, m (fixed)
-  Points jammers;            ///< M x 3 jammer positions, m
+  int step = 0;             ///< steps taken since the start
+  Points uavs;              ///< N x 3 UAV positions, m
+  Points targets;           ///< M x 3 target positions, m
+  Points targetVelocities;  ///< M x 3, m/s
+  Points jammerOffsets;     ///< M x 3, jammer minus target, m (fixed)
+  Points jammers;           ///< M x 3 jammer positions, m
 
   /// Moves targets and jammers one step of dt seconds.
   void advanceTargets(double dt);
@@ -44,7 +36,7 @@ Points deployUavs(const config::WorldConfig& world, Rng& rng);
 
 /// Initial world: UAVs deployed, targets on their ring (or explicit), jammers
 /// at their offsets. Streams: "deployment" and "targets" of (seed, run).
-WorldState makeInitialState(const Scenario& scenario, std::uint64_t seed, std::uint64_t run);
+WorldState makeInitialState(const config::WorldConfig& world, std::uint64_t seed, std::uint64_t run);
 
 /// Jammer offset for a target moving along `velocity` (left/up/forward frame).
 Vec3 jammerOffset(const config::JammerConfig& jammer, const Vec3& velocity);

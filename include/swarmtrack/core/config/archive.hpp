@@ -4,8 +4,11 @@
 // A config struct is a plain struct with defaults as member initialisers and
 //   template <class Archive> void visit(Archive& a) {
 //     a.field("uavs", uavs, "number of UAVs N", config::atLeast(2));
-//     a.choice("fading", fading, {"nakagami", "none"}, "small-scale fading");
+//     a.choice("fading", fading, kFadingNames, "small-scale fading");
 //   }
+// A choice is an enum with a table of names (`Named<E>`), or a variant name
+// checked against its family's registry (`choice(key, text, names, doc)`):
+// strings are compared here, while reading, and nowhere else.
 // and optionally `void validate(const config::Scope& scope) const` for checks
 // that involve several fields (scope.fail("targets", M, "must not exceed N")).
 // YamlReader fills a struct from YAML, rejecting unknown keys, wrong types and
@@ -16,11 +19,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
 #include <map>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -57,6 +62,25 @@ inline Check between(double lo, double hi) { return Check{.min = lo, .max = hi};
 inline Check nonNegative() { return atLeast(0.0); }
 inline Check positive() { return greaterThan(0.0); }
 
+/// One name of an enum choice: the text the YAML uses and the value it means.
+template <class E>
+struct Named {
+  const char* name;
+  E value;
+};
+
+/// The YAML name of `value` in `names` (every enum value has one).
+template <class E, std::size_t K>
+constexpr const char* nameOf(E value, const std::array<Named<E>, K>& names) {
+  for (const auto& entry : names) {
+    if (entry.value == value) return entry.name;
+  }
+  return "?";
+}
+
+/// "a | b | c" for a reason text.
+std::string joinNames(std::span<const std::string_view> names);
+
 /// Formats a number the shortest way that reads back exactly.
 std::string formatNumber(double value);
 std::string formatValue(const Vec3& value);
@@ -80,10 +104,14 @@ class Scope {
 };
 
 template <class T, class Archive>
-concept Visitable = requires(T& t, Archive& a) { t.visit(a); };
+concept Visitable = requires(T& t, Archive& a) {
+  t.visit(a);
+};
 
 template <class T>
-concept Validatable = requires(const T& t, const Scope& s) { t.validate(s); };
+concept Validatable = requires(const T& t, const Scope& s) {
+  t.validate(s);
+};
 
 template <class T>
 struct IsVector : std::false_type {};
@@ -111,7 +139,20 @@ class YamlReader {
     read(*child, join(key), value, check);
   }
 
-  void choice(const char* key, std::string& value, std::initializer_list<const char*> allowed, const char* doc);
+  /// A name from a registry (a variant family): kept as text, checked here.
+  void choice(const char* key, std::string& value, std::span<const std::string_view> allowed, const char* doc);
+
+  /// An enum choice: the name is read into its value.
+  template <class E, std::size_t K>
+  void choice(const char* key, E& value, const std::array<Named<E>, K>& names, const char* doc) {
+    std::array<std::string_view, K> allowed{};
+    for (std::size_t k = 0; k < K; ++k) allowed[k] = names[k].name;
+    std::string text;
+    choice(key, text, allowed, doc);
+    for (const auto& entry : names) {
+      if (!text.empty() && text == entry.name) value = entry.value;
+    }
+  }
 
   /// Rejects keys no field claimed. Called after visit().
   void finish() const;
@@ -137,7 +178,8 @@ class YamlReader {
   /// The value under `key`, or nothing when the key is absent (default kept).
   std::optional<YAML::Node> lookup(const char* key);
   [[nodiscard]] std::string join(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
-  [[nodiscard]] ConfigError errorAtNode(const YAML::Node& node, const std::string& path, const std::string& reason) const;
+  [[nodiscard]] ConfigError errorAtNode(const YAML::Node& node, const std::string& path,
+                                        const std::string& reason) const;
 
   void read(const YAML::Node& node, const std::string& path, double& value, Check check);
   void read(const YAML::Node& node, const std::string& path, int& value, Check check);
@@ -169,7 +211,7 @@ class YamlReader {
   }
 
   template <class T>
-    requires Visitable<T, YamlReader>
+  requires Visitable<T, YamlReader>
   void read(const YAML::Node& node, const std::string& path, T& value, Check /*check*/) {
     context_.marks[path] = node.Mark();
     readStruct(node, path, context_, value);
@@ -191,7 +233,14 @@ class YamlWriter {
     write(value);
     if (doc != nullptr && *doc != '\0' && !isBlock<T>()) out_ << YAML::Comment(doc);
   }
-  void choice(const char* key, const std::string& value, std::initializer_list<const char*> allowed, const char* doc);
+  void choice(const char* key, const std::string& value, std::span<const std::string_view> allowed, const char* doc);
+
+  template <class E, std::size_t K>
+  void choice(const char* key, const E& value, const std::array<Named<E>, K>& names, const char* doc) {
+    std::array<std::string_view, K> allowed{};
+    for (std::size_t k = 0; k < K; ++k) allowed[k] = names[k].name;
+    choice(key, std::string(nameOf(value, names)), allowed, doc);
+  }
 
   template <class T>
   static void writeStruct(YAML::Emitter& out, const T& value) {
@@ -236,10 +285,8 @@ class YamlWriter {
     out_ << YAML::EndSeq;
   }
   template <class T>
-    requires Visitable<T, YamlWriter>
-  void write(const T& value) {
-    writeStruct(out_, value);
-  }
+  requires Visitable<T, YamlWriter>
+  void write(const T& value) { writeStruct(out_, value); }
 
   YAML::Emitter& out_;
 };

@@ -1,12 +1,12 @@
 #pragma once
 // The whole scenario: every parameter of SPEC §1-§6 with its default.
 
-#include "swarmtrack/core/config/association.hpp"
-#include "swarmtrack/core/config/channel.hpp"
-#include "swarmtrack/core/config/engine.hpp"
-#include "swarmtrack/core/config/planning.hpp"
-#include "swarmtrack/core/config/power.hpp"
-#include "swarmtrack/core/config/world.hpp"
+#include "swarmtrack/association/config.hpp"
+#include "swarmtrack/channel/config.hpp"
+#include "swarmtrack/engine/config.hpp"
+#include "swarmtrack/planning/config.hpp"
+#include "swarmtrack/power/config.hpp"
+#include "swarmtrack/world/config.hpp"
 
 #include <cstdint>
 #include <string>
@@ -14,8 +14,8 @@
 namespace swarmtrack::config {
 
 struct ScenarioConfig {
-  std::string name = "paper";    ///< label written into every output
-  std::uint64_t seed = 1;        ///< default seed (the CLI's --seed overrides it)
+  std::string name = "paper";  ///< label written into every output
+  std::uint64_t seed = 1;      ///< default seed (the CLI's --seed overrides it)
   WorldConfig world;
   TimeConfig time;
   ChannelConfig channel;
@@ -39,10 +39,11 @@ struct ScenarioConfig {
   void validate(const Scope& scope) const {
     const double speed = world.step_length / time.stepDuration();
     if (speed > world.v_max * (1.0 + 1e-12)) {
-      scope.fail("world.step_length", world.step_length,
-                 "L / dt = " + formatNumber(speed) + " m/s exceeds v_max = " + formatNumber(world.v_max) + " m/s (P1g)");
+      scope.fail(
+          "world.step_length", world.step_length,
+          "L / dt = " + formatNumber(speed) + " m/s exceeds v_max = " + formatNumber(world.v_max) + " m/s (P1g)");
     }
-    if (world.deployment.kind == "clustered" && world.deployment.groups > world.uavs) {
+    if (world.deployment.kind == DeploymentKind::kClustered && world.deployment.groups > world.uavs) {
       scope.fail("world.deployment.groups", std::to_string(world.deployment.groups), "more groups than UAVs");
     }
   }

@@ -8,6 +8,16 @@
 
 namespace swarmtrack::config {
 
+/// Ring targets' headings.
+enum class TargetHeading { kRandom, kOutward };
+inline constexpr std::array<Named<TargetHeading>, 2> kTargetHeadingNames{
+    {{"random", TargetHeading::kRandom}, {"outward", TargetHeading::kOutward}}};
+
+/// Initial UAV placement.
+enum class DeploymentKind { kClustered, kUniform };
+inline constexpr std::array<Named<DeploymentKind>, 2> kDeploymentKindNames{
+    {{"clustered", DeploymentKind::kClustered}, {"uniform", DeploymentKind::kUniform}}};
+
 /// An axis-aligned box obstacle; a point obstacle has min == max.
 struct BoxConfig {
   Vec3 min = Vec3::Zero();  ///< lower corner, m
@@ -43,18 +53,18 @@ struct TargetSpec {
 };
 
 struct DeploymentConfig {
-  std::string kind = "clustered";        ///< clustered | uniform
-  int groups = 5;                        ///< clustered: number of launch groups
-  double launch_square = 121.1;          ///< clustered: side of the square of launch points, m
-  Vec3 launch_center{0.0, 0.0, 40.0};    ///< clustered: centre of that square (z = altitude), m
-  double sigma = 5.72;                   ///< clustered: isotropic Gaussian spread per axis, m
-  Vec3 box_min{-60.0, -60.0, 30.0};      ///< uniform: lower corner of the deployment box, m
-  Vec3 box_max{60.0, 60.0, 50.0};        ///< uniform: upper corner, m
-  std::vector<Vec3> centers;             ///< clustered: explicit launch points (overrides the square; one per group)
+  DeploymentKind kind = DeploymentKind::kClustered;  ///< clustered | uniform
+  int groups = 5;                                    ///< clustered: number of launch groups
+  double launch_square = 121.1;                      ///< clustered: side of the square of launch points, m
+  Vec3 launch_center{0.0, 0.0, 40.0};                ///< clustered: centre of that square (z = altitude), m
+  double sigma = 5.72;                               ///< clustered: isotropic Gaussian spread per axis, m
+  Vec3 box_min{-60.0, -60.0, 30.0};                  ///< uniform: lower corner of the deployment box, m
+  Vec3 box_max{60.0, 60.0, 50.0};                    ///< uniform: upper corner, m
+  std::vector<Vec3> centers;  ///< clustered: explicit launch points (overrides the square; one per group)
 
   template <class A>
   void visit(A& a) {
-    a.choice("kind", kind, {"clustered", "uniform"}, "initial UAV placement");
+    a.choice("kind", kind, kDeploymentKindNames, "initial UAV placement");
     a.field("groups", groups, "clustered: number of launch groups", atLeast(1));
     a.field("launch_square", launch_square, "clustered: side of the launch square, m", nonNegative());
     a.field("launch_center", launch_center, "clustered: centre of the launch square, m");
@@ -76,18 +86,18 @@ struct DeploymentConfig {
 };
 
 struct TargetsConfig {
-  double ring_radius = 350.0;  ///< targets start on a ring of this radius around the origin, m
-  double altitude = 30.0;      ///< target altitude, m
-  double speed = 3.0;          ///< v_tar, m/s (same for all)
-  std::string heading = "random";  ///< random (uniform per seed) | outward (radial)
-  std::vector<TargetSpec> list;    ///< explicit targets; when non-empty, overrides the ring
+  double ring_radius = 350.0;                      ///< targets start on a ring of this radius around the origin, m
+  double altitude = 30.0;                          ///< target altitude, m
+  double speed = 3.0;                              ///< v_tar, m/s (same for all)
+  TargetHeading heading = TargetHeading::kRandom;  ///< random (uniform per seed) | outward (radial)
+  std::vector<TargetSpec> list;                    ///< explicit targets; when non-empty, overrides the ring
 
   template <class A>
   void visit(A& a) {
     a.field("ring_radius", ring_radius, "start ring radius, m", nonNegative());
     a.field("altitude", altitude, "altitude, m");
     a.field("speed", speed, "v_tar, m/s", nonNegative());
-    a.choice("heading", heading, {"random", "outward"}, "ring targets' headings");
+    a.choice("heading", heading, kTargetHeadingNames, "ring targets' headings");
     a.field("list", list, "explicit targets (position, velocity); overrides the ring");
   }
   bool operator==(const TargetsConfig&) const = default;
@@ -109,12 +119,12 @@ struct JammerConfig {
 };
 
 struct WorldConfig {
-  int uavs = 100;               ///< N
-  int targets = 5;              ///< M (also the number of jammers)
-  double step_length = 0.5;     ///< L, m per step
-  double v_max = 20.0;          ///< V_max, m/s (P1g)
-  double d_max = 10.0;          ///< completion radius (P1e), m
-  double r_collide = 0.5;       ///< collision distance UAV–UAV and UAV–jammer, m
+  int uavs = 100;            ///< N
+  int targets = 5;           ///< M (also the number of jammers)
+  double step_length = 0.5;  ///< L, m per step
+  double v_max = 20.0;       ///< V_max, m/s (P1g)
+  double d_max = 10.0;       ///< completion radius (P1e), m
+  double r_collide = 0.5;    ///< collision distance UAV–UAV and UAV–jammer, m
   DeploymentConfig deployment;
   TargetsConfig target;
   JammerConfig jammer;

@@ -8,18 +8,23 @@
 
 namespace swarmtrack::config {
 
+/// What a UAV knows of its target.
+enum class TargetInfo { kPerfect, kStaleOnOutage };
+inline constexpr std::array<Named<TargetInfo>, 2> kTargetInfoNames{
+    {{"perfect", TargetInfo::kPerfect}, {"stale_on_outage", TargetInfo::kStaleOnOutage}}};
+
 struct EngineConfig {
-  std::string info = "perfect";                 ///< perfect | stale_on_outage
-  double sense_radius = 30.0;                   ///< stale_on_outage: a UAV senses its target within this, m
-  bool adapt_gains = true;                      ///< eqs. (31)-(33) gain adaptation
-  double interference_threshold_uav = 1e-3;     ///< I_th^U, W
-  double interference_threshold_jam = 1e-3;     ///< I_th^J, W
-  std::optional<double> k_max = 50.0;           ///< cap on k_rep, k_jam (none: eq. 32 literally)
-  int trajectory_decimation = 10;               ///< record every n-th step of UAV trajectories
+  TargetInfo info = TargetInfo::kPerfect;    ///< perfect | stale_on_outage
+  double sense_radius = 30.0;                ///< stale_on_outage: a UAV senses its target within this, m
+  bool adapt_gains = true;                   ///< eqs. (31)-(33) gain adaptation
+  double interference_threshold_uav = 1e-3;  ///< I_th^U, W
+  double interference_threshold_jam = 1e-3;  ///< I_th^J, W
+  std::optional<double> k_max = 50.0;        ///< cap on k_rep, k_jam (none: eq. 32 literally)
+  int trajectory_decimation = 10;            ///< record every n-th step of UAV trajectories
 
   template <class A>
   void visit(A& a) {
-    a.choice("info", info, {"perfect", "stale_on_outage"}, "target knowledge");
+    a.choice("info", info, kTargetInfoNames, "target knowledge");
     a.field("sense_radius", sense_radius, "target sensing radius, m", nonNegative());
     a.field("adapt_gains", adapt_gains, "adapt k_rep, k_jam each slot (eqs. 31-33)");
     a.field("interference_threshold_uav", interference_threshold_uav, "I_th^U, W", positive());
