@@ -19,3 +19,15 @@ foreach(dir ${SWARMTRACK_TEST_DIRS})
     endif()
   endif()
 endforeach()
+
+# Structural checks of the sources (function lengths, option-name comparisons)
+# and the byte-identical outputs of seeds 1-5 of every scenario against
+# tests/golden/outputs.sha256. Release only: the sanitizer build runs without
+# optimisation, where the vector-maths kernels round differently.
+if(NOT SWARMTRACK_SANITIZE)
+  add_test(NAME CodeChecks.FunctionLengthsAndOptionNames
+           COMMAND ${SWARMTRACK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-code.py $<TARGET_FILE:swarmtrack>)
+  add_test(NAME Outputs.ByteIdenticalToTheManifest
+           COMMAND ${SWARMTRACK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-outputs.py $<TARGET_FILE:swarmtrack>)
+  set_tests_properties(Outputs.ByteIdenticalToTheManifest PROPERTIES TIMEOUT 600)
+endif()

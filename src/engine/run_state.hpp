@@ -1,0 +1,79 @@
+#pragma once
+// What one run of the engine reads (EngineSettings, typed once from the
+// config) and what it changes (RunState). Internal to the engine.
+
+#include "swarmtrack/association/clusterer.hpp"
+#include "swarmtrack/channel/channel.hpp"
+#include "swarmtrack/core/rng.hpp"
+#include "swarmtrack/engine/engine.hpp"
+#include "swarmtrack/planning/planner.hpp"
+#include "swarmtrack/power/energy.hpp"
+#include "swarmtrack/power/power_policy.hpp"
+#include "swarmtrack/world/cell_list.hpp"
+#include "swarmtrack/world/world.hpp"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace swarmtrack::engine_detail {
+
+/// The scenario's config as the step loop uses it: read once per run.
+struct EngineSettings {
+  int uavs = 0;                   ///< N
+  int subslots = 0;               ///< Y, steps per slot
+  int maxSteps = 0;               ///< the run stops here if not complete
+  double stepDuration = 0.0;      ///< dt, s
+  double completionRadius = 0.0;  ///< d_max, m
+  double collisionRadius = 0.0;   ///< r_collide, m
+  bool staleInfo = false;         ///< info: stale_on_outage
+  double senseRadiusSquared = 0.0;
+  int trajectoryDecimation = 1;
+  bool adaptGains = true;
+  ChannelParams channel;
+  int channels = 1;           ///< channels the plan uses (one power policy each)
+  PlanningInput planning;     ///< obstacles, L and d_max; positions and gains per call
+  PlannerGains initialGains;  ///< k_rep(0), k_jam(0)
+
+  static EngineSettings from(const Scenario& scenario);
+};
+
+/// A run's random streams, one per purpose (core/streams.hpp).
+struct RunStreams {
+  RunStreams(std::uint64_t seed, std::uint64_t run);
+  Rng association;
+  Rng planner;
+  Rng fading;
+  Rng energy;
+  Rng energyNoise;
+};
+
+/// Everything that changes during one run.
+struct RunState {
+  WorldState world;
+  Association association;
+  std::vector<int> channel;             ///< channel label per UAV
+  std::vector<double> power;            ///< p_i this step, W
+  std::vector<double> interferenceUav;  ///< last measured I^U per link, W
+  std::vector<double> jamming;          ///< last measured I^J per link, W
+  Points estimates;                     ///< each UAV's knowledge of its target's position
+  Points truth;                         ///< each UAV's true target position this step
+  PlannerMemory memory;
+  PlannerGains gains;
+  LinkState links;
+  std::optional<EnergyBook> energy;
+  std::vector<std::unique_ptr<PowerPolicy>> policies;  ///< one per channel
+  std::vector<unsigned char> planned;                  ///< per channel: solved this slot (else silent)
+  std::optional<ChannelModel> channelModel;
+  CellList collisionCells;
+  Points next;                          ///< scratch: the planner's output
+  std::vector<unsigned char> received;  ///< scratch (stale_on_outage): received a packet this step
+  int step = 0;
+  int totalSwitches = 0;
+  bool completed = false;
+};
+
+/// Each UAV's target position; `goals` keeps its storage between calls.
+void goalsOf(const Association& association, const Points& targets, Points& goals);
+
+}  // namespace swarmtrack::engine_detail

@@ -1,0 +1,306 @@
+#include "slot_runner.hpp"
+
+#include "swarmtrack/channel/gain.hpp"
+#include "swarmtrack/channel/mean_field.hpp"
+#include "swarmtrack/engine/gain_adaptation.hpp"
+#include "swarmtrack/world/collisions.hpp"
+
+#include <algorithm>
+
+namespace swarmtrack::engine_detail {
+
+namespace {
+
+int countSwitches(const std::vector<int>& before, const std::vector<int>& after) {
+  int switches = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) switches += before[i] != after[i] ? 1 : 0;
+  return switches;
+}
+
+// A channel with fewer than two UAVs, or a sub-slot without a link, has
+// nothing to solve: its UAVs stay silent for the slot.
+bool solvable(const SlotGeometry& geometry) {
+  return geometry.population >= 2 &&
+         std::all_of(geometry.linkGain.begin(), geometry.linkGain.end(), [](double g) { return g > 0.0; });
+}
+
+}  // namespace
+
+void recordTrajectory(const RunContext& c, int step) {
+  if (!c.options.recordTrajectories) return;
+  const RunState& s = c.state;
+  for (int i = 0; i < c.settings.uavs; ++i) {
+    c.result.trajectories.push_back({step, i, s.world.uavs.row(i).transpose(), s.association.targetOfUav[i]});
+  }
+  for (Eigen::Index k = 0; k < s.world.targets.rows(); ++k) {
+    c.result.targetTrack.push_back(
+        {step, static_cast<int>(k), s.world.targets.row(k).transpose(), static_cast<int>(k)});
+  }
+}
+
+void SlotRunner::run() {
+  s_.energy->beginSlot();
+  const std::vector<SlotGeometry> geometry = predict();
+  std::vector<SlotRecord> records = planPower(geometry);
+  SlotTotals totals;
+  for (int y = 0; y < c_.settings.subslots && s_.step < c_.settings.maxSteps && !s_.completed; ++y) {
+    executeStep(y, totals);
+  }
+  // A slot flown on the predicted path ends with the prediction's planner
+  // state (a slot cut short ends the run, so that state is never used).
+  c_.cache.leave(s_.memory, c_.streams.planner);
+  adaptGains(totals, records);
+  if (c_.options.progress) c_.options.progress(s_.step, c_.settings.maxSteps);
+}
+
+// (a) Targets and jammers are deterministic, so the prediction advances them
+// exactly as the execution will; the planner runs on the cache's copy of its
+// state and stream.
+std::vector<SlotGeometry> SlotRunner::predict() {
+  const EngineSettings& set = c_.settings;
+  PredictionCache& cache = c_.cache;
+  std::vector<SlotGeometry> geometry(static_cast<std::size_t>(set.channels));
+  for (auto& g : geometry) {
+    g.jammers = c_.scenario.targetCount();
+    g.stepDuration = set.stepDuration;
+  }
+  WorldState ahead = s_.world;
+  cache.start(s_.world.uavs, s_.memory, c_.streams.planner);
+  PlanningInput input = set.planning;
+  input.gains = s_.gains;
+  for (int y = 0; y < set.subslots; ++y) {
+    ahead.advanceTargets(set.stepDuration);
+    cache.jammers(y) = ahead.jammers;
+    findReceivers(cache.positionsBefore(y), s_.channel, cache.receivers(y));
+    predictGeometry(y, ahead.jammers, geometry);
+    goalsOf(s_.association, ahead.targets, cache.goals(y));
+    input.uavs = &cache.positionsBefore(y);
+    input.goals = &cache.goals(y);
+    input.jammers = &cache.jammers(y);
+    c_.planner.step(input, cache.stateForMove(y), cache.positionsAfter(y), cache.stream());
+    cache.recordStream(y);
+  }
+  return geometry;
+}
+
+// Sub-slot y's representative geometry per channel: exact mean gains.
+void SlotRunner::predictGeometry(int y, const Points& jammers, std::vector<SlotGeometry>& geometry) const {
+  const ChannelParams& params = c_.settings.channel;
+  for (int c = 0; c < c_.settings.channels; ++c) {
+    const MeanFieldGains gains = exactMeanGains(c_.cache.positionsBefore(y), jammers, c_.cache.receivers(y), s_.channel,
+                                                params.perSubswarm ? c : -1, params);
+    auto& g = geometry[static_cast<std::size_t>(c)];
+    g.linkGain.push_back(gains.linkGain);
+    g.meanGainUav.push_back(gains.meanGainUav);
+    g.meanGainJammer.push_back(gains.meanGainJammer);
+    g.population = std::max(g.population, gains.population);
+  }
+}
+
+// (b) Each channel's policy prepares the slot from its geometry and its
+// UAVs' energies at the slot start.
+std::vector<SlotRecord> SlotRunner::planPower(const std::vector<SlotGeometry>& geometry) {
+  const EngineSettings& set = c_.settings;
+  std::vector<SlotRecord> records(static_cast<std::size_t>(set.channels));
+  s_.planned.assign(static_cast<std::size_t>(set.channels), 0);
+  for (int c = 0; c < set.channels; ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    std::vector<double> energies;
+    for (int i = 0; i < set.uavs; ++i) {
+      if (!set.channel.perSubswarm || s_.channel[i] == c) energies.push_back(s_.energy->energies()[i]);
+    }
+    records[k].slot = slot_;
+    records[k].channel = c;
+    if (!solvable(geometry[k])) {
+      records[k].power.note = "no link on this channel: not solved, its UAVs are silent";
+      continue;
+    }
+    s_.planned[k] = 1;
+    records[k].power = s_.policies[k]->planSlot(geometry[k], energies);
+    if (c_.options.onSlotPlanned) c_.options.onSlotPlanned(slot_, c, geometry[k], energies, records[k].power);
+  }
+  return records;
+}
+
+// (c) One step in the SPEC §1 order.
+void SlotRunner::executeStep(int y, SlotTotals& totals) {
+  ++s_.step;
+  StepRecord record;
+  record.step = s_.step;
+  record.time = s_.step * c_.settings.stepDuration;
+  record.kRep = s_.gains.kRep;
+  record.kJam = s_.gains.kJam;
+  moveTargets();                // 1. targets and jammers move
+  transmit(y, record);          // 2. powers, then SINR
+  refreshKnowledge();           // 3. what each UAV knows of its target
+  spendEnergy(record);          // 4. energies
+  moveUavs(y, record);          // 5. plan and move UAVs
+  reassociateIfNeeded(record);  // 6. association trigger
+  checkCompletion(record);      // 7. completion check
+  recordStep(record, totals);
+}
+
+void SlotRunner::moveTargets() { s_.world.advanceTargets(c_.settings.stepDuration); }
+
+// Each UAV's power from its own link and its last measured interference; then
+// every link's SINR with this step's fading.
+void SlotRunner::transmit(int y, StepRecord& record) {
+  if (c_.cache.following()) {
+    s_.links.receiver = c_.cache.predictedReceivers(y);
+  } else {
+    findReceivers(s_.world.uavs, s_.channel, s_.links.receiver);
+  }
+  for (int i = 0; i < c_.settings.uavs; ++i) s_.power[i] = transmitPower(i, y);
+  s_.channelModel->evaluateWithReceivers(s_.world.uavs, s_.world.jammers, s_.power, s_.channel, c_.streams.fading,
+                                         s_.links);
+  s_.interferenceUav = s_.links.interferenceUav;
+  s_.jamming = s_.links.jamming;
+  record.channel = summarize(s_.links, c_.settings.channel.sinrThreshold);
+}
+
+double SlotRunner::transmitPower(int i, int y) const {
+  const Index j = s_.links.receiver[i];
+  if (j == kNoIndex) return 0.0;
+  const ChannelParams& params = c_.settings.channel;
+  const auto channel = static_cast<std::size_t>(params.perSubswarm ? s_.channel[i] : 0);
+  // e.g. moved by a re-association onto a channel not solved this slot
+  if (s_.planned[channel] == 0) return 0.0;
+  const double ownGain =
+      params.nakagamiOmega *
+      pathGainFromSquared((s_.world.uavs.row(i) - s_.world.uavs.row(j)).squaredNorm(), params.alpha, params.dRef);
+  return s_.policies[channel]->powerFromComponents(y, s_.energy->energies()[i], ownGain, s_.interferenceUav[i],
+                                                   s_.jamming[i]);
+}
+
+// Perfect information: every UAV knows its target. stale_on_outage: a UAV
+// learns it by sensing it or by receiving a packet (SPEC §6, Information).
+void SlotRunner::refreshKnowledge() {
+  goalsOf(s_.association, s_.world.targets, s_.truth);
+  if (!c_.settings.staleInfo) {
+    s_.estimates = s_.truth;
+    return;
+  }
+  const int n = c_.settings.uavs;
+  s_.received.assign(static_cast<std::size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    const Index j = s_.links.receiver[i];
+    if (j != kNoIndex && s_.power[i] > 0.0 && s_.links.sinr[i] >= c_.settings.channel.sinrThreshold) {
+      s_.received[j] = 1;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const bool senses = (s_.world.uavs.row(i) - s_.truth.row(i)).squaredNorm() <= c_.settings.senseRadiusSquared;
+    if (senses || s_.received[i] != 0) s_.estimates.row(i) = s_.truth.row(i);
+  }
+}
+
+void SlotRunner::spendEnergy(StepRecord& record) {
+  s_.energy->step(s_.power, c_.settings.stepDuration, c_.streams.energyNoise);
+  double powerSum = 0.0;
+  double energySum = 0.0;
+  for (int i = 0; i < c_.settings.uavs; ++i) {
+    powerSum += s_.power[i];
+    energySum += s_.energy->energies()[i];
+  }
+  record.meanPower = powerSum / c_.settings.uavs;
+  record.meanEnergy = energySum / c_.settings.uavs;
+}
+
+// The predicted move when its inputs are the predicted ones, else a live one.
+void SlotRunner::moveUavs(int y, StepRecord& record) {
+  if (c_.cache.matches(y, s_.estimates, s_.world.jammers)) {
+    s_.world.uavs = c_.cache.predictedPositionsAfter(y);
+    c_.cache.take();
+    ++c_.result.reusedMoves;
+  } else {
+    c_.cache.leave(s_.memory, c_.streams.planner);
+    planLive(s_.estimates);
+  }
+  const CollisionCounts collisions = countCollisions(s_.world.uavs, c_.scenario.obstacles, s_.world.jammers,
+                                                     c_.settings.collisionRadius, s_.collisionCells);
+  record.collisionsUavUav = collisions.uavUav;
+  record.collisionsUavObstacle = collisions.uavObstacle;
+  record.collisionsUavJammer = collisions.uavJammer;
+}
+
+void SlotRunner::planLive(const Points& goals) {
+  PlanningInput input = c_.settings.planning;
+  input.uavs = &s_.world.uavs;
+  input.goals = &goals;
+  input.jammers = &s_.world.jammers;
+  input.gains = s_.gains;
+  c_.planner.step(input, s_.memory, s_.next, c_.streams.planner);
+  s_.world.uavs = s_.next;
+}
+
+void SlotRunner::reassociateIfNeeded(StepRecord& record) {
+  const config::AssociationConfig& config = c_.scenario.config.association;
+  if (!reassociationNeeded(s_.association, config, s_.world.uavs, s_.world.targets)) return;
+  c_.cache.leave(s_.memory, c_.streams.planner);  // channels and goals change: the rest of the slot is planned live
+  Association fresh = associate(c_.clusterer, config, s_.world.uavs, s_.world.targets, c_.streams.association);
+  record.reassociated = 1;
+  record.switches = countSwitches(s_.association.targetOfUav, fresh.targetOfUav);
+  s_.totalSwitches += record.switches;
+  // A UAV given a new target learns where it is with the new assignment.
+  for (int i = 0; i < c_.settings.uavs; ++i) {
+    if (fresh.targetOfUav[i] != s_.association.targetOfUav[i]) {
+      s_.estimates.row(i) = s_.world.targets.row(fresh.targetOfUav[i]);
+    }
+  }
+  s_.association = std::move(fresh);
+  s_.channel = channelLabels(c_.settings.channel, s_.association.subswarm, static_cast<std::size_t>(c_.settings.uavs));
+  ++c_.result.summary.reassociations;
+  c_.result.associations.push_back({s_.step, record.switches, false});
+}
+
+// Every UAV within d_max of its (true) target.
+void SlotRunner::checkCompletion(StepRecord& record) {
+  if (record.reassociated != 0) goalsOf(s_.association, s_.world.targets, s_.truth);  // targets changed
+  const int n = c_.settings.uavs;
+  double distanceSum = 0.0;
+  int within = 0;
+  for (int i = 0; i < n; ++i) {
+    const double d = (s_.world.uavs.row(i) - s_.truth.row(i)).norm();
+    distanceSum += d;
+    within += d <= c_.settings.completionRadius ? 1 : 0;
+  }
+  record.meanTargetDistance = distanceSum / n;
+  record.withinReach = static_cast<double>(within) / n;
+  if (within == n) {
+    s_.completed = true;
+    c_.result.summary.completionStep = s_.step;
+  }
+}
+
+void SlotRunner::recordStep(const StepRecord& record, SlotTotals& totals) {
+  totals.interferenceUav += record.channel.meanInterferenceUav;
+  totals.jamming += record.channel.meanJamming;
+  ++totals.steps;
+  RunSummary& summary = c_.result.summary;
+  summary.collisionsUavUav += record.collisionsUavUav;
+  summary.collisionsUavObstacle += record.collisionsUavObstacle;
+  summary.collisionsUavJammer += record.collisionsUavJammer;
+  c_.result.steps.push_back(record);
+  const int step = s_.step;
+  if (step % c_.settings.trajectoryDecimation == 0 || s_.completed || step == c_.settings.maxSteps) {
+    recordTrajectory(c_, step);
+  }
+}
+
+// (d) k_rep, k_jam for the next slot from the slot's average interference (eqs. 31-33).
+void SlotRunner::adaptGains(const SlotTotals& totals, std::vector<SlotRecord>& records) {
+  const double averageUav = totals.steps > 0 ? totals.interferenceUav / totals.steps : 0.0;
+  const double averageJam = totals.steps > 0 ? totals.jamming / totals.steps : 0.0;
+  if (c_.settings.adaptGains) {
+    s_.gains = swarmtrack::adaptGains(s_.gains, averageUav, averageJam, c_.scenario.config.engine);
+  }
+  for (auto& record : records) {
+    record.meanInterferenceUav = averageUav;
+    record.meanJamming = averageJam;
+    record.kRepNext = s_.gains.kRep;
+    record.kJamNext = s_.gains.kJam;
+    c_.result.slots.push_back(record);
+  }
+}
+
+}  // namespace swarmtrack::engine_detail
