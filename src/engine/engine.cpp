@@ -127,7 +127,7 @@ RunResult Engine::run(const RunOptions& options) const {
   const EngineSettings settings = EngineSettings::from(scenario_);
   RunStreams streams(options.seed, options.run);
   RunState state;
-  engine_detail::PredictionCache cache(settings.subslots, options.reusePrediction);
+  engine_detail::PredictionCache cache(*planner_, settings.subslots, options.reusePrediction);
   RunResult result;
   result.summary.scenario = scenario_.config.name;
   result.summary.seed = options.seed;

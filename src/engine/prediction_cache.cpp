@@ -1,34 +1,36 @@
 #include "prediction_cache.hpp"
 
+#include <utility>
+
 namespace swarmtrack::engine_detail {
 
-PredictionCache::PredictionCache(int subslots, bool reuse)
-    : reuse_(reuse),
+PredictionCache::PredictionCache(const Planner& planner, int subslots, bool reuse)
+    : planner_(planner),
+      reuse_(reuse),
       uavs_(static_cast<std::size_t>(subslots) + 1),
       goals_(static_cast<std::size_t>(subslots)),
       jammers_(static_cast<std::size_t>(subslots)),
-      receivers_(static_cast<std::size_t>(subslots)),
-      states_(reuse ? static_cast<std::size_t>(subslots) + 1 : 1),
-      streams_(reuse ? static_cast<std::size_t>(subslots) + 1 : 1, Rng(0)) {}
+      receivers_(static_cast<std::size_t>(subslots)) {}
 
-void PredictionCache::start(const Points& uavs, const PlannerMemory& memory, const Rng& rng) {
+void PredictionCache::start(const Points& uavs, const PlannerMemory& memory, const Rng& rng,
+                            const PlanningInput& input) {
   uavs_[0] = uavs;
-  states_[0] = memory;
-  streams_[0] = rng;
-  stream_ = rng;
+  predicted_ = memory;
+  stream_ = rng;  // a copy: the prediction must not move the run's stream
+  input_ = input;
   following_ = reuse_;
   followed_ = 0;
 }
 
-PlannerMemory& PredictionCache::stateForMove(int y) {
-  if (!reuse_) return states_[0];
-  states_[index(y) + 1] = states_[index(y)];
-  return states_[index(y) + 1];
+void PredictionCache::move(int y, PlannerMemory& memory, Rng& rng, Points& next) const {
+  PlanningInput input = input_;
+  input.uavs = &uavs_[index(y)];
+  input.goals = &goals_[index(y)];
+  input.jammers = &jammers_[index(y)];
+  planner_.step(input, memory, next, rng);
 }
 
-void PredictionCache::recordStream(int y) {
-  if (reuse_) streams_[index(y) + 1] = stream_;
-}
+void PredictionCache::predictMove(int y) { move(y, predicted_, stream_, uavs_[index(y) + 1]); }
 
 bool PredictionCache::matches(int y, const Points& goals, const Points& jammers) const {
   return following_ && goals == goals_[index(y)] && jammers == jammers_[index(y)];
@@ -37,8 +39,13 @@ bool PredictionCache::matches(int y, const Points& goals, const Points& jammers)
 void PredictionCache::leave(PlannerMemory& memory, Rng& rng) {
   if (!following_) return;
   following_ = false;
-  std::swap(memory, states_[index(followed_)]);
-  rng = streams_[index(followed_)];
+  for (int k = 0; k < followed_; ++k) move(k, memory, rng, replayed_);
+}
+
+void PredictionCache::finishSlot(PlannerMemory& memory, Rng& rng) {
+  if (!following_ || followed_ != static_cast<int>(goals_.size())) return;
+  std::swap(memory, predicted_);
+  rng = stream_;
 }
 
 }  // namespace swarmtrack::engine_detail

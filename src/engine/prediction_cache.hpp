@@ -3,11 +3,14 @@
 // execution can take the predicted moves while its inputs are the predicted
 // ones. Under perfect information and without a re-association the
 // execution flies exactly this path (same positions, goals, jammers, gains
-// and channels; the same planner on a copy of the same stream), so each such
-// move is computed once, by the prediction. The planner's state and stream
-// after every predicted move are kept, so leaving the path part-way resumes
-// from them instead of computing the followed moves again. Internal to the
-// engine.
+// and channels; the same planner on a copy of the same stream), so a slot
+// flown on the path computes each move once, in the prediction, and ends
+// with the prediction's planner state and stream. The execution's own state
+// and stream stay at the slot start meanwhile; leaving the path part-way
+// (stale information, a re-association) replays the followed moves into
+// them. Keeping the state after every predicted move instead, to resume
+// without the replay, was measured at +20 % run time (a state copy per step
+// against a replay at the rare departures). Internal to the engine.
 
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/types.hpp"
@@ -19,24 +22,20 @@ namespace swarmtrack::engine_detail {
 
 class PredictionCache {
  public:
-  /// Sized for `subslots` moves. With `reuse` off the prediction runs on one
-  /// scratch state and the execution plans every move itself.
-  PredictionCache(int subslots, bool reuse);
+  /// Sized for `subslots` moves of `planner`. With `reuse` off the execution
+  /// plans every move itself.
+  PredictionCache(const Planner& planner, int subslots, bool reuse);
 
   // ---- filled by the prediction, sub-slot y = 0..Y-1 ----
-  /// Starts a slot from the execution's positions, planner state and stream.
-  void start(const Points& uavs, const PlannerMemory& memory, const Rng& rng);
+  /// Starts a slot from the execution's positions, planner state and stream;
+  /// `input` holds the slot's obstacles, step length and gains.
+  void start(const Points& uavs, const PlannerMemory& memory, const Rng& rng, const PlanningInput& input);
   [[nodiscard]] Points& positionsBefore(int y) { return uavs_[index(y)]; }
-  [[nodiscard]] Points& positionsAfter(int y) { return uavs_[index(y) + 1]; }
   [[nodiscard]] Points& goals(int y) { return goals_[index(y)]; }
   [[nodiscard]] Points& jammers(int y) { return jammers_[index(y)]; }
   [[nodiscard]] std::vector<Index>& receivers(int y) { return receivers_[index(y)]; }
-  /// The planner state for move y: a copy of the state after move y - 1.
-  [[nodiscard]] PlannerMemory& stateForMove(int y);
-  /// The prediction's planner stream (a copy: the run's own stream does not move).
-  [[nodiscard]] Rng& stream() { return stream_; }
-  /// Keeps the stream as it stands after move y.
-  void recordStream(int y);
+  /// Predicts move y from the stored positions, goals and jammers of sub-slot y.
+  void predictMove(int y);
 
   // ---- read by the execution ----
   [[nodiscard]] bool following() const { return following_; }
@@ -47,13 +46,19 @@ class PredictionCache {
   /// The execution took move y from the prediction.
   void take() { ++followed_; }
   [[nodiscard]] int followed() const { return followed_; }
-  /// Stops following: `memory` and `rng` become the planner's after the
-  /// followed moves (a no-op when not following).
+  /// Stops following: the followed moves are replayed into `memory` and
+  /// `rng` (which stood at the slot start). A no-op when not following.
   void leave(PlannerMemory& memory, Rng& rng);
+  /// At the slot end: a slot flown wholly on the path takes the prediction's
+  /// planner state and stream. (A slot cut short by completion or max_steps
+  /// ends the run, so its planner state is never used again.)
+  void finishSlot(PlannerMemory& memory, Rng& rng);
 
  private:
   [[nodiscard]] static std::size_t index(int y) { return static_cast<std::size_t>(y); }
+  void move(int y, PlannerMemory& memory, Rng& rng, Points& next) const;
 
+  const Planner& planner_;
   bool reuse_;
   bool following_ = false;
   int followed_ = 0;
@@ -61,9 +66,10 @@ class PredictionCache {
   std::vector<Points> goals_;                  // the goals of move y
   std::vector<Points> jammers_;                // the jammers at move y
   std::vector<std::vector<Index>> receivers_;  // nearest receivers before move y
-  std::vector<PlannerMemory> states_;          // planner state after move y - 1 (one scratch state without reuse)
-  std::vector<Rng> streams_;                   // planner stream after move y - 1
-  Rng stream_{0};
+  PlanningInput input_;                        // the slot's obstacles, L, d_max and gains
+  PlannerMemory predicted_;                    // the prediction's planner state
+  Rng stream_{0};                              // the prediction's copy of the planner stream
+  Points replayed_;                            // scratch: a replayed move's output
 };
 
 }  // namespace swarmtrack::engine_detail

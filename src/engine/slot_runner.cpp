@@ -46,16 +46,14 @@ void SlotRunner::run() {
   for (int y = 0; y < c_.settings.subslots && s_.step < c_.settings.maxSteps && !s_.completed; ++y) {
     executeStep(y, totals);
   }
-  // A slot flown on the predicted path ends with the prediction's planner
-  // state (a slot cut short ends the run, so that state is never used).
-  c_.cache.leave(s_.memory, c_.streams.planner);
+  c_.cache.finishSlot(s_.memory, c_.streams.planner);
   adaptGains(totals, records);
   if (c_.options.progress) c_.options.progress(s_.step, c_.settings.maxSteps);
 }
 
 // (a) Targets and jammers are deterministic, so the prediction advances them
-// exactly as the execution will; the planner runs on the cache's copy of its
-// state and stream.
+// exactly as the execution will; the planner runs on the cache's copies of
+// its state and stream.
 std::vector<SlotGeometry> SlotRunner::predict() {
   const EngineSettings& set = c_.settings;
   PredictionCache& cache = c_.cache;
@@ -65,20 +63,16 @@ std::vector<SlotGeometry> SlotRunner::predict() {
     g.stepDuration = set.stepDuration;
   }
   WorldState ahead = s_.world;
-  cache.start(s_.world.uavs, s_.memory, c_.streams.planner);
   PlanningInput input = set.planning;
   input.gains = s_.gains;
+  cache.start(s_.world.uavs, s_.memory, c_.streams.planner, input);
   for (int y = 0; y < set.subslots; ++y) {
     ahead.advanceTargets(set.stepDuration);
     cache.jammers(y) = ahead.jammers;
     findReceivers(cache.positionsBefore(y), s_.channel, cache.receivers(y));
     predictGeometry(y, ahead.jammers, geometry);
     goalsOf(s_.association, ahead.targets, cache.goals(y));
-    input.uavs = &cache.positionsBefore(y);
-    input.goals = &cache.goals(y);
-    input.jammers = &cache.jammers(y);
-    c_.planner.step(input, cache.stateForMove(y), cache.positionsAfter(y), cache.stream());
-    cache.recordStream(y);
+    cache.predictMove(y);
   }
   return geometry;
 }
