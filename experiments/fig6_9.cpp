@@ -224,9 +224,9 @@ SlotResult solveSlot(const SlotSetup& setup, const config::ScenarioConfig& cfg, 
   result.frozen = solver.solve(result.frozenProblem, m0);
 
   MfgSolverSettings other = settings;
-  other.selection = settings.selection == MfgSolverSettings::Selection::lowest ? MfgSolverSettings::Selection::highest
-                                                                               : MfgSolverSettings::Selection::lowest;
-  result.alternativeSelection = other.selection == MfgSolverSettings::Selection::lowest ? "lowest" : "highest";
+  other.selection = settings.selection == MfgSolverSettings::Selection::kLowest ? MfgSolverSettings::Selection::kHighest
+                                                                                : MfgSolverSettings::Selection::kLowest;
+  result.alternativeSelection = other.selection == MfgSolverSettings::Selection::kLowest ? "lowest" : "highest";
   MfgSolver otherSolver(other);
   result.alternative = otherSolver.solve(result.problem, m0);
   result.frozenAlternative = otherSolver.solve(result.frozenProblem, m0);
@@ -236,18 +236,18 @@ SlotResult solveSlot(const SlotSetup& setup, const config::ScenarioConfig& cfg, 
   result.nojam = solver.solve(unaware, m0);
 
   // Solver comparison on this slot: every method, with and without the static-equilibrium step.
-  for (auto method : {MfgSolverSettings::Method::picard, MfgSolverSettings::Method::damped,
-                      MfgSolverSettings::Method::anderson, MfgSolverSettings::Method::fictitious}) {
+  for (auto method : {MfgSolverSettings::Method::kPicard, MfgSolverSettings::Method::kDamped,
+                      MfgSolverSettings::Method::kAnderson, MfgSolverSettings::Method::kFictitious}) {
     for (bool instant : {true, false}) {
       MfgSolverSettings s = settings;
       s.method = method;
       s.instantEquilibrium = instant;
       MfgSolver trial(s);
       const MfgSolution run = trial.solve(result.problem, m0);
-      const char* name = method == MfgSolverSettings::Method::picard     ? "picard"
-                         : method == MfgSolverSettings::Method::anderson ? "anderson"
-                         : method == MfgSolverSettings::Method::damped   ? "damped"
-                                                                         : "fictitious";
+      const char* name = method == MfgSolverSettings::Method::kPicard     ? "picard"
+                         : method == MfgSolverSettings::Method::kAnderson ? "anderson"
+                         : method == MfgSolverSettings::Method::kDamped   ? "damped"
+                                                                          : "fictitious";
       // Oscillation: sign changes of the successive residual differences in the last 50 iterations.
       const auto& h = run.stats.residualHistory;
       int turns = 0;

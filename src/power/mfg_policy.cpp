@@ -9,13 +9,13 @@ namespace swarmtrack {
 MfgSolverSettings MfgPowerPolicy::settingsFrom(const config::MfgSolverConfig& solver) {
   MfgSolverSettings settings;
   if (solver.method == "picard") {
-    settings.method = MfgSolverSettings::Method::picard;
+    settings.method = MfgSolverSettings::Method::kPicard;
   } else if (solver.method == "anderson") {
-    settings.method = MfgSolverSettings::Method::anderson;
+    settings.method = MfgSolverSettings::Method::kAnderson;
   } else if (solver.method == "damped") {
-    settings.method = MfgSolverSettings::Method::damped;
+    settings.method = MfgSolverSettings::Method::kDamped;
   } else if (solver.method == "fictitious") {
-    settings.method = MfgSolverSettings::Method::fictitious;
+    settings.method = MfgSolverSettings::Method::kFictitious;
   } else {
     throw std::invalid_argument("unknown power.solver.method '" + solver.method + "'");
   }
@@ -26,11 +26,11 @@ MfgSolverSettings MfgPowerPolicy::settingsFrom(const config::MfgSolverConfig& so
   settings.andersonMixing = solver.anderson_mixing;
   settings.instantEquilibrium = solver.instant_equilibrium;
   if (solver.selection == "highest") {
-    settings.selection = MfgSolverSettings::Selection::highest;
+    settings.selection = MfgSolverSettings::Selection::kHighest;
   } else if (solver.selection == "lowest") {
-    settings.selection = MfgSolverSettings::Selection::lowest;
+    settings.selection = MfgSolverSettings::Selection::kLowest;
   } else if (solver.selection == "nearest") {
-    settings.selection = MfgSolverSettings::Selection::nearest;
+    settings.selection = MfgSolverSettings::Selection::kNearest;
   } else {
     throw std::invalid_argument("unknown power.solver.selection '" + solver.selection + "'");
   }

@@ -397,7 +397,7 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
   // move a node between the three classes; kinds: 0 off→on, 1 on→saturated.
   // `highest` has its own scan (highestRoot); `lowest` and `nearest` scan
   // upwards from 0, `nearest` through every piece.
-  const bool nearest = selection == MfgSolverSettings::Selection::nearest;
+  const bool nearest = selection == MfgSolverSettings::Selection::kNearest;
   const double inverseA = 1.0 / a;
   // Value and slope of h at x (the slope of the piece to the right of x).
   auto evaluateAt = [&](double x, double& slope) {
@@ -439,7 +439,7 @@ double staticEquilibrium(std::span<const double> m, std::span<const double> c, d
     }
     return x;
   }
-  if (selection == MfgSolverSettings::Selection::highest) return highestRoot(m, c, a, pMax, energyStep, workspace);
+  if (selection == MfgSolverSettings::Selection::kHighest) return highestRoot(m, c, a, pMax, energyStep, workspace);
   // From here on the scan goes upwards from 0 (`lowest`; `nearest` through every piece).
   if (!nearest) {
     // Fast path: walk the first few pieces from 0 with one O(n) pass each
@@ -651,7 +651,7 @@ MfgSolution MfgSolver::solve(const MfgProblem& problem, std::span<const double> 
   double bestResidual = std::numeric_limits<double>::infinity();
   const double tolerance = settings_.tolerance;
   const double beta =
-      settings_.method == MfgSolverSettings::Method::anderson ? settings_.andersonMixing : settings_.damping;
+      settings_.method == MfgSolverSettings::Method::kAnderson ? settings_.andersonMixing : settings_.damping;
 
   auto restartFromBest = [&] {
     xs.clear();
@@ -684,23 +684,23 @@ MfgSolution MfgSolver::solve(const MfgProblem& problem, std::span<const double> 
       bestResidual = residual;
       bestX = x;
       bestF = f;
-    } else if (settings_.method == MfgSolverSettings::Method::anderson && residual > 10.0 * bestResidual) {
+    } else if (settings_.method == MfgSolverSettings::Method::kAnderson && residual > 10.0 * bestResidual) {
       restartFromBest();  // Anderson wandered off: start again from the best point
       continue;
     }
 
     switch (settings_.method) {
-      case MfgSolverSettings::Method::picard:
+      case MfgSolverSettings::Method::kPicard:
         for (std::size_t k = 0; k < y; ++k) x[k] += f[k];
         break;
-      case MfgSolverSettings::Method::damped:
+      case MfgSolverSettings::Method::kDamped:
         for (std::size_t k = 0; k < y; ++k) x[k] += beta * f[k];
         break;
-      case MfgSolverSettings::Method::fictitious:
+      case MfgSolverSettings::Method::kFictitious:
         // x_{k+1} = (k x_k + Φ(x_k)) / (k + 1): the running average of the best responses' mean power.
         for (std::size_t k = 0; k < y; ++k) x[k] += f[k] / (iteration + 1.0);
         break;
-      case MfgSolverSettings::Method::anderson: {
+      case MfgSolverSettings::Method::kAnderson: {
         xs.push_back(x);
         fs.push_back(f);
         if (static_cast<int>(xs.size()) > memory + 1) {

@@ -282,8 +282,8 @@ TEST(FixedPoint, ConvergesBelowAndAboveTheFeasibilityLimit) {
   for (double kappa : {0.5, 2.0}) {
     const MfgProblem problem = constantProblem(kappa);
     const std::vector<double> m0 = uniformDensity(problem.energyMax, problem.energyIntervals);
-    for (auto selection : {MfgSolverSettings::Selection::highest, MfgSolverSettings::Selection::lowest,
-                           MfgSolverSettings::Selection::nearest}) {
+    for (auto selection : {MfgSolverSettings::Selection::kHighest, MfgSolverSettings::Selection::kLowest,
+                           MfgSolverSettings::Selection::kNearest}) {
       MfgSolverSettings settings;
       settings.selection = selection;
       MfgSolver solver(settings);
@@ -304,8 +304,8 @@ TEST(FixedPoint, FeasibleSlotHasOneEquilibriumWhateverTheMethod) {
   ASSERT_TRUE(expected.stats.converged);
   // The energy term matters here: some UAVs run short (not the trivial p = target everywhere).
   EXPECT_GT(expected.stats.kappaMean, 0.0);
-  for (auto method : {MfgSolverSettings::Method::damped, MfgSolverSettings::Method::anderson,
-                      MfgSolverSettings::Method::fictitious}) {
+  for (auto method : {MfgSolverSettings::Method::kDamped, MfgSolverSettings::Method::kAnderson,
+                      MfgSolverSettings::Method::kFictitious}) {
     for (bool instant : {true, false}) {
       MfgSolverSettings settings;
       settings.method = method;
@@ -313,7 +313,7 @@ TEST(FixedPoint, FeasibleSlotHasOneEquilibriumWhateverTheMethod) {
       settings.maxIterations = 5000;
       MfgSolver solver(settings);
       const MfgSolution s = solver.solve(problem, m0);
-      if (method == MfgSolverSettings::Method::fictitious && !s.stats.converged) {
+      if (method == MfgSolverSettings::Method::kFictitious && !s.stats.converged) {
         // Fictitious play converges like 1/k; it need not reach 1e-9, but it must approach.
         EXPECT_LT(s.stats.meanPowerResidual, 1e-4);
         continue;

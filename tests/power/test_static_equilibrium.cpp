@@ -132,7 +132,7 @@ TEST(StaticEquilibrium, HighestMatchesTheReferenceWalkBitForBit) {
     for (std::size_t z = 1; z < kNodes; ++z) nodeMass += m[z];
     if (kStep * a * nodeMass < 1.0) continue;  // Newton path: not the one rewritten
     const double got =
-        staticEquilibrium(m, c, a, kPMax, kStep, MfgSolverSettings::Selection::highest, 0.5 * kPMax, workspace);
+        staticEquilibrium(m, c, a, kPMax, kStep, MfgSolverSettings::Selection::kHighest, 0.5 * kPMax, workspace);
     const double want = referenceHighest(m, c, a, kPMax, kStep);
     ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want))
         << "trial " << trial << ": " << got << " vs " << want;

@@ -76,15 +76,15 @@ struct MfgProblem {
 struct MfgSolverSettings {
   /// picard: x ← Φ(x); damped: x ← x + θ(Φ(x) − x); anderson: Anderson
   /// acceleration (type II, mixing β); fictitious: x ← x + (Φ(x) − x)/(k + 1).
-  enum class Method { picard, damped, anderson, fictitious };
+  enum class Method { kPicard, kDamped, kAnderson, kFictitious };
   /// Which static equilibrium a sub-slot takes when there are several (κ ≥ 1).
-  enum class Selection { lowest, highest, nearest };
-  Method method = Method::picard;
+  enum class Selection { kLowest, kHighest, kNearest };
+  Method method = Method::kPicard;
   /// Solve each sub-slot's static equilibrium in p̄ inside the forward sweep
   /// (the map Φ₂ of docs/model.md §5); false iterates the plain
   /// alternation of Algorithm 3 (map Φ).
   bool instantEquilibrium = true;
-  Selection selection = Selection::highest;
+  Selection selection = Selection::kHighest;
   int maxIterations = 500;      ///< cap on evaluations of Φ
   double tolerance = 1e-9;      ///< on the policy change of one more best response, W
   double damping = 0.5;         ///< damped: weight of Φ(x)
