@@ -1,13 +1,53 @@
+// The solver of one slot's game: problem checks, the tables, and solve() as
+// its stages (start, iterate, summarise). The schemes are in mfg_schemes.cpp,
+// the static step in static_equilibrium.cpp, the iteration in fixed_point.cpp.
 #include "swarmtrack/power/mfg_solver.hpp"
 
+#include "fixed_point.hpp"
+
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
 namespace swarmtrack {
+
+namespace {
+
+// Mass and positivity over every stored time level, κ over the sub-slots, and the note.
+void summarize(MfgSolution& solution) {
+  MfgStats& stats = solution.stats;
+  const auto y = static_cast<std::size_t>(solution.subslots);
+  const auto n = static_cast<std::size_t>(solution.nodes);
+  stats.massError = 0.0;
+  stats.minDensity = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t <= y; ++t) {
+    double mass = 0.0;
+    for (std::size_t z = 0; z < n; ++z) {
+      mass += solution.density[t * n + z];
+      stats.minDensity = std::min(stats.minDensity, solution.density[t * n + z]);
+    }
+    stats.massError = std::max(stats.massError, std::abs(mass * solution.energyStep - 1.0));
+  }
+  stats.kappaMin = *std::min_element(solution.kappa.begin(), solution.kappa.end());
+  stats.kappaMax = *std::max_element(solution.kappa.begin(), solution.kappa.end());
+  double kappaSum = 0.0;
+  for (double v : solution.kappa) kappaSum += v;
+  stats.kappaMean = kappaSum / static_cast<double>(y);
+  std::ostringstream note;
+  if (stats.kappaMax >= 1.0) {
+    note << "no interior equilibrium (kappa >= 1" << (stats.kappaMin < 1.0 ? " in part of the slot" : "")
+         << "): the SINR target is out of reach for the population";
+  }
+  if (!stats.converged) {
+    if (note.tellp() > 0) note << "; ";
+    note << "not converged after " << stats.iterations << " iterations (residual " << stats.residual << " W)";
+  }
+  stats.note = note.str();
+}
+
+}  // namespace
 
 void MfgProblem::validate() const {
   const std::size_t y = linkGain.size();
@@ -30,11 +70,16 @@ void MfgProblem::validate() const {
 }
 
 MfgSolver::MfgSolver(MfgSolverSettings settings) : settings_(settings) {
-  if (settings_.andersonMemory < 1 || settings_.andersonMemory > 20) {
+  if (settings_.andersonMemory < 1 || settings_.andersonMemory > kMaxAndersonMemory) {
     throw std::invalid_argument("MfgSolver: Anderson memory must be in [1, 20]");
   }
   if (settings_.maxIterations < 1) throw std::invalid_argument("MfgSolver: need at least one iteration");
+  method_ = makeFixedPointMethod(settings_);
 }
+
+MfgSolver::~MfgSolver() = default;
+MfgSolver::MfgSolver(MfgSolver&&) noexcept = default;
+MfgSolver& MfgSolver::operator=(MfgSolver&&) noexcept = default;
 
 void MfgSolver::prepare(const MfgProblem& problem, MfgSolution& out) const {
   const int y = problem.subslots();
@@ -94,46 +139,6 @@ std::vector<double> MfgSolver::coldStart(const MfgProblem& problem, std::span<co
   return x;
 }
 
-namespace {
-
-double maxAbsDifference(std::span<const double> a, std::span<const double> b) {
-  double worst = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
-  return worst;
-}
-
-// Solves the small symmetric positive system A γ = b (Cholesky; A is m x m,
-// row-major, m ≤ 20). Returns false when A is not positive definite.
-bool solveSmallSpd(std::array<double, 400>& a, std::array<double, 20>& b, int m) {
-  for (int j = 0; j < m; ++j) {
-    double diagonal = a[static_cast<std::size_t>(j * m + j)];
-    for (int k = 0; k < j; ++k)
-      diagonal -= a[static_cast<std::size_t>(j * m + k)] * a[static_cast<std::size_t>(j * m + k)];
-    if (!(diagonal > 0.0)) return false;
-    const double root = std::sqrt(diagonal);
-    a[static_cast<std::size_t>(j * m + j)] = root;
-    for (int i = j + 1; i < m; ++i) {
-      double sum = a[static_cast<std::size_t>(i * m + j)];
-      for (int k = 0; k < j; ++k)
-        sum -= a[static_cast<std::size_t>(i * m + k)] * a[static_cast<std::size_t>(j * m + k)];
-      a[static_cast<std::size_t>(i * m + j)] = sum / root;
-    }
-  }
-  for (int i = 0; i < m; ++i) {
-    double sum = b[static_cast<std::size_t>(i)];
-    for (int k = 0; k < i; ++k) sum -= a[static_cast<std::size_t>(i * m + k)] * b[static_cast<std::size_t>(k)];
-    b[static_cast<std::size_t>(i)] = sum / a[static_cast<std::size_t>(i * m + i)];
-  }
-  for (int i = m - 1; i >= 0; --i) {
-    double sum = b[static_cast<std::size_t>(i)];
-    for (int k = i + 1; k < m; ++k) sum -= a[static_cast<std::size_t>(k * m + i)] * b[static_cast<std::size_t>(k)];
-    b[static_cast<std::size_t>(i)] = sum / a[static_cast<std::size_t>(i * m + i)];
-  }
-  return true;
-}
-
-}  // namespace
-
 MfgSolution MfgSolver::solve(const MfgProblem& problem, std::span<const double> m0,
                              std::span<const double> warmMeanPower) {
   problem.validate();
@@ -144,158 +149,13 @@ MfgSolution MfgSolver::solve(const MfgProblem& problem, std::span<const double> 
   MfgSolution solution;
   prepare(problem, solution);
   prepare(problem, trial_);
-  MfgStats& stats = solution.stats;
-  stats.substeps = substeps_;
-  stats.warmStarted = warmMeanPower.size() == y;
-  std::vector<double> x =
-      stats.warmStarted ? std::vector<double>(warmMeanPower.begin(), warmMeanPower.end()) : coldStart(problem, m0);
+  solution.stats.substeps = substeps_;
+  solution.stats.warmStarted = warmMeanPower.size() == y;
+  std::vector<double> x = solution.stats.warmStarted ? std::vector<double>(warmMeanPower.begin(), warmMeanPower.end())
+                                                     : coldStart(problem, m0);
   for (double& v : x) v = std::clamp(v, 0.0, problem.pMax);
-
-  // Anderson history: iterates and residuals, newest last.
-  const int memory = settings_.andersonMemory;
-  std::vector<std::vector<double>> xs;
-  std::vector<std::vector<double>> fs;
-  std::vector<double> f(y);
-  std::vector<double> bestX = x;
-  std::vector<double> bestF(y, 0.0);
-  double bestResidual = std::numeric_limits<double>::infinity();
-  const double tolerance = settings_.tolerance;
-  const double beta =
-      settings_.method == MfgSolverSettings::Method::kAnderson ? settings_.andersonMixing : settings_.damping;
-
-  auto restartFromBest = [&] {
-    xs.clear();
-    fs.clear();
-    for (std::size_t k = 0; k < y; ++k) x[k] = std::clamp(bestX[k] + beta * bestF[k], 0.0, problem.pMax);
-  };
-
-  for (int iteration = 1; iteration <= settings_.maxIterations; ++iteration) {
-    bestResponse(problem, x, solution);
-    forward(problem, m0, settings_.instantEquilibrium, solution);
-    for (std::size_t k = 0; k < y; ++k) f[k] = solution.meanPower[k] - x[k];
-    double residual = 0.0;
-    for (double v : f) residual = std::max(residual, std::abs(v));
-    stats.iterations = iteration;
-    stats.meanPowerResidual = residual;
-    stats.residualHistory.push_back(residual);
-    if (!std::isfinite(residual)) throw std::runtime_error("MfgSolver: non-finite residual");
-
-    if (residual <= tolerance) {
-      // Converged in p̄; measure what the reported residual is: the change of
-      // the policy under one more best response.
-      bestResponse(problem, solution.meanPower, trial_);
-      stats.residual = maxAbsDifference(trial_.policy, solution.policy);
-      if (stats.residual <= tolerance) {
-        stats.converged = true;
-        break;
-      }
-    }
-    if (residual < bestResidual) {
-      bestResidual = residual;
-      bestX = x;
-      bestF = f;
-    } else if (settings_.method == MfgSolverSettings::Method::kAnderson && residual > 10.0 * bestResidual) {
-      restartFromBest();  // Anderson wandered off: start again from the best point
-      continue;
-    }
-
-    switch (settings_.method) {
-      case MfgSolverSettings::Method::kPicard:
-        for (std::size_t k = 0; k < y; ++k) x[k] += f[k];
-        break;
-      case MfgSolverSettings::Method::kDamped:
-        for (std::size_t k = 0; k < y; ++k) x[k] += beta * f[k];
-        break;
-      case MfgSolverSettings::Method::kFictitious:
-        // x_{k+1} = (k x_k + Φ(x_k)) / (k + 1): the running average of the best responses' mean power.
-        for (std::size_t k = 0; k < y; ++k) x[k] += f[k] / (iteration + 1.0);
-        break;
-      case MfgSolverSettings::Method::kAnderson: {
-        xs.push_back(x);
-        fs.push_back(f);
-        if (static_cast<int>(xs.size()) > memory + 1) {
-          xs.erase(xs.begin());
-          fs.erase(fs.begin());
-        }
-        const int m = static_cast<int>(xs.size()) - 1;  // differences available
-        std::array<double, 400> normal{};
-        std::array<double, 20> rhs{};
-        bool solved = false;
-        if (m > 0) {
-          // ΔF_j = f_{j+1} − f_j; least squares min ‖f − ΔF γ‖ by regularised normal equations.
-          double trace = 0.0;
-          for (int i = 0; i < m; ++i) {
-            for (int j = 0; j <= i; ++j) {
-              double sum = 0.0;
-              for (std::size_t k = 0; k < y; ++k) {
-                sum += (fs[static_cast<std::size_t>(i + 1)][k] - fs[static_cast<std::size_t>(i)][k]) *
-                       (fs[static_cast<std::size_t>(j + 1)][k] - fs[static_cast<std::size_t>(j)][k]);
-              }
-              normal[static_cast<std::size_t>(i * m + j)] = sum;
-              normal[static_cast<std::size_t>(j * m + i)] = sum;
-            }
-            trace += normal[static_cast<std::size_t>(i * m + i)];
-            double sum = 0.0;
-            for (std::size_t k = 0; k < y; ++k) {
-              sum += (fs[static_cast<std::size_t>(i + 1)][k] - fs[static_cast<std::size_t>(i)][k]) * f[k];
-            }
-            rhs[static_cast<std::size_t>(i)] = sum;
-          }
-          for (int i = 0; i < m; ++i) normal[static_cast<std::size_t>(i * m + i)] += 1e-12 * trace + 1e-300;
-          solved = trace > 0.0 && solveSmallSpd(normal, rhs, m);
-        }
-        for (std::size_t k = 0; k < y; ++k) {
-          double next = x[k] + beta * f[k];
-          if (solved) {
-            for (int j = 0; j < m; ++j) {
-              const auto jj = static_cast<std::size_t>(j);
-              const double dx = xs[jj + 1][k] - xs[jj][k];
-              const double df = fs[jj + 1][k] - fs[jj][k];
-              next -= (dx + beta * df) * rhs[jj];
-            }
-          }
-          x[k] = next;
-        }
-        break;
-      }
-    }
-    for (double& v : x) v = std::clamp(v, 0.0, problem.pMax);
-  }
-
-  if (!stats.converged) {
-    // Report the residual of what is returned: one more best response.
-    bestResponse(problem, solution.meanPower, trial_);
-    stats.residual = maxAbsDifference(trial_.policy, solution.policy);
-  }
-
-  // Mass and positivity over every stored time level.
-  const auto n = static_cast<std::size_t>(problem.nodes());
-  const double de = problem.energyStep();
-  stats.massError = 0.0;
-  stats.minDensity = std::numeric_limits<double>::infinity();
-  for (std::size_t t = 0; t <= y; ++t) {
-    double mass = 0.0;
-    for (std::size_t z = 0; z < n; ++z) {
-      mass += solution.density[t * n + z];
-      stats.minDensity = std::min(stats.minDensity, solution.density[t * n + z]);
-    }
-    stats.massError = std::max(stats.massError, std::abs(mass * de - 1.0));
-  }
-  stats.kappaMin = *std::min_element(solution.kappa.begin(), solution.kappa.end());
-  stats.kappaMax = *std::max_element(solution.kappa.begin(), solution.kappa.end());
-  double kappaSum = 0.0;
-  for (double v : solution.kappa) kappaSum += v;
-  stats.kappaMean = kappaSum / static_cast<double>(y);
-  std::ostringstream note;
-  if (stats.kappaMax >= 1.0) {
-    note << "no interior equilibrium (kappa >= 1" << (stats.kappaMin < 1.0 ? " in part of the slot" : "")
-         << "): the SINR target is out of reach for the population";
-  }
-  if (!stats.converged) {
-    if (note.tellp() > 0) note << "; ";
-    note << "not converged after " << stats.iterations << " iterations (residual " << stats.residual << " W)";
-  }
-  stats.note = note.str();
+  iterate(problem, m0, x, solution);
+  summarize(solution);
   return solution;
 }
 

@@ -38,6 +38,7 @@
 // equilibrium). Iterations: plain Picard (default; measured to be the most
 // robust on Φ₂), damped, Anderson, fictitious play. See docs/model.md §5.
 
+#include <memory>
 #include <span>
 #include <string>
 #include <utility>
@@ -169,10 +170,15 @@ struct EquilibriumWorkspace {
 double staticEquilibrium(std::span<const double> m, std::span<const double> c, double a, double pMax, double energyStep,
                          MfgSolverSettings::Selection selection, double hint, EquilibriumWorkspace& workspace);
 
+class FixedPointMethod;  // one rule of the fixed-point iteration (settings.method)
+
 /// Solves the game of one slot. Keeps its work buffers between calls.
 class MfgSolver {
  public:
   explicit MfgSolver(MfgSolverSettings settings = {});
+  ~MfgSolver();
+  MfgSolver(MfgSolver&&) noexcept;
+  MfgSolver& operator=(MfgSolver&&) noexcept;
 
   [[nodiscard]] const MfgSolverSettings& settings() const { return settings_; }
 
@@ -203,8 +209,14 @@ class MfgSolver {
   // is first rebuilt around that sub-slot's static equilibrium in p̄.
   void forward(const MfgProblem& problem, std::span<const double> m0, bool instant, MfgSolution& out);
   std::vector<double> coldStart(const MfgProblem& problem, std::span<const double> m0) const;
+  // The fixed-point loop from x (clipped to [0, p_max]) until converged or
+  // maxIterations; leaves the last evaluation of Φ and its stats in `out`.
+  void iterate(const MfgProblem& problem, std::span<const double> m0, std::vector<double>& x, MfgSolution& out);
+  // ‖BR(p̄[p, m]) − p‖∞ of `out`'s policy: one more best response, into trial_.
+  double policyChange(const MfgProblem& problem, const MfgSolution& out);
 
   MfgSolverSettings settings_;
+  std::unique_ptr<FixedPointMethod> method_;  // chosen once from settings_.method
   int substeps_ = 1;
   std::vector<double> cost_, bufferA_, bufferB_;
   EquilibriumWorkspace workspace_;
