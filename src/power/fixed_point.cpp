@@ -5,8 +5,9 @@
 
 #include "swarmtrack/core/check.hpp"
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -44,35 +45,10 @@ class Fictitious final : public FixedPointMethod {
   }
 };
 
-// Solves the small symmetric positive system A γ = b (Cholesky; A is m x m,
-// row-major, m ≤ 20). Returns false when A is not positive definite.
-bool solveSmallSpd(std::array<double, 400>& a, std::array<double, 20>& b, int m) {
-  for (int j = 0; j < m; ++j) {
-    double diagonal = a[static_cast<std::size_t>(j * m + j)];
-    for (int k = 0; k < j; ++k)
-      diagonal -= a[static_cast<std::size_t>(j * m + k)] * a[static_cast<std::size_t>(j * m + k)];
-    if (!(diagonal > 0.0)) return false;
-    const double root = std::sqrt(diagonal);
-    a[static_cast<std::size_t>(j * m + j)] = root;
-    for (int i = j + 1; i < m; ++i) {
-      double sum = a[static_cast<std::size_t>(i * m + j)];
-      for (int k = 0; k < j; ++k)
-        sum -= a[static_cast<std::size_t>(i * m + k)] * a[static_cast<std::size_t>(j * m + k)];
-      a[static_cast<std::size_t>(i * m + j)] = sum / root;
-    }
-  }
-  for (int i = 0; i < m; ++i) {
-    double sum = b[static_cast<std::size_t>(i)];
-    for (int k = 0; k < i; ++k) sum -= a[static_cast<std::size_t>(i * m + k)] * b[static_cast<std::size_t>(k)];
-    b[static_cast<std::size_t>(i)] = sum / a[static_cast<std::size_t>(i * m + i)];
-  }
-  for (int i = m - 1; i >= 0; --i) {
-    double sum = b[static_cast<std::size_t>(i)];
-    for (int k = i + 1; k < m; ++k) sum -= a[static_cast<std::size_t>(k * m + i)] * b[static_cast<std::size_t>(k)];
-    b[static_cast<std::size_t>(i)] = sum / a[static_cast<std::size_t>(i * m + i)];
-  }
-  return true;
-}
+// Anderson's normal equations: at most kMaxAndersonMemory unknowns, on the stack.
+using SmallMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxAndersonMemory, kMaxAndersonMemory>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxAndersonMemory, 1>;
 
 // anderson: Anderson acceleration (type II, mixing β) over the last `memory`
 // differences of iterates and residuals. When the residual grows past ten
@@ -106,15 +82,16 @@ class Anderson final : public FixedPointMethod {
       fs_.erase(fs_.begin());
     }
     const int m = static_cast<int>(xs_.size()) - 1;  // differences available
-    std::array<double, 20> gamma{};
+    SmallVector gamma;
     const bool solved = m > 0 && leastSquares(f, m, gamma);
     for (std::size_t k = 0; k < x.size(); ++k) {
       double next = x[k] + beta_ * f[k];
       if (solved) {
-        for (std::size_t j = 0; j < static_cast<std::size_t>(m); ++j) {
-          const double dx = xs_[j + 1][k] - xs_[j][k];
-          const double df = fs_[j + 1][k] - fs_[j][k];
-          next -= (dx + beta_ * df) * gamma[j];
+        for (int j = 0; j < m; ++j) {
+          const auto jj = static_cast<std::size_t>(j);
+          const double dx = xs_[jj + 1][k] - xs_[jj][k];
+          const double df = fs_[jj + 1][k] - fs_[jj][k];
+          next -= (dx + beta_ * df) * gamma(j);
         }
       }
       x[k] = next;
@@ -122,10 +99,12 @@ class Anderson final : public FixedPointMethod {
   }
 
  private:
-  // γ minimising ‖f − ΔF γ‖, ΔF_j = f_{j+1} − f_j, from the regularised
-  // normal equations. False when they cannot be solved.
-  bool leastSquares(std::span<const double> f, int m, std::array<double, 20>& gamma) const {
-    std::array<double, 400> normal{};
+  // γ minimising ‖f − ΔF γ‖, ΔF_j = f_{j+1} − f_j, from the normal equations
+  // regularised by 1e-12 of their trace (LDLT). False when they are not
+  // positive definite; the step is then the plain mixing step.
+  bool leastSquares(std::span<const double> f, int m, SmallVector& gamma) const {
+    SmallMatrix normal(m, m);
+    SmallVector rhs(m);
     double trace = 0.0;
     for (int i = 0; i < m; ++i) {
       const auto& fi = fs_[static_cast<std::size_t>(i)];
@@ -135,16 +114,20 @@ class Anderson final : public FixedPointMethod {
         const auto& fjNext = fs_[static_cast<std::size_t>(j + 1)];
         double sum = 0.0;
         for (std::size_t k = 0; k < f.size(); ++k) sum += (fiNext[k] - fi[k]) * (fjNext[k] - fj[k]);
-        normal[static_cast<std::size_t>(i * m + j)] = sum;
-        normal[static_cast<std::size_t>(j * m + i)] = sum;
+        normal(i, j) = sum;
+        normal(j, i) = sum;
       }
-      trace += normal[static_cast<std::size_t>(i * m + i)];
+      trace += normal(i, i);
       double sum = 0.0;
       for (std::size_t k = 0; k < f.size(); ++k) sum += (fiNext[k] - fi[k]) * f[k];
-      gamma[static_cast<std::size_t>(i)] = sum;
+      rhs(i) = sum;
     }
-    for (int i = 0; i < m; ++i) normal[static_cast<std::size_t>(i * m + i)] += 1e-12 * trace + 1e-300;
-    return trace > 0.0 && solveSmallSpd(normal, gamma, m);
+    if (!(trace > 0.0)) return false;
+    normal.diagonal().array() += 1e-12 * trace + 1e-300;
+    const Eigen::LDLT<SmallMatrix> ldlt(normal);
+    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) return false;
+    gamma = ldlt.solve(rhs);
+    return true;
   }
 
   int memory_;
