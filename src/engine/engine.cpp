@@ -254,7 +254,7 @@ RunResult Engine::run(const RunOptions& options) const {
           continue;
         }
         const auto& policy = *policies[channelIndex];
-        s.power[i] = policy.powerFromComponents(y, energy.energies()[i], ownGain, s.interferenceUav[i], s.jamming[i]);
+        s.power[i] = policy.transmitPower(y, energy.energies()[i], ownGain, s.interferenceUav[i], s.jamming[i]);
       }
       channelModel.evaluateWithReceivers(s.world.uavs, s.world.jammers, s.power, s.channel, fadingRng, s.links);
       s.interferenceUav = s.links.interferenceUav;

@@ -27,7 +27,8 @@ class FractionalPolicy final : public PowerPolicy {
     return SlotReport{};
   }
 
-  [[nodiscard]] double power(int /*subslot*/, double energy, double linkGain, double /*interference*/) const override {
+  [[nodiscard]] double transmitPower(int /*subslot*/, double energy, double linkGain, double /*interferenceUav*/,
+                                     double /*jamming*/) const override {
     if (!(linkGain > 0.0) || !(energy > 0.0)) return 0.0;
     const double p = std::min(params_.pMax, params_.pMax * std::pow(linkGain / referenceGain_, -exponent_));
     return std::clamp(p, 0.0, std::min(params_.pMax, energy / stepDuration_));

@@ -89,7 +89,7 @@ SlotReport MfgPowerPolicy::planSlot(const SlotGeometry& geometry, const std::vec
 }
 
 int MfgPowerPolicy::clampSubslot(int subslot) const {
-  if (!planned_) throw std::logic_error(std::string(name()) + ": power() before planSlot()");
+  if (!planned_) throw std::logic_error(std::string(name()) + ": transmitPower() before planSlot()");
   return std::clamp(subslot, 0, solution_.subslots - 1);
 }
 
@@ -114,15 +114,8 @@ double MfgPowerPolicy::executionPower(int subslot, double energy, double linkGai
   return std::clamp(p, 0.0, cap);
 }
 
-double MfgPowerPolicy::power(int subslot, double energy, double linkGain, double interference) const {
-  if (problem_.jammingAware) return executionPower(subslot, energy, linkGain, interference);
-  // Jamming-unaware: remove the slot's predicted jamming mean field from the measured total.
-  const double jamming = solution_.jamming[static_cast<std::size_t>(clampSubslot(subslot))];
-  return executionPower(subslot, energy, linkGain, std::max(0.0, interference - jamming));
-}
-
-double MfgPowerPolicy::powerFromComponents(int subslot, double energy, double linkGain, double interferenceUav,
-                                           double jamming) const {
+double MfgPowerPolicy::transmitPower(int subslot, double energy, double linkGain, double interferenceUav,
+                                     double jamming) const {
   return executionPower(subslot, energy, linkGain, problem_.jammingAware ? interferenceUav + jamming : interferenceUav);
 }
 

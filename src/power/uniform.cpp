@@ -27,8 +27,9 @@ class UniformPolicy final : public PowerPolicy {
     return SlotReport{};
   }
 
-  [[nodiscard]] double power(int /*subslot*/, double energy, double linkGain, double /*interference*/) const override {
-    if (!planned_) throw std::logic_error("uniform: power() before planSlot()");
+  [[nodiscard]] double transmitPower(int /*subslot*/, double energy, double linkGain, double /*interferenceUav*/,
+                                     double /*jamming*/) const override {
+    if (!planned_) throw std::logic_error("uniform: transmitPower() before planSlot()");
     if (!(linkGain > 0.0) || !(energy > 0.0)) return 0.0;
     return std::clamp(level_, 0.0, std::min(pMax_, energy / stepDuration_));
   }

@@ -67,15 +67,15 @@ TEST(Conformance, EveryVariantRespectsItsLimits) {
       const double e = rng.uniform01() * rng.uniform01();  // many small energies
       const double g = std::pow(10.0, rng.uniform(-7.0, 0.0));
       const double interference = std::pow(10.0, rng.uniform(-10.0, -1.0));
-      const double p = policy->power(y, e, g, interference);
-      ASSERT_GE(p, 0.0) << info.name;
-      ASSERT_LE(p, std::min(0.1, e / 0.1) + 1e-15) << info.name << " e " << e;
-      const double split = policy->powerFromComponents(y, e, g, 0.5 * interference, 0.5 * interference);
-      ASSERT_GE(split, 0.0) << info.name;
-      ASSERT_LE(split, std::min(0.1, e / 0.1) + 1e-15) << info.name;
+      for (double jammingShare : {0.0, 0.5, 1.0}) {
+        const double p =
+            policy->transmitPower(y, e, g, (1.0 - jammingShare) * interference, jammingShare * interference);
+        ASSERT_GE(p, 0.0) << info.name;
+        ASSERT_LE(p, std::min(0.1, e / 0.1) + 1e-15) << info.name << " e " << e << " jamming share " << jammingShare;
+      }
     }
-    EXPECT_EQ(policy->power(0, 0.0, 1e-3, 1e-6), 0.0) << info.name;
-    EXPECT_EQ(policy->power(0, 0.5, 0.0, 1e-6), 0.0) << info.name;  // no receiver
+    EXPECT_EQ(policy->transmitPower(0, 0.0, 1e-3, 1e-6, 1e-6), 0.0) << info.name;
+    EXPECT_EQ(policy->transmitPower(0, 0.5, 0.0, 1e-6, 1e-6), 0.0) << info.name;  // no receiver
   }
 }
 
@@ -86,34 +86,35 @@ TEST(Fractional, MatchesItsFormula) {
   for (double d : {1.0, 2.0, 5.0, 10.0, 20.0, 80.0}) {
     const double g = std::pow(d, -4.0);
     const double expected = std::min(0.1, 0.1 * std::pow(g / reference, -0.5));
-    EXPECT_NEAR(policy->power(3, 1.0, g, 1e-6), expected, 1e-15) << "d " << d;
+    EXPECT_NEAR(policy->transmitPower(3, 1.0, g, 1e-6, 1e-6), expected, 1e-15) << "d " << d;
   }
-  EXPECT_DOUBLE_EQ(policy->power(3, 1.0, std::pow(5.0, -4.0), 0.0), 0.1 * 0.25);  // (1/16)^0.5 = 1/4
+  EXPECT_DOUBLE_EQ(policy->transmitPower(3, 1.0, std::pow(5.0, -4.0), 0.0, 0.0), 0.1 * 0.25);  // (1/16)^0.5 = 1/4
   // Energy cap e/Δt.
-  EXPECT_DOUBLE_EQ(policy->power(3, 0.001, 1e-6, 0.0), 0.01);
+  EXPECT_DOUBLE_EQ(policy->transmitPower(3, 0.001, 1e-6, 0.0, 0.0), 0.01);
   // A different exponent and reference distance.
   config::PowerConfig power;
   power.fractional.exponent = 1.0;
   power.fractional.reference_distance = 4.0;
   auto other = make("fractional", power);
   other->planSlot(feasibleGeometry(), {});
-  EXPECT_NEAR(other->power(0, 1.0, std::pow(2.0, -4.0), 0.0), 0.1 / 16.0, 1e-15);  // (g/g_ref)^-1 = (2/4)^4
+  EXPECT_NEAR(other->transmitPower(0, 1.0, std::pow(2.0, -4.0), 0.0, 0.0), 0.1 / 16.0,
+              1e-15);  // (g/g_ref)^-1 = (2/4)^4
 }
 
 TEST(Uniform, IsEnergyBudgetOverSlotCappedAtPMax) {
   auto policy = make("uniform");
-  EXPECT_THROW((void)policy->power(0, 1.0, 1e-3, 0.0), std::logic_error);
+  EXPECT_THROW((void)policy->transmitPower(0, 1.0, 1e-3, 0.0, 0.0), std::logic_error);
   policy->planSlot(feasibleGeometry(), {});
-  EXPECT_DOUBLE_EQ(policy->power(0, 1.0, 1e-3, 0.0), 0.1);  // min(0.1, 1 J / 10 s) = p_max
+  EXPECT_DOUBLE_EQ(policy->transmitPower(0, 1.0, 1e-3, 0.0, 0.0), 0.1);  // min(0.1, 1 J / 10 s) = p_max
   config::PowerConfig power;
   power.energy_max = 0.5;
   auto half = make("uniform", power);
   half->planSlot(feasibleGeometry(), {});
-  EXPECT_DOUBLE_EQ(half->power(0, 0.5, 1e-3, 0.0), 0.05);
+  EXPECT_DOUBLE_EQ(half->transmitPower(0, 0.5, 1e-3, 0.0, 0.0), 0.05);
   const SlotGeometry longSlot = constantSlotGeometry(3.7e-3, 1e-5, 1e-4, 100, 5, 200, 0.1);  // T = 20 s
   policy->planSlot(longSlot, {});
-  EXPECT_DOUBLE_EQ(policy->power(0, 1.0, 1e-3, 0.0), 0.05);
-  EXPECT_DOUBLE_EQ(policy->power(0, 0.002, 1e-3, 0.0), 0.02);  // e/Δt cap
+  EXPECT_DOUBLE_EQ(policy->transmitPower(0, 1.0, 1e-3, 0.0, 0.0), 0.05);
+  EXPECT_DOUBLE_EQ(policy->transmitPower(0, 0.002, 1e-3, 0.0, 0.0), 0.02);  // e/Δt cap
 }
 
 TEST(MfgPolicy, ExecutionRuleReproducesTheEquilibriumPolicyOnTheGrid) {
@@ -130,17 +131,19 @@ TEST(MfgPolicy, ExecutionRuleReproducesTheEquilibriumPolicyOnTheGrid) {
       const double iu = (problem.population - 2) * s.meanPower[k] * problem.meanGainUav[k];
       for (int z = 1; z < s.nodes; ++z) {
         const double e = z * s.energyStep;
-        EXPECT_NEAR(policy.powerFromComponents(y, e, problem.linkGain[k], iu, s.jamming[k]), s.p(y, z), 1e-12)
+        EXPECT_NEAR(policy.transmitPower(y, e, problem.linkGain[k], iu, s.jamming[k]), s.p(y, z), 1e-12)
             << name << " y " << y << " z " << z;
-        // power() takes the measured total; mfg_nojam removes its predicted Ī^J from it.
-        EXPECT_NEAR(policy.power(y, e, problem.linkGain[k], iu + s.jamming[k]), s.p(y, z), 1e-12) << name;
+        // jamfg reacts to the total alone, however it splits.
+        if (policy.jammingAware()) {
+          EXPECT_NEAR(policy.transmitPower(y, e, problem.linkGain[k], iu + s.jamming[k], 0.0), s.p(y, z), 1e-12);
+        }
       }
     }
     // A stronger own link needs less power; between nodes the rule interpolates u_e.
-    const double measured = (problem.population - 2) * s.meanPower[10] * problem.meanGainUav[10] + s.jamming[10];
-    const double base = policy.power(10, 1.0, problem.linkGain[10], measured);
+    const double iu = (problem.population - 2) * s.meanPower[10] * problem.meanGainUav[10];
+    const double base = policy.transmitPower(10, 1.0, problem.linkGain[10], iu, s.jamming[10]);
     ASSERT_GT(base, 0.0) << name;
-    EXPECT_LT(policy.power(10, 1.0, 2.0 * problem.linkGain[10], measured), base) << name;
+    EXPECT_LT(policy.transmitPower(10, 1.0, 2.0 * problem.linkGain[10], iu, s.jamming[10]), base) << name;
     const double mid = policy.valueGradient(10, 0.51);
     EXPECT_NEAR(mid, 0.5 * (policy.valueGradient(10, 0.5) + policy.valueGradient(10, 0.52)),
                 1e-12 * std::abs(mid) + 1e-30);
@@ -154,12 +157,12 @@ TEST(MfgPolicy, NojamIgnoresJammingInExecution) {
   const double jam = policy.solution().jamming[5];
   ASSERT_GT(jam, 0.0);
   const double g = 3.7e-3;
-  // Measured jamming does not move the components form; power() removes the predicted Ī^J.
-  EXPECT_EQ(policy.powerFromComponents(5, 0.5, g, 1e-7, 0.0), policy.powerFromComponents(5, 0.5, g, 1e-7, 1e-3));
-  EXPECT_NEAR(policy.power(5, 0.5, g, 1e-7 + jam), policy.powerFromComponents(5, 0.5, g, 1e-7, jam), 1e-15);
+  // Measured jamming does not move mfg_nojam's power; it moves jamfg's.
+  EXPECT_EQ(policy.transmitPower(5, 0.5, g, 1e-7, 0.0), policy.transmitPower(5, 0.5, g, 1e-7, 1e-3));
   auto aware = make("jamfg");
   aware->planSlot(feasibleGeometry(), {});
-  EXPECT_GT(aware->powerFromComponents(5, 0.5, g, 1e-7, jam), policy.powerFromComponents(5, 0.5, g, 1e-7, jam));
+  EXPECT_GT(aware->transmitPower(5, 0.5, g, 1e-7, jam), policy.transmitPower(5, 0.5, g, 1e-7, jam));
+  EXPECT_GT(aware->transmitPower(5, 0.5, g, 1e-7, 1e-3), aware->transmitPower(5, 0.5, g, 1e-7, 0.0));
 }
 
 TEST(MfgPolicy, WarmStartsFromThePreviousSlot) {

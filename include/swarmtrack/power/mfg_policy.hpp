@@ -23,9 +23,9 @@ class MfgPowerPolicy : public PowerPolicy {
   MfgPowerPolicy(const config::PowerConfig& power, const config::ChannelConfig& channel, bool jammingAware);
 
   SlotReport planSlot(const SlotGeometry& geometry, const std::vector<double>& energies) override;
-  [[nodiscard]] double power(int subslot, double energy, double linkGain, double interference) const override;
-  [[nodiscard]] double powerFromComponents(int subslot, double energy, double linkGain, double interferenceUav,
-                                           double jamming) const override;
+  /// jamfg reacts to I^U + I^J, mfg_nojam to I^U alone.
+  [[nodiscard]] double transmitPower(int subslot, double energy, double linkGain, double interferenceUav,
+                                     double jamming) const override;
 
   /// The last slot's equilibrium (tables m, p, u, D⁻u, p̄, Ī) and its problem.
   [[nodiscard]] const MfgSolution& solution() const { return solution_; }

@@ -1,6 +1,5 @@
 #pragma once
 // Power control (SPEC §5, Algorithm 3): one interface per family.
-// CONTRACT used by the engine (issue 6); variants may add members, not change these.
 
 #include "swarmtrack/core/config/channel.hpp"
 #include "swarmtrack/core/config/power.hpp"
@@ -40,24 +39,18 @@ class PowerPolicy {
  public:
   virtual ~PowerPolicy() = default;
   [[nodiscard]] virtual std::string_view name() const = 0;
+  /// One line for `swarmtrack list` (not pure, so test doubles need not define it).
+  [[nodiscard]] virtual std::string_view description() const { return {}; }
   /// Prepares the slot (solves the MFG for the MFG variants). `energies` are
   /// the channel's UAV energies at the slot start (the initial distribution).
   virtual SlotReport planSlot(const SlotGeometry& geometry, const std::vector<double>& energies) = 0;
   /// Power of one UAV at sub-slot y: its energy e (J), own link gain g_{i,i'},
-  /// measured interference I (W, I^U + I^J). Clipped to [0, min(p_max, e/dt)].
-  [[nodiscard]] virtual double power(int subslot, double energy, double linkGain, double interference) const = 0;
-
-  // ---- additions (not used by the engine contract above) ----
-  /// One line for `swarmtrack list` (not pure, so test doubles elsewhere need not define it).
-  [[nodiscard]] virtual std::string_view description() const { return {}; }
-  /// The same as power() with the measured interference split into inter-UAV
-  /// interference I^U and jamming I^J. The default sums them; mfg_nojam, which
-  /// ignores jamming, uses I^U alone here (power() has to subtract its
-  /// predicted jamming mean field instead). Engines that know both should call this.
-  [[nodiscard]] virtual double powerFromComponents(int subslot, double energy, double linkGain, double interferenceUav,
-                                                   double jamming) const {
-    return power(subslot, energy, linkGain, interferenceUav + jamming);
-  }
+  /// and the interference it measures as its two parts, inter-UAV interference
+  /// I^U and jamming I^J (W). The parts are separate so that a variant that
+  /// ignores jamming (mfg_nojam) can leave I^J out exactly instead of
+  /// subtracting an estimate of it. Clipped to [0, min(p_max, e/dt)].
+  [[nodiscard]] virtual double transmitPower(int subslot, double energy, double linkGain, double interferenceUav,
+                                             double jamming) const = 0;
 };
 
 /// A registered power policy: the name `power.policy` uses and one line.
