@@ -28,7 +28,7 @@ void addListCommand(CLI::App& app, Invocation& invocation) {
     invocation.run = [] {
       printFamily("clusterers", "association.clusterer", clustererCatalog());
       printFamily("planners", "planning.planner", plannerCatalog());
-      printFamily("power policies", "power.policy", powerPolicies());
+      printFamily("power policies", "power.policy", powerPolicyRegistry().entries());
       return kExitOk;
     };
   });

@@ -2,7 +2,7 @@
 // with g the UAV's own link gain and g_ref the mean gain Ω d_ref^-α at
 // `fractional.reference_distance` (10 m). No game, nothing to plan.
 #include "swarmtrack/channel/gain.hpp"
-#include "variants.hpp"
+#include "swarmtrack/power/power_policy.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +10,10 @@
 namespace swarmtrack::power_variants {
 
 namespace {
+
+constexpr std::string_view kName = "fractional";
+constexpr std::string_view kDescription =
+    "fractional power control: p = min(p_max, p_max (g/g_ref)^-s), g_ref = mean gain at 10 m, s = 0.5";
 
 class FractionalPolicy final : public PowerPolicy {
  public:
@@ -19,8 +23,8 @@ class FractionalPolicy final : public PowerPolicy {
         referenceGain_(params_.nakagamiOmega *
                        pathGain(power.fractional.reference_distance, params_.alpha, params_.dRef)) {}
 
-  [[nodiscard]] std::string_view name() const override { return "fractional"; }
-  [[nodiscard]] std::string_view description() const override { return kFractionalDescription; }
+  [[nodiscard]] std::string_view name() const override { return kName; }
+  [[nodiscard]] std::string_view description() const override { return kDescription; }
 
   SlotReport planSlot(const SlotGeometry& geometry, const std::vector<double>& /*energies*/) override {
     stepDuration_ = geometry.stepDuration;
@@ -41,10 +45,12 @@ class FractionalPolicy final : public PowerPolicy {
   double stepDuration_ = 0.1;
 };
 
-}  // namespace
-
-std::unique_ptr<PowerPolicy> makeFractional(const config::PowerConfig& power, const config::ChannelConfig& channel) {
+std::unique_ptr<PowerPolicy> make(const config::PowerConfig& power, const config::ChannelConfig& channel) {
   return std::make_unique<FractionalPolicy>(power, channel);
 }
+
+}  // namespace
+
+PowerPolicyRegistry::Entry fractionalEntry() { return {kName, kDescription, &make}; }
 
 }  // namespace swarmtrack::power_variants

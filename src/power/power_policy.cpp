@@ -1,45 +1,28 @@
-// The power policy registry: name → factory, in one table.
+// The power policy registry. Each variant's file defines its entry (name,
+// description, factory) as `PowerPolicyRegistry::Entry <variant>Entry()`;
+// the list below declares and registers them, so a new policy is one new
+// file plus one X(...) here. The order is the order `swarmtrack list` prints.
 #include "swarmtrack/power/power_policy.hpp"
 
-#include "variants.hpp"
-
-#include <stdexcept>
+#define SWARMTRACK_POWER_POLICIES(X) X(jamfg) X(mfgNojam) X(fractional) X(uniform)
 
 namespace swarmtrack {
 
-namespace {
+namespace power_variants {
+#define SWARMTRACK_DECLARE_POWER_POLICY(variant) PowerPolicyRegistry::Entry variant##Entry();
+SWARMTRACK_POWER_POLICIES(SWARMTRACK_DECLARE_POWER_POLICY)
+#undef SWARMTRACK_DECLARE_POWER_POLICY
+}  // namespace power_variants
 
-struct Entry {
-  PowerPolicyInfo info;
-  std::unique_ptr<PowerPolicy> (*make)(const config::PowerConfig&, const config::ChannelConfig&);
-};
-
-const std::vector<Entry>& entries() {
-  static const std::vector<Entry> table = {
-      {{"jamfg", power_variants::kJamfgDescription}, &power_variants::makeJamfg},
-      {{"mfg_nojam", power_variants::kMfgNojamDescription}, &power_variants::makeMfgNojam},
-      {{"fractional", power_variants::kFractionalDescription}, &power_variants::makeFractional},
-      {{"uniform", power_variants::kUniformDescription}, &power_variants::makeUniform},
-  };
-  return table;
-}
-
-}  // namespace
-
-const std::vector<PowerPolicyInfo>& powerPolicies() {
-  static const std::vector<PowerPolicyInfo> infos = [] {
-    std::vector<PowerPolicyInfo> out;
-    for (const auto& entry : entries()) out.push_back(entry.info);
-    return out;
-  }();
-  return infos;
+const PowerPolicyRegistry& powerPolicyRegistry() {
+#define SWARMTRACK_LIST_POWER_POLICY(variant) power_variants::variant##Entry(),
+  static const PowerPolicyRegistry registry{SWARMTRACK_POWER_POLICIES(SWARMTRACK_LIST_POWER_POLICY)};
+#undef SWARMTRACK_LIST_POWER_POLICY
+  return registry;
 }
 
 std::unique_ptr<PowerPolicy> makePowerPolicy(const config::PowerConfig& power, const config::ChannelConfig& channel) {
-  for (const auto& entry : entries()) {
-    if (entry.info.name == power.policy) return entry.make(power, channel);
-  }
-  throw std::invalid_argument("unknown power policy '" + power.policy + "'");
+  return powerPolicyRegistry().make(power.policy, power, channel);
 }
 
 }  // namespace swarmtrack

@@ -1,7 +1,7 @@
 // uniform: every UAV at min(p_max, e0/T), the rate that spends one budget e0
 // in one slot T (SPEC §5; it equals p_max at the defaults, 1 J / 10 s = 0.1 W).
 #include "swarmtrack/channel/gain.hpp"
-#include "variants.hpp"
+#include "swarmtrack/power/power_policy.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -10,13 +10,16 @@ namespace swarmtrack::power_variants {
 
 namespace {
 
+constexpr std::string_view kName = "uniform";
+constexpr std::string_view kDescription = "uniform power: p = min(p_max, e0/T), which equals p_max at the defaults";
+
 class UniformPolicy final : public PowerPolicy {
  public:
   UniformPolicy(const config::PowerConfig& power, const config::ChannelConfig& channel)
       : pMax_(channel.p_max), energyMax_(power.energy_max) {}
 
-  [[nodiscard]] std::string_view name() const override { return "uniform"; }
-  [[nodiscard]] std::string_view description() const override { return kUniformDescription; }
+  [[nodiscard]] std::string_view name() const override { return kName; }
+  [[nodiscard]] std::string_view description() const override { return kDescription; }
 
   SlotReport planSlot(const SlotGeometry& geometry, const std::vector<double>& /*energies*/) override {
     if (geometry.linkGain.empty()) throw std::invalid_argument("uniform: slot has no sub-slots");
@@ -42,10 +45,12 @@ class UniformPolicy final : public PowerPolicy {
   bool planned_ = false;
 };
 
-}  // namespace
-
-std::unique_ptr<PowerPolicy> makeUniform(const config::PowerConfig& power, const config::ChannelConfig& channel) {
+std::unique_ptr<PowerPolicy> make(const config::PowerConfig& power, const config::ChannelConfig& channel) {
   return std::make_unique<UniformPolicy>(power, channel);
 }
+
+}  // namespace
+
+PowerPolicyRegistry::Entry uniformEntry() { return {kName, kDescription, &make}; }
 
 }  // namespace swarmtrack::power_variants

@@ -1,6 +1,7 @@
 // The power policy variants, their registry and the execution rule (SPEC §5).
 #include "swarmtrack/channel/channel.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
+#include "swarmtrack/core/check.hpp"
 #include "swarmtrack/core/config/scenario.hpp"
 #include "swarmtrack/power/mfg_policy.hpp"
 #include "swarmtrack/power/power_policy.hpp"
@@ -42,15 +43,22 @@ std::unique_ptr<PowerPolicy> make(const std::string& name, config::PowerConfig p
 
 TEST(Registry, ListsEveryVariantOnceAndBuildsIt) {
   std::set<std::string> names;
-  for (const auto& info : powerPolicies()) {
-    EXPECT_TRUE(names.insert(std::string(info.name)).second) << info.name;
-    EXPECT_FALSE(info.description.empty());
-    const auto policy = make(std::string(info.name));
-    EXPECT_EQ(policy->name(), info.name);
-    EXPECT_EQ(policy->description(), info.description);
+  const PowerPolicyRegistry& registry = powerPolicyRegistry();
+  ASSERT_EQ(registry.names().size(), registry.entries().size());
+  for (std::size_t k = 0; k < registry.entries().size(); ++k) {
+    const auto& entry = registry.entries()[k];
+    EXPECT_EQ(registry.names()[k], entry.name);
+    EXPECT_EQ(registry.find(entry.name), &entry);
+    EXPECT_TRUE(names.insert(std::string(entry.name)).second) << entry.name;
+    EXPECT_FALSE(entry.description.empty());
+    const auto policy = make(std::string(entry.name));
+    EXPECT_EQ(policy->name(), entry.name);
+    EXPECT_EQ(policy->description(), entry.description);
   }
   EXPECT_EQ(names, (std::set<std::string>{"jamfg", "mfg_nojam", "fractional", "uniform"}));
-  EXPECT_THROW(make("nope"), std::invalid_argument);
+  // The config reader only lets registered names through, so an unknown one here is a bug.
+  EXPECT_EQ(registry.find("nope"), nullptr);
+  EXPECT_THROW(make("nope"), InternalError);
 }
 
 // Every variant: powers within [0, min(p_max, e/Δt)], silent without energy or receiver.
@@ -58,10 +66,10 @@ TEST(Conformance, EveryVariantRespectsItsLimits) {
   const SlotGeometry geometry = feasibleGeometry();
   const std::vector<double> energies = {0.1, 0.5, 0.9, 0.002, 1.0};
   Rng rng(11);
-  for (const auto& info : powerPolicies()) {
-    auto policy = make(std::string(info.name));
+  for (const auto& entry : powerPolicyRegistry().entries()) {
+    auto policy = make(std::string(entry.name));
     const SlotReport report = policy->planSlot(geometry, energies);
-    EXPECT_TRUE(report.converged) << info.name << ": " << report.note;
+    EXPECT_TRUE(report.converged) << entry.name << ": " << report.note;
     for (int trial = 0; trial < 2000; ++trial) {
       const int y = static_cast<int>(rng.uniformIndex(100));
       const double e = rng.uniform01() * rng.uniform01();  // many small energies
@@ -70,12 +78,12 @@ TEST(Conformance, EveryVariantRespectsItsLimits) {
       for (double jammingShare : {0.0, 0.5, 1.0}) {
         const double p =
             policy->transmitPower(y, e, g, (1.0 - jammingShare) * interference, jammingShare * interference);
-        ASSERT_GE(p, 0.0) << info.name;
-        ASSERT_LE(p, std::min(0.1, e / 0.1) + 1e-15) << info.name << " e " << e << " jamming share " << jammingShare;
+        ASSERT_GE(p, 0.0) << entry.name;
+        ASSERT_LE(p, std::min(0.1, e / 0.1) + 1e-15) << entry.name << " e " << e << " jamming share " << jammingShare;
       }
     }
-    EXPECT_EQ(policy->transmitPower(0, 0.0, 1e-3, 1e-6, 1e-6), 0.0) << info.name;
-    EXPECT_EQ(policy->transmitPower(0, 0.5, 0.0, 1e-6, 1e-6), 0.0) << info.name;  // no receiver
+    EXPECT_EQ(policy->transmitPower(0, 0.0, 1e-3, 1e-6, 1e-6), 0.0) << entry.name;
+    EXPECT_EQ(policy->transmitPower(0, 0.5, 0.0, 1e-6, 1e-6), 0.0) << entry.name;  // no receiver
   }
 }
 

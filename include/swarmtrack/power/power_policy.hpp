@@ -3,6 +3,7 @@
 
 #include "swarmtrack/core/config/channel.hpp"
 #include "swarmtrack/core/config/power.hpp"
+#include "swarmtrack/core/registry.hpp"
 
 #include <memory>
 #include <string>
@@ -53,16 +54,13 @@ class PowerPolicy {
                                              double jamming) const = 0;
 };
 
-/// A registered power policy: the name `power.policy` uses and one line.
-struct PowerPolicyInfo {
-  std::string_view name;
-  std::string_view description;
-};
+/// The power policies by the name `power.policy` uses, each with its line for
+/// `swarmtrack list` and its factory, in a fixed order.
+using PowerPolicyRegistry = Registry<PowerPolicy, const config::PowerConfig&, const config::ChannelConfig&>;
+const PowerPolicyRegistry& powerPolicyRegistry();
 
-/// Every policy makePowerPolicy knows, in a fixed order.
-const std::vector<PowerPolicyInfo>& powerPolicies();
-
-/// The policy named by `power.policy`. Throws std::invalid_argument for an unknown name.
+/// The policy named by `power.policy`. The config reader has checked the
+/// name, so an unknown one is a bug (InternalError).
 std::unique_ptr<PowerPolicy> makePowerPolicy(const config::PowerConfig& power, const config::ChannelConfig& channel);
 
 }  // namespace swarmtrack
