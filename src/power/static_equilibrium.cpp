@@ -124,20 +124,25 @@ Sums classifyBelow(const Curve& curve, const EquilibriumWorkspace& workspace, do
   const double* onAt = workspace.onAt.data();
   const double* fullAt = workspace.fullAt.data();
   const double pMax = curve.pMax;
-  Sums sums;
-  kink = 0.0;
+  // Locals, not `kink` and a Sums: the compiler keeps them in registers (a
+  // store through `kink` might alias the rows).
+  double s = 0.0;
+  double cSum = 0.0;
+  double saturated = 0.0;
+  double below = 0.0;
   for (std::size_t z = 1; z < curve.size(); ++z) {
     if (m[z] == 0.0) continue;
     if (fullAt[z] < edge) {
-      sums.saturated += m[z] * pMax;
-      kink = std::max(kink, fullAt[z]);
+      saturated += m[z] * pMax;
+      below = std::max(below, fullAt[z]);
     } else if (onAt[z] < edge) {
-      sums.s += m[z];
-      sums.cSum += m[z] * c[z];
-      kink = std::max(kink, onAt[z]);
+      s += m[z];
+      cSum += m[z] * c[z];
+      below = std::max(below, onAt[z]);
     }
   }
-  return sums;
+  kink = below;
+  return {s, cSum, saturated};
 }
 
 // The first few pieces from p_max down, each summed afresh (`first` and
