@@ -162,8 +162,8 @@ double SlotRunner::transmitPower(int i, int y) const {
   const double ownGain =
       params.nakagamiOmega *
       pathGainFromSquared((s_.world.uavs.row(i) - s_.world.uavs.row(j)).squaredNorm(), params.alpha, params.dRef);
-  return s_.policies[channel]->powerFromComponents(y, s_.energy->energies()[i], ownGain, s_.interferenceUav[i],
-                                                   s_.jamming[i]);
+  return s_.policies[channel]->transmitPower(y, s_.energy->energies()[i], ownGain, s_.interferenceUav[i],
+                                             s_.jamming[i]);
 }
 
 // Perfect information: every UAV knows its target. stale_on_outage: a UAV

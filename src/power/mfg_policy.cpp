@@ -8,46 +8,16 @@
 
 namespace swarmtrack {
 
-namespace {
-
-MfgSolverSettings::Method methodFrom(config::FixedPointMethod method) {
-  switch (method) {
-    case config::FixedPointMethod::kPicard:
-      return MfgSolverSettings::Method::picard;
-    case config::FixedPointMethod::kDamped:
-      return MfgSolverSettings::Method::damped;
-    case config::FixedPointMethod::kAnderson:
-      return MfgSolverSettings::Method::anderson;
-    case config::FixedPointMethod::kFictitious:
-      return MfgSolverSettings::Method::fictitious;
-  }
-  SWARMTRACK_CHECK(false, "unhandled fixed-point method");
-}
-
-MfgSolverSettings::Selection selectionFrom(config::EquilibriumSelection selection) {
-  switch (selection) {
-    case config::EquilibriumSelection::kHighest:
-      return MfgSolverSettings::Selection::highest;
-    case config::EquilibriumSelection::kLowest:
-      return MfgSolverSettings::Selection::lowest;
-    case config::EquilibriumSelection::kNearest:
-      return MfgSolverSettings::Selection::nearest;
-  }
-  SWARMTRACK_CHECK(false, "unhandled equilibrium selection");
-}
-
-}  // namespace
-
 MfgSolverSettings MfgPowerPolicy::settingsFrom(const config::MfgSolverConfig& solver) {
   MfgSolverSettings settings;
-  settings.method = methodFrom(solver.method);
+  settings.method = solver.method;
   settings.maxIterations = solver.max_iterations;
   settings.tolerance = solver.tolerance;
   settings.damping = solver.damping;
   settings.andersonMemory = solver.anderson_memory;
   settings.andersonMixing = solver.anderson_mixing;
   settings.instantEquilibrium = solver.instant_equilibrium;
-  settings.selection = selectionFrom(solver.selection);
+  settings.selection = solver.selection;
   return settings;
 }
 
@@ -103,7 +73,7 @@ SlotReport MfgPowerPolicy::planSlot(const SlotGeometry& geometry, const std::vec
 }
 
 int MfgPowerPolicy::clampSubslot(int subslot) const {
-  if (!planned_) throw std::logic_error(std::string(name()) + ": power() before planSlot()");
+  if (!planned_) throw std::logic_error(std::string(name()) + ": transmitPower() before planSlot()");
   return std::clamp(subslot, 0, solution_.subslots - 1);
 }
 
@@ -128,15 +98,8 @@ double MfgPowerPolicy::executionPower(int subslot, double energy, double linkGai
   return std::clamp(p, 0.0, cap);
 }
 
-double MfgPowerPolicy::power(int subslot, double energy, double linkGain, double interference) const {
-  if (problem_.jammingAware) return executionPower(subslot, energy, linkGain, interference);
-  // Jamming-unaware: remove the slot's predicted jamming mean field from the measured total.
-  const double jamming = solution_.jamming[static_cast<std::size_t>(clampSubslot(subslot))];
-  return executionPower(subslot, energy, linkGain, std::max(0.0, interference - jamming));
-}
-
-double MfgPowerPolicy::powerFromComponents(int subslot, double energy, double linkGain, double interferenceUav,
-                                           double jamming) const {
+double MfgPowerPolicy::transmitPower(int subslot, double energy, double linkGain, double interferenceUav,
+                                     double jamming) const {
   return executionPower(subslot, energy, linkGain, problem_.jammingAware ? interferenceUav + jamming : interferenceUav);
 }
 

@@ -38,6 +38,9 @@
 // equilibrium). Iterations: plain Picard (default; measured to be the most
 // robust on Φ₂), damped, Anderson, fictitious play. See docs/model.md §5.
 
+#include "swarmtrack/power/mfg_solver_config.hpp"
+
+#include <memory>
 #include <span>
 #include <string>
 #include <utility>
@@ -76,15 +79,15 @@ struct MfgProblem {
 struct MfgSolverSettings {
   /// picard: x ← Φ(x); damped: x ← x + θ(Φ(x) − x); anderson: Anderson
   /// acceleration (type II, mixing β); fictitious: x ← x + (Φ(x) − x)/(k + 1).
-  enum class Method { picard, damped, anderson, fictitious };
+  using Method = config::FixedPointMethod;
   /// Which static equilibrium a sub-slot takes when there are several (κ ≥ 1).
-  enum class Selection { lowest, highest, nearest };
-  Method method = Method::picard;
+  using Selection = config::EquilibriumSelection;
+  Method method = Method::kPicard;
   /// Solve each sub-slot's static equilibrium in p̄ inside the forward sweep
   /// (the map Φ₂ of docs/model.md §5); false iterates the plain
   /// alternation of Algorithm 3 (map Φ).
   bool instantEquilibrium = true;
-  Selection selection = Selection::highest;
+  Selection selection = Selection::kHighest;
   int maxIterations = 500;      ///< cap on evaluations of Φ
   double tolerance = 1e-9;      ///< on the policy change of one more best response, W
   double damping = 0.5;         ///< damped: weight of Φ(x)
@@ -169,10 +172,15 @@ struct EquilibriumWorkspace {
 double staticEquilibrium(std::span<const double> m, std::span<const double> c, double a, double pMax, double energyStep,
                          MfgSolverSettings::Selection selection, double hint, EquilibriumWorkspace& workspace);
 
+class FixedPointMethod;  // one rule of the fixed-point iteration (settings.method)
+
 /// Solves the game of one slot. Keeps its work buffers between calls.
 class MfgSolver {
  public:
   explicit MfgSolver(MfgSolverSettings settings = {});
+  ~MfgSolver();
+  MfgSolver(MfgSolver&&) noexcept;
+  MfgSolver& operator=(MfgSolver&&) noexcept;
 
   [[nodiscard]] const MfgSolverSettings& settings() const { return settings_; }
 
@@ -203,8 +211,14 @@ class MfgSolver {
   // is first rebuilt around that sub-slot's static equilibrium in p̄.
   void forward(const MfgProblem& problem, std::span<const double> m0, bool instant, MfgSolution& out);
   std::vector<double> coldStart(const MfgProblem& problem, std::span<const double> m0) const;
+  // The fixed-point loop from x (clipped to [0, p_max]) until converged or
+  // maxIterations; leaves the last evaluation of Φ and its stats in `out`.
+  void iterate(const MfgProblem& problem, std::span<const double> m0, std::vector<double>& x, MfgSolution& out);
+  // ‖BR(p̄[p, m]) − p‖∞ of `out`'s policy: one more best response, into trial_.
+  double policyChange(const MfgProblem& problem, const MfgSolution& out);
 
   MfgSolverSettings settings_;
+  std::unique_ptr<FixedPointMethod> method_;  // chosen once from settings_.method
   int substeps_ = 1;
   std::vector<double> cost_, bufferA_, bufferB_;
   EquilibriumWorkspace workspace_;
