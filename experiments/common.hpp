@@ -15,11 +15,11 @@ namespace swarmtrack::experiments {
 
 /// Options every `repro` target understands.
 struct CommonOptions {
-  std::string out;          ///< output directory
-  std::uint64_t seed = 1;   ///< first seed
-  int runs = 0;             ///< seeds per setting (0: the target's default)
-  int threads = 2;          ///< worker threads for sweeps
-  bool quick = false;       ///< a small version for tests (few seeds, short runs)
+  std::string out;         ///< output directory
+  std::uint64_t seed = 1;  ///< first seed
+  int runs = 0;            ///< seeds per setting (0: the target's default)
+  int threads = 2;         ///< worker threads for sweeps
+  bool quick = false;      ///< a small version for tests (few seeds, short runs)
 };
 
 /// Adds --out, --seed, --runs, --threads, --quick to a target's subcommand.

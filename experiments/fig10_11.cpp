@@ -40,7 +40,8 @@ double reduction(double ours, double baseline) { return baseline != 0.0 ? 100.0 
 
 std::string verdictOrder(const std::vector<double>& values, bool increasing) {
   bool ordered = true;
-  for (std::size_t k = 1; k < values.size(); ++k) ordered = ordered && (increasing ? values[k] > values[k - 1] : values[k] < values[k - 1]);
+  for (std::size_t k = 1; k < values.size(); ++k)
+    ordered = ordered && (increasing ? values[k] > values[k - 1] : values[k] < values[k - 1]);
   return ordered ? "holds" : "does not hold";
 }
 
@@ -53,7 +54,8 @@ int run(const CommonOptions& options) {
   std::vector<PlanResult> plans;
   for (const std::string plan : {"shared", "per_subswarm"}) {
     const auto scenarios = approachScenarios(plan, plan, options.quick);
-    const SweepResult result = runSweepWithProgress("fig10-11 " + plan, scenarios, seedList, out / plan, options.threads);
+    const SweepResult result =
+        runSweepWithProgress("fig10-11 " + plan, scenarios, seedList, out / plan, options.threads);
     PlanResult planResult{plan, aggregateSweep(scenarios, result)};
     writeSweepAggregate(out / plan, planResult.aggregates, result, seedList);
     plans.push_back(planResult);
@@ -73,8 +75,8 @@ int run(const CommonOptions& options) {
     }
   }
   const auto offsetSeedList = seedRange(options.seed, offsetSeeds);
-  const SweepResult offsetResult =
-      runSweepWithProgress("fig10-11 jammer offsets", offsetScenarios, offsetSeedList, out / "jammer_offset", options.threads);
+  const SweepResult offsetResult = runSweepWithProgress("fig10-11 jammer offsets", offsetScenarios, offsetSeedList,
+                                                        out / "jammer_offset", options.threads);
   const auto offsetAggregates = aggregateSweep(offsetScenarios, offsetResult);
   writeSweepAggregate(out / "jammer_offset", offsetAggregates, offsetResult, offsetSeedList);
 
@@ -87,8 +89,9 @@ int run(const CommonOptions& options) {
             "(max_steps when never). Collisions are UAV-UAV step-pairs summed over a run.\n\n";
   for (const auto& plan : plans) {
     report += "## Channel plan `" + plan.plan + "`\n\n";
-    report += "| approach | steps (paper) | steps (ours) | completed | switches/UAV (paper) | switches/UAV (ours) | "
-              "interference (dBm) | SINR (dB) | outage | UAV-UAV collisions |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    report +=
+        "| approach | steps (paper) | steps (ours) | completed | switches/UAV (paper) | switches/UAV (ours) | "
+        "interference (dBm) | SINR (dB) | outage | UAV-UAV collisions |\n|---|---|---|---|---|---|---|---|---|---|\n";
     nlohmann::json rows = nlohmann::json::array();
     std::vector<double> steps, switches, interference, sinr;
     for (std::size_t k = 0; k < plan.aggregates.size(); ++k) {
@@ -115,8 +118,10 @@ int run(const CommonOptions& options) {
                       {"paper_steps", kPaperSteps[k]},
                       {"paper_switches", kPaperSwitches[k]}});
     }
-    report += "\nHeadline (H), reduction of `dynamic` against each baseline (paper: 28 % interference, 33 % steps, "
-              "48 % switches, against the weakest baseline):\n\n| baseline | interference (W) | steps | switches |\n|---|---|---|---|\n";
+    report +=
+        "\nHeadline (H), reduction of `dynamic` against each baseline (paper: 28 % interference, 33 % steps, "
+        "48 % switches, against the weakest baseline):\n\n| baseline | interference (W) | steps | switches "
+        "|\n|---|---|---|---|\n";
     nlohmann::json headline = nlohmann::json::array();
     for (std::size_t k = 1; k < plan.aggregates.size(); ++k) {
       const double ri = reduction(interference[0], interference[k]);
@@ -124,29 +129,30 @@ int run(const CommonOptions& options) {
       const double rw = reduction(switches[0], switches[k]);
       report += std::string("| ") + kApproaches[k] + " | " + formatNumber(ri, 1) + " % | " + formatNumber(rs, 1) +
                 " % | " + formatNumber(rw, 1) + " % |\n";
-      headline.push_back({{"baseline", kApproaches[k]}, {"interference_pct", ri}, {"steps_pct", rs}, {"switches_pct", rw}});
+      headline.push_back(
+          {{"baseline", kApproaches[k]}, {"interference_pct", ri}, {"steps_pct", rs}, {"switches_pct", rw}});
     }
     const double threshold = config::ChannelConfig{}.sinr_threshold_db;
     report += "\nClaims: steps dynamic < coop06 < fpc < uniform " + verdictOrder(steps, true) +
-              "; switches in the same order " + verdictOrder(switches, true) +
-              "; interference in the same order " + verdictOrder(interference, true) + "; mean SINR of dynamic " +
-              (sinr[0] >= threshold ? "is" : "is not") + " above the 3 dB threshold (" + formatNumber(sinr[0], 2) +
-              " dB), of coop06 " + (sinr[1] >= threshold ? "is" : "is not") + " (" + formatNumber(sinr[1], 2) +
-              " dB).\n\n";
+              "; switches in the same order " + verdictOrder(switches, true) + "; interference in the same order " +
+              verdictOrder(interference, true) + "; mean SINR of dynamic " + (sinr[0] >= threshold ? "is" : "is not") +
+              " above the 3 dB threshold (" + formatNumber(sinr[0], 2) + " dB), of coop06 " +
+              (sinr[1] >= threshold ? "is" : "is not") + " (" + formatNumber(sinr[1], 2) + " dB).\n\n";
     report += "![Fig. 10 and 11, " + plan.plan + "](fig10_11_" + plan.plan + ".png)\n\n";
     json[plan.plan] = {{"table4", rows}, {"headline", headline}};
   }
   report += "## Jammer offset sweep (shared channel, " + std::to_string(offsetSeeds) +
             " seeds each; offset along the default direction, left 6 : up 3)\n\n| offset (m) |";
-  for (const char* approach : kApproaches) report += std::string(" ") + approach + ": interference dBm, jamming dBm, steps |";
+  for (const char* approach : kApproaches)
+    report += std::string(" ") + approach + ": interference dBm, jamming dBm, steps |";
   report += "\n|---|---|---|---|---|\n";
   nlohmann::json offsets = nlohmann::json::array();
   for (std::size_t o = 0; o < std::size(kJammerOffsets); ++o) {
     report += "| " + formatNumber(kJammerOffsets[o], 0) + " |";
     for (std::size_t k = 0; k < std::size(kApproaches); ++k) {
       const auto& a = offsetAggregates[o * std::size(kApproaches) + k];
-      report += " " + formatNumber(a.meanInterferenceDbm.mean, 2) + ", " + formatNumber(a.meanJammingDbm.mean, 1) + ", " +
-                formatNumber(a.completionStep.mean, 0) + " |";
+      report += " " + formatNumber(a.meanInterferenceDbm.mean, 2) + ", " + formatNumber(a.meanJammingDbm.mean, 1) +
+                ", " + formatNumber(a.completionStep.mean, 0) + " |";
       offsets.push_back({{"offset_m", kJammerOffsets[o]},
                          {"approach", kApproaches[k]},
                          {"interference_dbm", a.meanInterferenceDbm.mean},
@@ -170,7 +176,8 @@ int run(const CommonOptions& options) {
 }  // namespace
 
 void registerFig10_11(CLI::App& repro, cli::Invocation& invocation) {
-  auto* command = repro.add_subcommand("fig10-11", "Figs. 10-11, Table IV and the headline: four approaches, two channel plans, jammer offsets");
+  auto* command = repro.add_subcommand(
+      "fig10-11", "Figs. 10-11, Table IV and the headline: four approaches, two channel plans, jammer offsets");
   auto options = std::make_shared<CommonOptions>();
   addCommonOptions(*command, *options, "results/fig10-11");
   command->callback([&invocation, options] { invocation.run = [options] { return run(*options); }; });

@@ -14,11 +14,12 @@ namespace {
 
 int run(const CommonOptions& options) {
   const std::filesystem::path out(options.out);
-  std::string report = "# F3: target switching without communication (Fig. 3)\n\n"
-                       "Paper: UAVs replace their target in time and reach all targets; in (a) they fly round the "
-                       "obstacle, in (b) switches such as 1 -> 2 happen as the targets cross.\n\n"
-                       "| case | UAVs | targets | completed | steps | re-associations | switches/UAV | collisions "
-                       "(UAV-UAV, UAV-obstacle, UAV-jammer) |\n|---|---|---|---|---|---|---|---|\n";
+  std::string report =
+      "# F3: target switching without communication (Fig. 3)\n\n"
+      "Paper: UAVs replace their target in time and reach all targets; in (a) they fly round the "
+      "obstacle, in (b) switches such as 1 -> 2 happen as the targets cross.\n\n"
+      "| case | UAVs | targets | completed | steps | re-associations | switches/UAV | collisions "
+      "(UAV-UAV, UAV-obstacle, UAV-jammer) |\n|---|---|---|---|---|---|---|---|\n";
   nlohmann::json json = nlohmann::json::array();
   bool allCompleted = true;
   bool crossingSwitched = false;
@@ -43,10 +44,11 @@ int run(const CommonOptions& options) {
   }
   report += std::string("\n**Verdict:** ") + (allCompleted && crossingSwitched ? "reproduced" : "differs") +
             ". Every target reached in both cases: " + (allCompleted ? "yes" : "no") +
-            "; the crossing in (b) triggers a re-association and switches: " + (crossingSwitched ? "yes" : "no") +
-            "." + (allCompleted ? "" : " A run that is not complete at max_steps has a UAV that never got within d_max "
-                                      "of its target (see the figure; a UAV held in front of the building in (a) is "
-                                      "the JSSCT balance-point limit of docs/model.md §4).") +
+            "; the crossing in (b) triggers a re-association and switches: " + (crossingSwitched ? "yes" : "no") + "." +
+            (allCompleted ? ""
+                          : " A run that is not complete at max_steps has a UAV that never got within d_max "
+                            "of its target (see the figure; a UAV held in front of the building in (a) is "
+                            "the JSSCT balance-point limit of docs/model.md §4).") +
             "\n\n![Fig. 3a](fig3a.png) ![Fig. 3b](fig3b.png)\n";
   io::writeJson(out / "fig3.json", json);
   io::writeFileAtomically(out / "report.md", report);

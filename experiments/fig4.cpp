@@ -35,14 +35,16 @@ int run(const CommonOptions& options) {
     if (targets.empty() || targets.back() != sample.target) targets.push_back(sample.target);
   }
   const auto& s = result.summary;
-  std::string report = "# F4: seven UAVs in the full scenario (Fig. 4)\n\n"
-                       "Paper: UAVs reach their targets without collisions with obstacles, UAVs or jammers; some "
-                       "change targets (UAV 3: target 1 then 2).\n\nSeed " + std::to_string(options.seed) +
-                       ": completed " + (s.completed ? "yes" : "no") + " at step " + std::to_string(s.completionStep) +
-                       ", " + std::to_string(s.reassociations) + " re-associations, collisions UAV-UAV " +
-                       std::to_string(s.collisionsUavUav) + ", UAV-obstacle " + std::to_string(s.collisionsUavObstacle) +
-                       ", UAV-jammer " + std::to_string(s.collisionsUavJammer) + " (step-pairs, whole swarm).\n\n"
-                       "| UAV | targets in order |\n|---|---|\n";
+  std::string report =
+      "# F4: seven UAVs in the full scenario (Fig. 4)\n\n"
+      "Paper: UAVs reach their targets without collisions with obstacles, UAVs or jammers; some "
+      "change targets (UAV 3: target 1 then 2).\n\nSeed " +
+      std::to_string(options.seed) + ": completed " + (s.completed ? "yes" : "no") + " at step " +
+      std::to_string(s.completionStep) + ", " + std::to_string(s.reassociations) +
+      " re-associations, collisions UAV-UAV " + std::to_string(s.collisionsUavUav) + ", UAV-obstacle " +
+      std::to_string(s.collisionsUavObstacle) + ", UAV-jammer " + std::to_string(s.collisionsUavJammer) +
+      " (step-pairs, whole swarm).\n\n"
+      "| UAV | targets in order |\n|---|---|\n";
   nlohmann::json uavs = nlohmann::json::array();
   for (int uav : chosen) {
     std::string text;
@@ -53,8 +55,9 @@ int run(const CommonOptions& options) {
   const bool clean = s.collisionsUavUav == 0 && s.collisionsUavObstacle == 0 && s.collisionsUavJammer == 0;
   report += std::string("\n**Verdict:** ") + (s.completed && clean ? "reproduced" : "differs") + ": targets reached " +
             (s.completed ? "yes" : "no") + ", collision-free " + (clean ? "yes" : "no") + ", target switches " +
-            (s.reassociations > 0 ? "yes" : "none (the paper shows some; with targets leaving a ring the trigger "
-                                            "rarely fires, SPEC §8)") +
+            (s.reassociations > 0 ? "yes"
+                                  : "none (the paper shows some; with targets leaving a ring the trigger "
+                                    "rarely fires, SPEC §8)") +
             ".\n\n![Fig. 4](fig4.png)\n";
   io::writeJson(out / "fig4.json", {{"summary", summaryToJson(s)}, {"uavs", uavs}});
   io::writeFileAtomically(out / "report.md", report);

@@ -190,14 +190,14 @@ int runTable3(const Options& options) {
                      {"silhouette_percent", dSc},
                      {"within_10_percent", std::abs(dSse) <= 10.0 && std::abs(dSc) <= 10.0}};
     }
-    table += "| " + settings[m].label + " | " + formatNumber(paper.iterations, 0) + " | " + withInterval(it, 1.0, 2) + " | " +
-             formatNumber(paper.sse * 1e-3, 4) + " | " + withInterval(e, 1e-3, 4) + " | " + formatNumber(paper.silhouette, 4) +
-             " | " + withInterval(c, 1.0, 4) + " |\n";
+    table += "| " + settings[m].label + " | " + formatNumber(paper.iterations, 0) + " | " + withInterval(it, 1.0, 2) +
+             " | " + formatNumber(paper.sse * 1e-3, 4) + " | " + withInterval(e, 1e-3, 4) + " | " +
+             formatNumber(paper.silhouette, 4) + " | " + withInterval(c, 1.0, 4) + " |\n";
     spread += "| " + settings[m].label + " | " + range(it, 1.0, 0) + " | " + range(e, 1e-3, 3) + " | " +
               range(c, 1.0, 3) + " | " + (grouped ? formatNumber(100.0 * missed / runs, 1) + " %" : "–") + " | " +
               (grouped ? formatNumber(100.0 * recovered / runs, 1) + " %" : "–") + " | " +
-              (ceta ? formatNumber(ties / runs, 2) : "–") + " | " + (ceta ? formatNumber(100.0 * multiTop / runs, 1) + " %" : "–") +
-              " |\n";
+              (ceta ? formatNumber(ties / runs, 2) : "–") + " | " +
+              (ceta ? formatNumber(100.0 * multiTop / runs, 1) + " %" : "–") + " |\n";
   }
 
   nlohmann::json summary = {{"target", "T3"},
@@ -219,8 +219,8 @@ int runTable3(const Options& options) {
   std::string scenarioFile = options.scenario;
   const std::string sourcePrefix = std::string(SWARMTRACK_SOURCE_DIR) + "/";
   if (scenarioFile.rfind(sourcePrefix, 0) == 0) scenarioFile = scenarioFile.substr(sourcePrefix.size());
-  markdown += "Scenario `" + scenario.config.name + "` (" + scenarioFile + "), seed " + std::to_string(seed) +
-              ", " + std::to_string(options.runs) + " deployments of N = " + std::to_string(scenario.uavCount()) +
+  markdown += "Scenario `" + scenario.config.name + "` (" + scenarioFile + "), seed " + std::to_string(seed) + ", " +
+              std::to_string(options.runs) + " deployments of N = " + std::to_string(scenario.uavCount()) +
               " UAVs into M = " + std::to_string(groups) +
               " sub-swarms; every method sees the same deployments. Ours: mean [95 % confidence interval of the "
               "mean]. The paper gives only means.\n\n";
@@ -239,16 +239,17 @@ int runTable3(const Options& options) {
     const auto& [fcmSse, fcmSc] = byLabel.at("fcm");
     const bool sseBest = cetaSse.ciHigh < kmSse.ciLow && cetaSse.ciHigh < fcmSse.ciLow;
     const bool scBest = cetaSc.ciLow > kmSc.ciHigh && cetaSc.ciLow > fcmSc.ciHigh;
-    markdown += std::string("\n**Verdict:** ") + (sseBest && scBest ? "reproduced" : "differs") +
-                ". CETA (index) has SSE " + formatNumber(cetaSse.mean * 1e-3, 3) + "e3 against k-means++ " +
-                formatNumber(kmSse.mean * 1e-3, 3) + "e3 and FCM " + formatNumber(fcmSse.mean * 1e-3, 3) + "e3, and SC " +
-                formatNumber(cetaSc.mean, 3) + " against " + formatNumber(kmSc.mean, 3) + " and " + formatNumber(fcmSc.mean, 3) +
-                (sseBest && scBest ? ": best on both, as in the paper" : ": not significantly best on both, unlike the paper") +
-                ". Iterations: CETA 1 as in the paper; k-means " + formatNumber(iterationsByLabel["kmeans (kmeans++)"], 1) +
-                " and FCM " + formatNumber(iterationsByLabel["fcm"], 1) +
-                " against the paper's 19 and 70 (our Lloyd and FCM stop at convergence; scikit-learn agrees with our "
-                "k-means count). The k-means++ row matches the paper's k-means row within a few per cent (the "
-                "deployment was calibrated to it, SPEC §1).\n";
+    markdown +=
+        std::string("\n**Verdict:** ") + (sseBest && scBest ? "reproduced" : "differs") + ". CETA (index) has SSE " +
+        formatNumber(cetaSse.mean * 1e-3, 3) + "e3 against k-means++ " + formatNumber(kmSse.mean * 1e-3, 3) +
+        "e3 and FCM " + formatNumber(fcmSse.mean * 1e-3, 3) + "e3, and SC " + formatNumber(cetaSc.mean, 3) +
+        " against " + formatNumber(kmSc.mean, 3) + " and " + formatNumber(fcmSc.mean, 3) +
+        (sseBest && scBest ? ": best on both, as in the paper" : ": not significantly best on both, unlike the paper") +
+        ". Iterations: CETA 1 as in the paper; k-means " + formatNumber(iterationsByLabel["kmeans (kmeans++)"], 1) +
+        " and FCM " + formatNumber(iterationsByLabel["fcm"], 1) +
+        " against the paper's 19 and 70 (our Lloyd and FCM stop at convergence; scikit-learn agrees with our "
+        "k-means count). The k-means++ row matches the paper's k-means row within a few per cent (the "
+        "deployment was calibrated to it, SPEC §1).\n";
   }
   io::writeFileAtomically(directory / "table3.md", markdown);
 
