@@ -2,6 +2,7 @@
 // generated report docs/results.md (never hand-edited). Each target runs as
 // its own process of this binary, so the targets stay independent.
 #include "common.hpp"
+#include "process.hpp"
 #include "registry.hpp"
 
 #include "swarmtrack/io/output.hpp"
@@ -42,13 +43,9 @@ std::string demoteHeadings(const std::string& text) {
   return std::regex_replace(text, std::regex("(^|\n)#"), "$1##");
 }
 
+// A command's stdout without its trailing newlines and spaces.
 std::string commandOutput(const std::string& command) {
-  std::string text;
-  if (FILE* pipe = ::popen(command.c_str(), "r")) {
-    std::array<char, 256> buffer{};
-    while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) text += buffer.data();
-    ::pclose(pipe);
-  }
+  std::string text = runCommand(command).output;
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   return text;
 }
@@ -85,7 +82,7 @@ int run(const CommonOptions& options, const std::string& reportPath) {
     std::filesystem::create_directories(directory);
     std::fprintf(stderr, "repro all: %s ...\n", target.id);
     const auto targetStart = std::chrono::steady_clock::now();
-    if (std::system(command.c_str()) != 0) {
+    if (runCommand(command).exitCode != 0) {
       throw std::runtime_error(std::string("repro all: target ") + target.id + " failed; see " + directory.string() +
                                ".log");
     }

@@ -1,11 +1,6 @@
 #include "common.hpp"
 
-#include "swarmtrack/io/output.hpp"
-
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
-#include <stdexcept>
 
 namespace swarmtrack::experiments {
 
@@ -29,12 +24,6 @@ std::vector<std::uint64_t> seedRange(std::uint64_t first, int count) {
   return seeds;
 }
 
-void runPython(const std::string& script, const std::vector<std::string>& arguments) {
-  std::string command = std::string(SWARMTRACK_PYTHON) + " '" + SWARMTRACK_SOURCE_DIR + "/python/" + script + "'";
-  for (const auto& argument : arguments) command += " '" + argument + "'";
-  if (std::system(command.c_str()) != 0) throw std::runtime_error("plot failed: " + command);
-}
-
 SweepResult runSweepWithProgress(const std::string& label, const std::vector<config::ScenarioConfig>& scenarios,
                                  const std::vector<std::uint64_t>& seeds, const std::filesystem::path& out,
                                  int threads) {
@@ -47,19 +36,6 @@ SweepResult runSweepWithProgress(const std::string& label, const std::vector<con
   SweepResult result = runSweep(scenarios, seeds, out, options);
   std::fprintf(stderr, "\n");
   return result;
-}
-
-std::string formatNumber(double value, int precision) {
-  std::ostringstream text;
-  text.setf(std::ios::fixed);
-  text.precision(precision);
-  text << value;
-  return text.str();
-}
-
-std::string formatInterval(const MeanInterval& interval, int precision) {
-  return formatNumber(interval.mean, precision) + " [" + formatNumber(interval.low, precision) + ", " +
-         formatNumber(interval.high, precision) + "]";
 }
 
 }  // namespace swarmtrack::experiments

@@ -2,6 +2,7 @@
 // Shared pieces of the experiment drivers (SPEC §7).
 
 #include "commands.hpp"
+#include "report.hpp"
 
 #include "swarmtrack/core/config/scenario.hpp"
 #include "swarmtrack/engine/sweep.hpp"
@@ -31,16 +32,9 @@ config::ScenarioConfig loadRepositoryScenario(const std::string& name);
 /// Seeds seed, seed+1, ..., seed+count-1.
 std::vector<std::uint64_t> seedRange(std::uint64_t first, int count);
 
-/// Runs /usr/bin/python3 on a script in python/ with arguments; throws on failure.
-void runPython(const std::string& script, const std::vector<std::string>& arguments);
-
 /// A sweep with a progress line on stderr labelled `label`.
 SweepResult runSweepWithProgress(const std::string& label, const std::vector<config::ScenarioConfig>& scenarios,
                                  const std::vector<std::uint64_t>& seeds, const std::filesystem::path& out,
                                  int threads);
-
-/// "x.xx [lo, hi]".
-std::string formatInterval(const MeanInterval& interval, int precision);
-std::string formatNumber(double value, int precision);
 
 }  // namespace swarmtrack::experiments

@@ -2,6 +2,7 @@
 // a shared channel and per-sub-swarm channels, plus a sweep of the jammer
 // offset. Writes Table IV, the headline reductions and Figs. 10-11.
 #include "common.hpp"
+#include "process.hpp"
 #include "registry.hpp"
 
 #include "swarmtrack/io/output.hpp"
@@ -168,7 +169,7 @@ int run(const CommonOptions& options) {
   json["first_seed"] = options.seed;
   io::writeJson(out / "fig10_11.json", json);
   io::writeFileAtomically(out / "report.md", report);
-  runPython("plot_fig10_11.py", {out.string()});
+  plot("plot_fig10_11.py", {out.string()});
   std::cout << report;
   return cli::kExitOk;
 }

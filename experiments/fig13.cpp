@@ -5,6 +5,7 @@
 // jitter rule off, RRT and RRTConnect; writes trajectories, a metrics table
 // and one PNG per case. Geometry and its reasons: docs/model.md §4.
 #include "fig13.hpp"
+#include "process.hpp"
 
 #include "swarmtrack/core/config/planning.hpp"
 #include "swarmtrack/io/output.hpp"
@@ -14,7 +15,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -206,7 +206,7 @@ nlohmann::json boxesJson(const std::vector<Box>& boxes) {
   return list;
 }
 
-int runFig13(const std::string& out, std::uint64_t seed, int maxSteps, bool plot) {
+int runFig13(const std::string& out, std::uint64_t seed, int maxSteps, bool plotted) {
   const std::filesystem::path directory(out);
   const std::vector<Case> cases{caseA(), caseB()};
   const std::vector<Run> runList = runs();
@@ -324,13 +324,8 @@ int runFig13(const std::string& out, std::uint64_t seed, int maxSteps, bool plot
                "fig13_scene.json to "
             << directory.string() << "\n";
 
-  if (plot) {
-    const std::string command = std::string(SWARMTRACK_PYTHON) + " \"" + SWARMTRACK_SOURCE_DIR +
-                                "/python/plot_fig13.py\" \"" + directory.string() + "\"";
-    if (std::system(command.c_str()) != 0) {
-      std::cerr << "error: plotting failed: " << command << "\n";
-      return cli::kExitFailure;
-    }
+  if (plotted) {
+    plot("plot_fig13.py", {directory.string()});
     std::cout << "wrote fig13a.png, fig13b.png\n";
   }
   return cli::kExitOk;

@@ -1,6 +1,7 @@
 // F3 (SPEC §7): CETA + JSSCT-APF without communication, (a) three diverging
 // targets, (b) two targets flying at each other; target switches marked.
 #include "common.hpp"
+#include "process.hpp"
 #include "registry.hpp"
 
 #include "swarmtrack/engine/run_output.hpp"
@@ -52,7 +53,7 @@ int run(const CommonOptions& options) {
             "\n\n![Fig. 3a](fig3a.png) ![Fig. 3b](fig3b.png)\n";
   io::writeJson(out / "fig3.json", json);
   io::writeFileAtomically(out / "report.md", report);
-  runPython("plot_fig3.py", {out.string()});
+  plot("plot_fig3.py", {out.string()});
   std::cout << report;
   return cli::kExitOk;
 }

@@ -1,6 +1,7 @@
 // F4 (SPEC §7): 3-D trajectories of seven UAVs in the full paper scenario
 // (dynamic collaboration), with their target switches.
 #include "common.hpp"
+#include "process.hpp"
 #include "registry.hpp"
 
 #include "swarmtrack/engine/run_output.hpp"
@@ -63,7 +64,7 @@ int run(const CommonOptions& options) {
   io::writeFileAtomically(out / "report.md", report);
   std::vector<std::string> arguments{out.string()};
   for (int uav : chosen) arguments.push_back(std::to_string(uav));
-  runPython("plot_fig4.py", arguments);
+  plot("plot_fig4.py", arguments);
   std::cout << report;
   return cli::kExitOk;
 }

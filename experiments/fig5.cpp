@@ -1,6 +1,7 @@
 // F5 (SPEC §7): average total interference vs time with three clusterers
 // (CETA, k-means, FCM) inside the dynamic collaboration approach.
 #include "common.hpp"
+#include "process.hpp"
 #include "registry.hpp"
 
 #include "swarmtrack/io/output.hpp"
@@ -56,7 +57,7 @@ int run(const CommonOptions& options) {
             finding + ".\n\n![Fig. 5](fig5.png)\n";
   io::writeJson(out / "fig5.json", json);
   io::writeFileAtomically(out / "report.md", report);
-  runPython("plot_fig5.py", {out.string()});
+  plot("plot_fig5.py", {out.string()});
   std::cout << report;
   return cli::kExitOk;
 }

@@ -20,6 +20,7 @@
 // note.md (the §IV-C statements checked against the data) and the PNGs
 // (python/plot_fig6_9.py with /usr/bin/python3).
 #include "commands.hpp"
+#include "process.hpp"
 #include "registry.hpp"
 
 #include "swarmtrack/channel/channel.hpp"
@@ -35,7 +36,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -863,7 +863,7 @@ double seriesMean(const std::vector<double>& x) {
 }
 
 int runFig69(const std::string& scenarioFile, std::optional<std::uint64_t> seedOption, const std::string& out,
-             const std::string& density, const std::string& paperSlot, int slotIndex, bool plot) {
+             const std::string& density, const std::string& paperSlot, int slotIndex, bool plotted) {
   const config::ScenarioConfig cfg = config::loadScenario(scenarioFile);
   const std::uint64_t seed = seedOption.value_or(cfg.seed);
   const ChannelParams params = ChannelParams::fromConfig(cfg.channel);
@@ -954,13 +954,7 @@ int runFig69(const std::string& scenarioFile, std::optional<std::uint64_t> seedO
   io::writeFileAtomically(directory / "note.md", noteMarkdown(results, seed, density, paperSlot, params));
   io::writeFileAtomically(directory / "config.yaml", config::toYaml(cfg));
   std::cout << "wrote CSV, summary.json, note.md to " << directory.string() << std::endl;
-  if (!plot) return cli::kExitOk;
-  const std::string command = std::string(SWARMTRACK_PYTHON) + " " + SWARMTRACK_SOURCE_DIR +
-                              "/python/plot_fig6_9.py \"" + directory.string() + "\"";
-  if (std::system(command.c_str()) != 0) {
-    std::cerr << "error: plotting failed: " << command << "\n";
-    return cli::kExitFailure;
-  }
+  if (plotted) plot("plot_fig6_9.py", {directory.string()});
   return cli::kExitOk;
 }
 

@@ -2,6 +2,7 @@
 // k-means (both inits) and FCM on the same deployments: iterations, SSE
 // (eq. 35), silhouette (eq. 36), beside the paper's numbers.
 #include "common.hpp"
+#include "process.hpp"
 #include "registry.hpp"
 
 #include "swarmtrack/association/comparison.hpp"
@@ -13,7 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -276,13 +276,7 @@ int runTable3(const Options& options) {
 
   std::cout << markdown;
   if (options.noPlot) return cli::kExitOk;
-  const std::string command = std::string("\"") + SWARMTRACK_PYTHON + "\" \"" + SWARMTRACK_SOURCE_DIR +
-                              "/python/plot_table3.py\" \"" + directory.string() + "\" \"" +
-                              (directory / "table3.png").string() + "\"";
-  if (std::system(command.c_str()) != 0) {
-    std::cerr << "table3: the plot failed (" << command << "); the data files are written\n";
-    return cli::kExitFailure;
-  }
+  plot("plot_table3.py", {directory.string(), (directory / "table3.png").string()});
   std::cout << "wrote runs.csv, summary.json, table3.md, partitions.json, table3.png to " << directory.string() << "\n";
   return cli::kExitOk;
 }
