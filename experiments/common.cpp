@@ -1,6 +1,8 @@
 #include "common.hpp"
 
 #include <cstdio>
+#include <memory>
+#include <utility>
 
 namespace swarmtrack::experiments {
 
@@ -12,6 +14,16 @@ void addCommonOptions(CLI::App& command, CommonOptions& options, const std::stri
   command.add_option("--threads", options.threads, "worker threads (results do not depend on it)")
       ->capture_default_str();
   command.add_flag("--quick", options.quick, "a small, fast version (for tests)");
+}
+
+Target commonTarget(std::string name, std::string help, std::string defaultOut,
+                    std::function<void(const CommonOptions&)> run) {
+  return {std::move(name), std::move(help),
+          [defaultOut = std::move(defaultOut), run = std::move(run)](CLI::App& command) {
+            auto options = std::make_shared<CommonOptions>();
+            addCommonOptions(command, *options, defaultOut);
+            return Run([options, run] { run(*options); });
+          }};
 }
 
 config::ScenarioConfig loadRepositoryScenario(const std::string& name) {

@@ -1,20 +1,23 @@
 #pragma once
 // Shared pieces of the experiment drivers (SPEC §7).
 
-#include "commands.hpp"
 #include "report.hpp"
+#include "target.hpp"
 
 #include "swarmtrack/core/config/scenario.hpp"
 #include "swarmtrack/engine/sweep.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace swarmtrack::experiments {
 
-/// Options every `repro` target understands.
+/// Options every engine-based `repro` target understands.
 struct CommonOptions {
   std::string out;         ///< output directory
   std::uint64_t seed = 1;  ///< first seed
@@ -25,6 +28,10 @@ struct CommonOptions {
 
 /// Adds --out, --seed, --runs, --threads, --quick to a target's subcommand.
 void addCommonOptions(CLI::App& command, CommonOptions& options, const std::string& defaultOut);
+
+/// A target whose options are the common ones (defaulting --out to `defaultOut`).
+Target commonTarget(std::string name, std::string help, std::string defaultOut,
+                    std::function<void(const CommonOptions&)> run);
 
 /// A scenario file of the repository's scenarios/ folder.
 config::ScenarioConfig loadRepositoryScenario(const std::string& name);

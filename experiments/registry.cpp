@@ -1,17 +1,32 @@
 #include "registry.hpp"
 
+#include "fig10_11.hpp"
 #include "fig13.hpp"
+#include "fig3.hpp"
+#include "fig4.hpp"
+#include "fig5.hpp"
 
 namespace swarmtrack::experiments {
+
+void addTarget(CLI::App& repro, cli::Invocation& invocation, const Target& target) {
+  auto* command = repro.add_subcommand(target.name, target.help);
+  Run run = target.addOptions(*command);
+  command->callback([&invocation, run] {
+    invocation.run = [run] {
+      run();
+      return cli::kExitOk;
+    };
+  });
+}
 
 void registerAll(CLI::App& repro, cli::Invocation& invocation) {
   // One line per reproduction target (SPEC §7).
   registerTable3(repro, invocation);
-  registerFig3(repro, invocation);
-  registerFig4(repro, invocation);
-  registerFig5(repro, invocation);
+  addTarget(repro, invocation, fig3::target());
+  addTarget(repro, invocation, fig4::target());
+  addTarget(repro, invocation, fig5::target());
   registerFig6_9(repro, invocation);
-  registerFig10_11(repro, invocation);
+  addTarget(repro, invocation, fig10_11::target());
   registerFig13(repro, invocation);
   registerReproAll(repro, invocation);
 }

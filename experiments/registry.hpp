@@ -3,15 +3,12 @@
 // and registers its own `swarmtrack repro <id>` subcommand here.
 
 #include "commands.hpp"
+#include "target.hpp"
 
 namespace swarmtrack::experiments {
 
 /// T3, Table III (experiments/table3.cpp).
 void registerTable3(CLI::App& repro, cli::Invocation& invocation);
-void registerFig3(CLI::App& repro, cli::Invocation& invocation);
-void registerFig4(CLI::App& repro, cli::Invocation& invocation);
-void registerFig5(CLI::App& repro, cli::Invocation& invocation);
-void registerFig10_11(CLI::App& repro, cli::Invocation& invocation);
 /// `repro all`: every target, then docs/results.md.
 void registerReproAll(CLI::App& repro, cli::Invocation& invocation);
 
@@ -20,5 +17,8 @@ void registerAll(CLI::App& repro, cli::Invocation& invocation);
 
 /// F6-9 (experiments/fig6_9.cpp).
 void registerFig6_9(CLI::App& repro, cli::Invocation& invocation);
+
+/// Adds a target described by its driver (name, help, options, run) to `repro`.
+void addTarget(CLI::App& repro, cli::Invocation& invocation, const Target& target);
 
 }  // namespace swarmtrack::experiments
