@@ -5,6 +5,7 @@
 #include "fig3.hpp"
 #include "fig4.hpp"
 #include "fig5.hpp"
+#include "table3.hpp"
 
 namespace swarmtrack::experiments {
 
@@ -21,13 +22,13 @@ void addTarget(CLI::App& repro, cli::Invocation& invocation, const Target& targe
 
 void registerAll(CLI::App& repro, cli::Invocation& invocation) {
   // One line per reproduction target (SPEC §7).
-  registerTable3(repro, invocation);
+  addTarget(repro, invocation, table3::target());
   addTarget(repro, invocation, fig3::target());
   addTarget(repro, invocation, fig4::target());
   addTarget(repro, invocation, fig5::target());
   registerFig6_9(repro, invocation);
   addTarget(repro, invocation, fig10_11::target());
-  registerFig13(repro, invocation);
+  addTarget(repro, invocation, fig13::target());
   registerReproAll(repro, invocation);
 }
 

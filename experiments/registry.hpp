@@ -7,8 +7,6 @@
 
 namespace swarmtrack::experiments {
 
-/// T3, Table III (experiments/table3.cpp).
-void registerTable3(CLI::App& repro, cli::Invocation& invocation);
 /// `repro all`: every target, then docs/results.md.
 void registerReproAll(CLI::App& repro, cli::Invocation& invocation);
 
