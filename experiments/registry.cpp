@@ -5,6 +5,7 @@
 #include "fig3.hpp"
 #include "fig4.hpp"
 #include "fig5.hpp"
+#include "fig6_9.hpp"
 #include "table3.hpp"
 
 namespace swarmtrack::experiments {
@@ -26,7 +27,7 @@ void registerAll(CLI::App& repro, cli::Invocation& invocation) {
   addTarget(repro, invocation, fig3::target());
   addTarget(repro, invocation, fig4::target());
   addTarget(repro, invocation, fig5::target());
-  registerFig6_9(repro, invocation);
+  addTarget(repro, invocation, fig6_9::target());
   addTarget(repro, invocation, fig10_11::target());
   addTarget(repro, invocation, fig13::target());
   registerReproAll(repro, invocation);

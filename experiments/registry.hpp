@@ -13,9 +13,6 @@ void registerReproAll(CLI::App& repro, cli::Invocation& invocation);
 /// Adds every target's subcommand to `repro`.
 void registerAll(CLI::App& repro, cli::Invocation& invocation);
 
-/// F6-9 (experiments/fig6_9.cpp).
-void registerFig6_9(CLI::App& repro, cli::Invocation& invocation);
-
 /// Adds a target described by its driver (name, help, options, run) to `repro`.
 void addTarget(CLI::App& repro, cli::Invocation& invocation, const Target& target);
 
