@@ -1,5 +1,6 @@
 #include "registry.hpp"
 
+#include "all.hpp"
 #include "fig10_11.hpp"
 #include "fig13.hpp"
 #include "fig3.hpp"
@@ -30,7 +31,7 @@ void registerAll(CLI::App& repro, cli::Invocation& invocation) {
   addTarget(repro, invocation, fig6_9::target());
   addTarget(repro, invocation, fig10_11::target());
   addTarget(repro, invocation, fig13::target());
-  registerReproAll(repro, invocation);
+  addTarget(repro, invocation, all::target());
 }
 
 }  // namespace swarmtrack::experiments

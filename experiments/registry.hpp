@@ -7,9 +7,6 @@
 
 namespace swarmtrack::experiments {
 
-/// `repro all`: every target, then docs/results.md.
-void registerReproAll(CLI::App& repro, cli::Invocation& invocation);
-
 /// Adds every target's subcommand to `repro`.
 void registerAll(CLI::App& repro, cli::Invocation& invocation);
 
