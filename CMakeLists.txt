@@ -64,11 +64,20 @@ target_compile_definitions(swarmtrack_lib PUBLIC
   SWARMTRACK_PYTHON="${SWARMTRACK_PYTHON}"
   SWARMTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The CLI and the experiment drivers (one file per reproduction target, SPEC §7).
-file(GLOB SWARMTRACK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/experiments/*.cpp)
+# The experiment drivers (one per reproduction target, SPEC §7). Their own
+# library with only experiments/ on the include path, so that an include of
+# the CLI's headers from a driver fails to compile: the CLI depends on the
+# experiments, never the reverse.
+file(GLOB SWARMTRACK_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/experiments/*.cpp)
+add_library(swarmtrack_experiments STATIC ${SWARMTRACK_EXPERIMENT_SOURCES})
+target_include_directories(swarmtrack_experiments PUBLIC ${PROJECT_SOURCE_DIR}/experiments)
+target_link_libraries(swarmtrack_experiments PUBLIC swarmtrack_lib CLI11::CLI11 PRIVATE swarmtrack_warnings)
+
+# The CLI: one file per subcommand; `repro` builds its subcommands from the experiments' target list.
+file(GLOB SWARMTRACK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
 add_executable(swarmtrack ${SWARMTRACK_APP_SOURCES})
-target_include_directories(swarmtrack PRIVATE ${PROJECT_SOURCE_DIR}/apps ${PROJECT_SOURCE_DIR}/experiments)
-target_link_libraries(swarmtrack PRIVATE swarmtrack_lib CLI11::CLI11 swarmtrack_warnings)
+target_include_directories(swarmtrack PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(swarmtrack PRIVATE swarmtrack_experiments swarmtrack_lib CLI11::CLI11 swarmtrack_warnings)
 
 if(SWARMTRACK_BUILD_TESTS)
   enable_testing()
