@@ -1,11 +1,8 @@
 #include "common.hpp"
 
-#include "swarmtrack/io/output.hpp"
-
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
-#include <stdexcept>
+#include <memory>
+#include <utility>
 
 namespace swarmtrack::experiments {
 
@@ -19,6 +16,16 @@ void addCommonOptions(CLI::App& command, CommonOptions& options, const std::stri
   command.add_flag("--quick", options.quick, "a small, fast version (for tests)");
 }
 
+Target commonTarget(std::string name, std::string help, std::string defaultOut,
+                    std::function<void(const CommonOptions&)> run) {
+  return {std::move(name), std::move(help),
+          [defaultOut = std::move(defaultOut), run = std::move(run)](CLI::App& command) {
+            auto options = std::make_shared<CommonOptions>();
+            addCommonOptions(command, *options, defaultOut);
+            return Run([options, run] { run(*options); });
+          }};
+}
+
 config::ScenarioConfig loadRepositoryScenario(const std::string& name) {
   return config::loadScenario(std::string(SWARMTRACK_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
 }
@@ -27,12 +34,6 @@ std::vector<std::uint64_t> seedRange(std::uint64_t first, int count) {
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < count; ++k) seeds.push_back(first + static_cast<std::uint64_t>(k));
   return seeds;
-}
-
-void runPython(const std::string& script, const std::vector<std::string>& arguments) {
-  std::string command = std::string(SWARMTRACK_PYTHON) + " '" + SWARMTRACK_SOURCE_DIR + "/python/" + script + "'";
-  for (const auto& argument : arguments) command += " '" + argument + "'";
-  if (std::system(command.c_str()) != 0) throw std::runtime_error("plot failed: " + command);
 }
 
 SweepResult runSweepWithProgress(const std::string& label, const std::vector<config::ScenarioConfig>& scenarios,
@@ -47,19 +48,6 @@ SweepResult runSweepWithProgress(const std::string& label, const std::vector<con
   SweepResult result = runSweep(scenarios, seeds, out, options);
   std::fprintf(stderr, "\n");
   return result;
-}
-
-std::string formatNumber(double value, int precision) {
-  std::ostringstream text;
-  text.setf(std::ios::fixed);
-  text.precision(precision);
-  text << value;
-  return text.str();
-}
-
-std::string formatInterval(const MeanInterval& interval, int precision) {
-  return formatNumber(interval.mean, precision) + " [" + formatNumber(interval.low, precision) + ", " +
-         formatNumber(interval.high, precision) + "]";
 }
 
 }  // namespace swarmtrack::experiments

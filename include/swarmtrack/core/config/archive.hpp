@@ -15,6 +15,7 @@
 // invalid values with the file, line, field path and value; YamlWriter prints
 // the fully resolved struct, which reads back to an equal struct.
 
+#include "swarmtrack/core/check.hpp"
 #include "swarmtrack/core/types.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -76,6 +77,16 @@ constexpr const char* nameOf(E value, const std::array<Named<E>, K>& names) {
     if (entry.value == value) return entry.name;
   }
   return "?";
+}
+
+/// The value named `name` in `names`, for a name a reader (YAML or CLI) has
+/// already checked against the same table; an unknown one is a bug.
+template <class E, std::size_t K>
+E valueOf(std::string_view name, const std::array<Named<E>, K>& names) {
+  for (const auto& entry : names) {
+    if (name == entry.name) return entry.value;
+  }
+  SWARMTRACK_CHECK(false, "'" + std::string(name) + "' is not one of the names");
 }
 
 /// "a | b | c" for a reason text.
