@@ -2,7 +2,7 @@
 
 Usage: /usr/bin/python3 mfg_oracle.py IN.json OUT.json
 
-IN.json (written by tests/power/test_oracle.cpp) holds cases; each has the
+IN.json (written by tests/power/oracle_test.cpp) holds cases; each has the
 problem, the initial density m0 and the C++ solver's equilibrium tables. For
 each case this script recomputes, with its own code:
   * the density from m0 under the C++ policy (FPK, zero-flux upwind),
