@@ -245,76 +245,90 @@ void ChannelModel::evaluateWithReceivers(const Points& uavs, const Points& jamme
   jammerZ_.assign(jammers.col(2).data(), jammers.col(2).data() + m);
   jammerPower_.assign(m, params_.jammerPower);
 
+  groupLinksByReceiver(links.receiver);
+  receivedTotal_.assign(n, 0.0);
+  receivedJamming_.assign(n, 0.0);
+  if (params_.fading) drawFading(channel, m, rng);
+  std::size_t nextDraw = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (linksStart_[j] == linksStart_[j + 1]) continue;
+    evaluateReceiverRow(uavs, j, channels_[static_cast<std::size_t>(channel[j])], m, nextDraw, links);
+  }
+  completeLinks(power, links);
+}
+
+void ChannelModel::groupLinksByReceiver(const std::vector<Index>& receiver) {
   // Links grouped by receiver (counting sort), so each receiver row is visited once.
+  const std::size_t n = receiver.size();
   linksStart_.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    if (links.receiver[i] != kNoIndex) ++linksStart_[static_cast<std::size_t>(links.receiver[i]) + 1];
+    if (receiver[i] != kNoIndex) ++linksStart_[static_cast<std::size_t>(receiver[i]) + 1];
   }
   for (std::size_t j = 0; j < n; ++j) linksStart_[j + 1] += linksStart_[j];
   linksByReceiver_.resize(static_cast<std::size_t>(linksStart_[n]));
   fillCursor_.assign(linksStart_.begin(), linksStart_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) {
-    if (links.receiver[i] == kNoIndex) continue;
-    linksByReceiver_[static_cast<std::size_t>(fillCursor_[static_cast<std::size_t>(links.receiver[i])]++)] =
+    if (receiver[i] == kNoIndex) continue;
+    linksByReceiver_[static_cast<std::size_t>(fillCursor_[static_cast<std::size_t>(receiver[i])]++)] =
         static_cast<Index>(i);
   }
-  receivedTotal_.assign(n, 0.0);
-  receivedJamming_.assign(n, 0.0);
+}
 
+void ChannelModel::drawFading(std::span<const int> channel, std::size_t jammerCount, Rng& rng) {
   // The step's fading in one bulk draw: for each receiver row in order, one
   // gain per channel member, then one per jammer. Signal gains need the
   // receiver row's fading: link i's h is row[slot of i] while row j is current.
-  if (params_.fading) {
-    std::size_t draws = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (linksStart_[j] != linksStart_[j + 1])
-        draws += channels_[static_cast<std::size_t>(channel[j])].members.size() + m;
-    }
-    fadingRow_.resize(draws);
-    fadingSampler_.fillBulk(rng, fadingRow_);
+  std::size_t draws = 0;
+  for (std::size_t j = 0; j < channel.size(); ++j) {
+    if (linksStart_[j] != linksStart_[j + 1])
+      draws += channels_[static_cast<std::size_t>(channel[j])].members.size() + jammerCount;
   }
-  std::size_t nextDraw = 0;
-  for (std::size_t j = 0; j < n; ++j) {
-    if (linksStart_[j] == linksStart_[j + 1]) continue;
-    const auto& c = channels_[static_cast<std::size_t>(channel[j])];
-    const std::size_t count = c.members.size();
-    const auto self = static_cast<std::size_t>(slotInChannel_[j]);
-    const double rx = uavs(static_cast<Eigen::Index>(j), 0);
-    const double ry = uavs(static_cast<Eigen::Index>(j), 1);
-    const double rz = uavs(static_cast<Eigen::Index>(j), 2);
-    const double* fading = nullptr;
-    const double* jammerFading = nullptr;
-    if (params_.fading) {
-      fading = fadingRow_.data() + nextDraw;
-      jammerFading = fading + count;
-      nextDraw += count + m;
-    }
-    const double* row = fading;
-    // Everyone on the channel but j itself: the ranges before and after j.
-    double total = sumReceivedPower(c.x.data(), c.y.data(), c.z.data(), c.power.data(), fading, self, rx, ry, rz,
-                                    params_.alpha, params_.dRef);
-    total += sumReceivedPower(c.x.data() + self + 1, c.y.data() + self + 1, c.z.data() + self + 1,
-                              c.power.data() + self + 1, fading == nullptr ? nullptr : fading + self + 1,
-                              count - self - 1, rx, ry, rz, params_.alpha, params_.dRef);
-    receivedTotal_[j] = total * (params_.fading ? 1.0 : params_.nakagamiOmega);
-    const double jam = sumReceivedPower(jammerX_.data(), jammerY_.data(), jammerZ_.data(), jammerPower_.data(),
-                                        jammerFading, m, rx, ry, rz, params_.alpha, params_.dRef);
-    receivedJamming_[j] = jam * (params_.fading ? 1.0 : params_.nakagamiOmega);
-    // Links ending at j: their own gain uses this row's fading.
-    for (int k = linksStart_[j]; k < linksStart_[j + 1]; ++k) {
-      const Index i = linksByReceiver_[static_cast<std::size_t>(k)];
-      const auto ti = static_cast<std::size_t>(i);
-      const double d2 = (uavs.row(i) - uavs.row(static_cast<Eigen::Index>(j))).squaredNorm();
-      const double d = std::sqrt(d2);
-      const double mean = params_.nakagamiOmega * pathGainFromSquared(d2, params_.alpha, params_.dRef);
-      const double h = params_.fading ? row[static_cast<std::size_t>(slotInChannel_[ti])] / params_.nakagamiOmega : 1.0;
-      links.distance[ti] = d;
-      links.meanGain[ti] = mean;
-      links.gain[ti] = mean * h;
-    }
-  }
+  fadingRow_.resize(draws);
+  fadingSampler_.fillBulk(rng, fadingRow_);
+}
 
-  for (std::size_t i = 0; i < n; ++i) {
+void ChannelModel::evaluateReceiverRow(const Points& uavs, std::size_t j, const ChannelMembers& c,
+                                       std::size_t jammerCount, std::size_t& nextDraw, LinkState& links) {
+  const std::size_t m = jammerCount;
+  const std::size_t count = c.members.size();
+  const auto self = static_cast<std::size_t>(slotInChannel_[j]);
+  const double rx = uavs(static_cast<Eigen::Index>(j), 0);
+  const double ry = uavs(static_cast<Eigen::Index>(j), 1);
+  const double rz = uavs(static_cast<Eigen::Index>(j), 2);
+  const double* fading = nullptr;
+  const double* jammerFading = nullptr;
+  if (params_.fading) {
+    fading = fadingRow_.data() + nextDraw;
+    jammerFading = fading + count;
+    nextDraw += count + m;
+  }
+  const double* row = fading;
+  // Everyone on the channel but j itself: the ranges before and after j.
+  double total = sumReceivedPower(c.x.data(), c.y.data(), c.z.data(), c.power.data(), fading, self, rx, ry, rz,
+                                  params_.alpha, params_.dRef);
+  total += sumReceivedPower(c.x.data() + self + 1, c.y.data() + self + 1, c.z.data() + self + 1,
+                            c.power.data() + self + 1, fading == nullptr ? nullptr : fading + self + 1,
+                            count - self - 1, rx, ry, rz, params_.alpha, params_.dRef);
+  receivedTotal_[j] = total * (params_.fading ? 1.0 : params_.nakagamiOmega);
+  const double jam = sumReceivedPower(jammerX_.data(), jammerY_.data(), jammerZ_.data(), jammerPower_.data(),
+                                      jammerFading, m, rx, ry, rz, params_.alpha, params_.dRef);
+  receivedJamming_[j] = jam * (params_.fading ? 1.0 : params_.nakagamiOmega);
+  // Links ending at j: their own gain uses this row's fading.
+  for (int k = linksStart_[j]; k < linksStart_[j + 1]; ++k) {
+    const Index i = linksByReceiver_[static_cast<std::size_t>(k)];
+    const auto ti = static_cast<std::size_t>(i);
+    const double d2 = (uavs.row(i) - uavs.row(static_cast<Eigen::Index>(j))).squaredNorm();
+    const double d = std::sqrt(d2);
+    const double mean = params_.nakagamiOmega * pathGainFromSquared(d2, params_.alpha, params_.dRef);
+    const double h = params_.fading ? row[static_cast<std::size_t>(slotInChannel_[ti])] / params_.nakagamiOmega : 1.0;
+    links.distance[ti] = d;
+    links.meanGain[ti] = mean;
+    links.gain[ti] = mean * h;
+  }
+}
+
+void ChannelModel::completeLinks(std::span<const double> power, LinkState& links) const {
+  for (std::size_t i = 0; i < power.size(); ++i) {
     links.power[i] = power[i];
     const Index j = links.receiver[i];
     if (j == kNoIndex) {

@@ -79,6 +79,14 @@ class ChannelModel {
     std::vector<double> x, y, z, power;  // their positions and powers (SoA)
   };
   void gather(const Points& uavs, std::span<const double> power, std::span<const int> channel);
+  // The stages of evaluateWithReceivers, in order.
+  void groupLinksByReceiver(const std::vector<Index>& receiver);
+  void drawFading(std::span<const int> channel, std::size_t jammerCount, Rng& rng);
+  /// R_j, the jamming at j and the gains of the links ending at j; advances
+  /// `nextDraw` past row j's fading.
+  void evaluateReceiverRow(const Points& uavs, std::size_t j, const ChannelMembers& c, std::size_t jammerCount,
+                           std::size_t& nextDraw, LinkState& links);
+  void completeLinks(std::span<const double> power, LinkState& links) const;
 
   ChannelParams params_;
   GammaSampler fadingSampler_;
