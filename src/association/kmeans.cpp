@@ -51,6 +51,89 @@ bool fillEmptyGroups(const Points& points, const Points& centres, std::vector<in
   return true;
 }
 
+// Assignment (ties: lower centre index): each point's label and squared
+// distance to its centre. Returns how many labels changed; adds the squared
+// distances to `objective` in point order.
+int assignToNearest(const Points& points, const Points& centres, std::vector<int>& labels, std::vector<double>& d2,
+                    double& objective) {
+  const auto groups = static_cast<int>(centres.rows());
+  int changed = 0;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    int label = 0;
+    for (int c = 0; c < groups; ++c) {
+      const double value = squaredDistanceTo(points, i, centres, c);
+      if (value < best) {
+        best = value;
+        label = c;
+      }
+    }
+    auto& current = labels[static_cast<std::size_t>(i)];
+    if (current != label) ++changed;
+    current = label;
+    d2[static_cast<std::size_t>(i)] = best;
+    objective += best;
+  }
+  return changed;
+}
+
+// Update: each non-empty group's centre moves to its member mean (`sums` and
+// `counts` keep the members' sums and sizes). Returns how many groups are empty.
+int moveToMeans(const Points& points, const std::vector<int>& labels, Points& centres, Points& sums,
+                std::vector<int>& counts) {
+  sums.setZero();
+  std::fill(counts.begin(), counts.end(), 0);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const int label = labels[static_cast<std::size_t>(i)];
+    sums.row(label) += points.row(i);
+    ++counts[static_cast<std::size_t>(label)];
+  }
+  int empty = 0;
+  for (int c = 0; c < static_cast<int>(centres.rows()); ++c) {
+    if (counts[static_cast<std::size_t>(c)] > 0) {
+      centres.row(c) = sums.row(c) / counts[static_cast<std::size_t>(c)];
+    } else {
+      ++empty;
+    }
+  }
+  return empty;
+}
+
+// scikit-learn's relocation: an empty cluster's centre jumps to the point
+// farthest from its centre, which leaves its old cluster's mean. `far` is
+// scratch of one entry per point.
+void relocateEmpty(const Points& points, const std::vector<int>& labels, const std::vector<double>& d2, Points& centres,
+                   Points& sums, std::vector<int>& counts, std::vector<Index>& far) {
+  std::iota(far.begin(), far.end(), 0);
+  std::stable_sort(far.begin(), far.end(), [&d2](Index a, Index b) {
+    return d2[static_cast<std::size_t>(a)] > d2[static_cast<std::size_t>(b)];
+  });
+  std::size_t next = 0;
+  for (int c = 0; c < static_cast<int>(centres.rows()); ++c) {
+    if (counts[static_cast<std::size_t>(c)] > 0) continue;
+    const Index p = far[next++];
+    const int old = labels[static_cast<std::size_t>(p)];
+    centres.row(c) = points.row(p);
+    sums.row(old) -= points.row(p);
+    if (--counts[static_cast<std::size_t>(old)] > 0) {
+      centres.row(old) = sums.row(old) / counts[static_cast<std::size_t>(old)];
+    }
+  }
+}
+
+// The member mean of each group (every group non-empty); `counts` is scratch.
+Points memberMeans(const Points& points, const std::vector<int>& labels, int groups, std::vector<int>& counts) {
+  Points centres = Points::Zero(groups, 3);
+  std::fill(counts.begin(), counts.end(), 0);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const int label = labels[static_cast<std::size_t>(i)];
+    centres.row(label) += points.row(i);
+    ++counts[static_cast<std::size_t>(label)];
+  }
+  for (int c = 0; c < groups; ++c) centres.row(c) /= counts[static_cast<std::size_t>(c)];
+  return centres;
+}
+
 }  // namespace
 
 LloydResult lloyd(const Points& points, const Points& initialCentres, int maxIterations) {
@@ -67,78 +150,21 @@ LloydResult lloyd(const Points& points, const Points& initialCentres, int maxIte
   int iterations = 0;
   for (int iteration = 1; iteration <= maxIterations; ++iteration) {
     iterations = iteration;
-    // Assignment (ties: lower centre index).
-    int changed = 0;
     double objective = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      double best = std::numeric_limits<double>::infinity();
-      int label = 0;
-      for (int c = 0; c < groups; ++c) {
-        const double value = squaredDistanceTo(points, i, centres, c);
-        if (value < best) {
-          best = value;
-          label = c;
-        }
-      }
-      auto& current = labels[static_cast<std::size_t>(i)];
-      if (current != label) ++changed;
-      current = label;
-      d2[static_cast<std::size_t>(i)] = best;
-      objective += best;
-    }
+    const int changed = assignToNearest(points, centres, labels, d2, objective);
     result.objective.push_back(objective);
     if (changed == 0) {
       result.converged = true;
       break;
     }
-    // Update: member means.
-    sums.setZero();
-    std::fill(counts.begin(), counts.end(), 0);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const int label = labels[static_cast<std::size_t>(i)];
-      sums.row(label) += points.row(i);
-      ++counts[static_cast<std::size_t>(label)];
-    }
-    int empty = 0;
-    for (int c = 0; c < groups; ++c) {
-      if (counts[static_cast<std::size_t>(c)] > 0) {
-        centres.row(c) = sums.row(c) / counts[static_cast<std::size_t>(c)];
-      } else {
-        ++empty;
-      }
-    }
-    if (empty > 0) {
-      // scikit-learn's relocation: an empty cluster's centre jumps to the
-      // point farthest from its centre, which leaves its old cluster's mean.
-      std::iota(far.begin(), far.end(), 0);
-      std::stable_sort(far.begin(), far.end(), [&d2](Index a, Index b) {
-        return d2[static_cast<std::size_t>(a)] > d2[static_cast<std::size_t>(b)];
-      });
-      std::size_t next = 0;
-      for (int c = 0; c < groups; ++c) {
-        if (counts[static_cast<std::size_t>(c)] > 0) continue;
-        const Index p = far[next++];
-        const int old = labels[static_cast<std::size_t>(p)];
-        centres.row(c) = points.row(p);
-        sums.row(old) -= points.row(p);
-        if (--counts[static_cast<std::size_t>(old)] > 0) {
-          centres.row(old) = sums.row(old) / counts[static_cast<std::size_t>(old)];
-        }
-      }
-    }
+    if (moveToMeans(points, labels, centres, sums, counts) > 0)
+      relocateEmpty(points, labels, d2, centres, sums, counts, far);
   }
   // Only with coincident points or no convergence can a group be empty here.
   fillEmptyGroups(points, centres, labels, groups);
+  result.clustering.centres = memberMeans(points, labels, groups, counts);
   result.clustering.labels = std::move(labels);
   result.clustering.iterations = iterations;
-  result.clustering.centres = Points::Zero(groups, 3);
-  std::fill(counts.begin(), counts.end(), 0);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const int label = result.clustering.labels[static_cast<std::size_t>(i)];
-    result.clustering.centres.row(label) += points.row(i);
-    ++counts[static_cast<std::size_t>(label)];
-  }
-  for (int c = 0; c < groups; ++c) result.clustering.centres.row(c) /= counts[static_cast<std::size_t>(c)];
   return result;
 }
 
