@@ -18,8 +18,10 @@ std::filesystem::path sweepRunDirectory(const std::filesystem::path& out, const 
   return out / scenario / ("seed-" + std::to_string(seed));
 }
 
-SweepResult runSweep(const std::vector<config::ScenarioConfig>& scenarios, const std::vector<std::uint64_t>& seeds,
-                     const std::filesystem::path& out, const SweepOptions& options) {
+namespace {
+
+// Scenario names name the output folders, so they must be unique.
+void checkUniqueNames(const std::vector<config::ScenarioConfig>& scenarios) {
   std::set<std::string> names;
   for (const auto& scenario : scenarios) {
     if (!names.insert(scenario.name).second) {
@@ -27,11 +29,16 @@ SweepResult runSweep(const std::vector<config::ScenarioConfig>& scenarios, const
                                   "'; names must be unique (they name the output folders)");
     }
   }
-  // A folder's finished runs are resumed only for the configuration that
-  // made them: each scenario folder keeps the resolved config it was run
-  // with (its top-level seed blanked: a sweep sets the seeds), and a
-  // different one, or runs without a stamp, are refused rather than mixed
-  // in. Every folder is checked before any stamp is written.
+}
+
+// A folder's finished runs are resumed only for the configuration that
+// made them: each scenario folder keeps the resolved config it was run
+// with (its top-level seed blanked: a sweep sets the seeds), and a
+// different one, or runs without a stamp, are refused rather than mixed
+// in. Every folder is checked before any stamp is written. Returns the
+// stamps, one per scenario.
+std::vector<std::string> checkStamps(const std::vector<config::ScenarioConfig>& scenarios,
+                                     const std::filesystem::path& out) {
   std::vector<std::string> stamps;
   for (const auto& scenario : scenarios) {
     config::ScenarioConfig unseeded = scenario;
@@ -53,12 +60,42 @@ SweepResult runSweep(const std::vector<config::ScenarioConfig>& scenarios, const
                                   "choose another --out or delete that folder");
     }
   }
+  return stamps;
+}
+
+void writeStamps(const std::vector<config::ScenarioConfig>& scenarios, const std::vector<std::string>& stamps,
+                 const std::filesystem::path& out) {
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     const auto stamp = out / scenarios[k].name / "sweep-config.yaml";
     if (std::filesystem::exists(stamp)) continue;
     std::filesystem::create_directories(stamp.parent_path());
     io::writeFileAtomically(stamp, stamps[k]);
   }
+}
+
+// One run of the sweep into `directory`, or its summary read back when the
+// run has finished before (`resumed` tells which).
+RunSummary runOrResume(const Engine& engine, const std::filesystem::path& directory, std::uint64_t seed,
+                       const SweepOptions& options, bool& resumed) {
+  resumed = std::filesystem::exists(directory / "summary.json");
+  if (resumed) {
+    std::ifstream in(directory / "summary.json");
+    return summaryFromJson(nlohmann::json::parse(in));
+  }
+  RunOptions runOptions;
+  runOptions.seed = seed;
+  runOptions.recordTrajectories = options.recordTrajectories;
+  const RunResult run = engine.run(runOptions);
+  writeRun(directory, run);
+  return run.summary;
+}
+
+}  // namespace
+
+SweepResult runSweep(const std::vector<config::ScenarioConfig>& scenarios, const std::vector<std::uint64_t>& seeds,
+                     const std::filesystem::path& out, const SweepOptions& options) {
+  checkUniqueNames(scenarios);
+  writeStamps(scenarios, checkStamps(scenarios, out), out);
   std::vector<Engine> engines;
   engines.reserve(scenarios.size());
   for (const auto& scenario : scenarios) engines.emplace_back(Scenario(scenario));
@@ -76,22 +113,9 @@ SweepResult runSweep(const std::vector<config::ScenarioConfig>& scenarios, const
     const auto k = static_cast<std::size_t>(job) / seeds.size();
     const auto j = static_cast<std::size_t>(job) % seeds.size();
     try {
-      const auto directory = sweepRunDirectory(out, scenarios[k].name, seeds[j]);
       bool wasResumed = false;
-      RunSummary summary;
-      if (std::filesystem::exists(directory / "summary.json")) {
-        std::ifstream in(directory / "summary.json");
-        summary = summaryFromJson(nlohmann::json::parse(in));
-        wasResumed = true;
-      } else {
-        RunOptions runOptions;
-        runOptions.seed = seeds[j];
-        runOptions.recordTrajectories = options.recordTrajectories;
-        const RunResult run = engines[k].run(runOptions);
-        writeRun(directory, run);
-        summary = run.summary;
-      }
-      result.summaries[k][j] = summary;
+      result.summaries[k][j] =
+          runOrResume(engines[k], sweepRunDirectory(out, scenarios[k].name, seeds[j]), seeds[j], options, wasResumed);
 #pragma omp critical(sweep_progress)
       {
         ++done;
