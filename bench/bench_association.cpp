@@ -1,7 +1,7 @@
 // Association benchmarks: CETA, k-means, FCM at N = 100 and N = 10 000
 // (M = 5, the clustered deployment of SPEC §1 scaled to N UAVs, and a uniform
 // box), and the whole 1000-deployment Table III (five settings + metrics).
-// Goals (issue 3): CETA at N = 10 000 under 0.5 s, Table III under 2 s, one core.
+// Targets: CETA at N = 10 000 under 0.5 s, Table III under 2 s, one core.
 // Write results with --benchmark_out=bench/results/association-<machine>.csv --benchmark_out_format=csv.
 #include "swarmtrack/association/ceta.hpp"
 #include "swarmtrack/association/comparison.hpp"

@@ -177,14 +177,14 @@ TEST(CliSweep, ResultsDoNotDependOnThreadsAndResume) {
       runCli("sweep '" + (dir / "small.yaml").string() + "' --seeds 1..3 --out '" + (dir / "t1").string() + "'", dir);
   EXPECT_EQ(mixed.exitCode, 2) << mixed.err;
   EXPECT_NE(mixed.err.find("different configuration"), std::string::npos) << mixed.err;
-  // Runs without a stamp (an older build's) are not resumed either, and nothing is written.
-  std::filesystem::create_directories(dir / "legacy" / "small" / "seed-1");
-  const auto legacy = runCli("sweep '" + data("small.yaml") + "' '" + data("small-fpc.yaml") +
-                                 "' --seeds 1..2 --out '" + (dir / "legacy").string() + "'",
-                             dir);
-  EXPECT_EQ(legacy.exitCode, 2) << legacy.err;
-  EXPECT_NE(legacy.err.find("without a sweep-config.yaml"), std::string::npos) << legacy.err;
-  EXPECT_FALSE(std::filesystem::exists(dir / "legacy" / "small-fpc"));
+  // Runs without a stamp (their configuration unknown) are not resumed either, and nothing is written.
+  std::filesystem::create_directories(dir / "unstamped" / "small" / "seed-1");
+  const auto unstamped = runCli("sweep '" + data("small.yaml") + "' '" + data("small-fpc.yaml") +
+                                    "' --seeds 1..2 --out '" + (dir / "unstamped").string() + "'",
+                                dir);
+  EXPECT_EQ(unstamped.exitCode, 2) << unstamped.err;
+  EXPECT_NE(unstamped.err.find("without a sweep-config.yaml"), std::string::npos) << unstamped.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "unstamped" / "small-fpc"));
 }
 
 TEST(CliSweep, BadSeedRangeIsBadInput) {

@@ -1,4 +1,4 @@
-// The reproduction targets of issue 6 through the CLI, in their --quick form:
+// The reproduction targets (SPEC §7) through the CLI, in their --quick form:
 // they must run, write their data, figure and report fragment.
 #include "cli_runner.hpp"
 
