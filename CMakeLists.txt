@@ -60,10 +60,6 @@ if(ompl_FOUND OR OMPL_FOUND)
   target_link_libraries(swarmtrack_lib PRIVATE ${OMPL_LIBRARIES})
   target_compile_definitions(swarmtrack_lib PUBLIC SWARMTRACK_HAVE_OMPL=1)
 endif()
-target_compile_definitions(swarmtrack_lib PUBLIC
-  SWARMTRACK_PYTHON="${SWARMTRACK_PYTHON}"
-  SWARMTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
 # The CLI and the experiment drivers (one file per reproduction target, SPEC §7).
 file(GLOB SWARMTRACK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/experiments/*.cpp)
 add_executable(swarmtrack ${SWARMTRACK_APP_SOURCES})
@@ -81,3 +77,8 @@ endif()
 
 # The vector-maths kernels only: fast-math is what makes glibc declare its SIMD log.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/vector_math.cpp ${PROJECT_SOURCE_DIR}/src/channel/gain_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-ffp-contract=fast")
+
+# The experiment drivers find scenarios/, python/ and docs/ in the source tree and run plots with this Python.
+target_compile_definitions(swarmtrack PRIVATE
+  SWARMTRACK_PYTHON="${SWARMTRACK_PYTHON}"
+  SWARMTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,7 +13,9 @@ foreach(dir ${SWARMTRACK_TEST_DIRS})
       target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
       target_compile_definitions(test_${module} PRIVATE
         SWARMTRACK_CLI="$<TARGET_FILE:swarmtrack>"
-        SWARMTRACK_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+        SWARMTRACK_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+        SWARMTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        SWARMTRACK_PYTHON="${SWARMTRACK_PYTHON}")
       add_dependencies(test_${module} swarmtrack)
       gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
     endif()
