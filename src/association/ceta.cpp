@@ -2,13 +2,14 @@
 // for the quantile rule, the tie rules and the search structures.
 #include "swarmtrack/association/ceta.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
-#include <stdexcept>
 
 namespace swarmtrack {
 
@@ -235,7 +236,7 @@ void cellListPeaks(const Points& points, double dc, double threshold, TieRule ti
 
 double cutoffDistance(const Points& points, double quantile, int exactLimit, int samples, Rng& rng) {
   const Eigen::Index n = points.rows();
-  if (n < 2) throw std::invalid_argument("cutoffDistance: needs at least 2 points");
+  SWARMTRACK_CHECK(n >= 2, "cutoffDistance: needs at least 2 points");
   const double* x = points.col(0).data();
   const double* y = points.col(1).data();
   const double* z = points.col(2).data();
@@ -285,9 +286,7 @@ DensityPeaks densityPeaks(const Points& points, double dc, TieRule ties, PeakSea
 }
 
 std::vector<int> selectCentres(const std::vector<double>& eta, int groups) {
-  if (groups < 1 || static_cast<std::size_t>(groups) > eta.size()) {
-    throw std::invalid_argument("selectCentres: need 1 <= M <= N");
-  }
+  SWARMTRACK_CHECK(groups >= 1 && static_cast<std::size_t>(groups) <= eta.size(), "selectCentres: need 1 <= M <= N");
   std::vector<int> order(eta.size());
   std::iota(order.begin(), order.end(), 0);
   std::partial_sort(order.begin(), order.begin() + groups, order.end(), [&eta](int a, int b) {
@@ -310,7 +309,7 @@ Clustering CetaClusterer::cluster(const Points& uavs, int groups, Rng& rng) cons
 Clustering CetaClusterer::cluster(const Points& uavs, int groups, Rng& rng, DensityPeaks& peaks,
                                   std::vector<int>& centreUavs) const {
   const Eigen::Index n = uavs.rows();
-  if (groups < 1 || groups > n) throw std::invalid_argument("ceta: need 1 <= M <= N");
+  SWARMTRACK_CHECK(groups >= 1 && groups <= n, "ceta: need 1 <= M <= N");
   const double dc =
       n >= 2 ? cutoffDistance(uavs, config_.dc_quantile, config_.exact_quantile_limit, config_.quantile_samples, rng)
              : 0.0;

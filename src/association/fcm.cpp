@@ -1,9 +1,10 @@
 // Fuzzy c-means baseline of Table III (paper §IV-A, ref. [04]).
 #include "swarmtrack/association/fcm.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace swarmtrack {
 
@@ -49,8 +50,8 @@ FuzzyResult fuzzyCmeans(const Points& points, Eigen::MatrixXd memberships, doubl
                         int maxIterations) {
   const Eigen::Index n = points.rows();
   const Eigen::Index groups = memberships.cols();
-  if (memberships.rows() != n || groups < 1) throw std::invalid_argument("fcm: memberships must be N x M, M >= 1");
-  if (!(fuzzifier > 1.0)) throw std::invalid_argument("fcm: fuzzifier must exceed 1");
+  SWARMTRACK_CHECK(memberships.rows() == n && groups >= 1, "fcm: memberships must be N x M, M >= 1");
+  SWARMTRACK_CHECK(fuzzifier > 1.0, "fcm: fuzzifier must exceed 1");
   FuzzyResult result;
   Eigen::MatrixXd& u = memberships;
   Eigen::MatrixXd weights(n, groups);
@@ -122,11 +123,11 @@ int hardLabels(const Eigen::MatrixXd& memberships, std::vector<int>& labels) {
 }
 
 FcmClusterer::FcmClusterer(config::FcmConfig config) : config_(std::move(config)) {
-  if (!(config_.fuzzifier > 1.0)) throw std::invalid_argument("fcm.fuzzifier must exceed 1");
+  SWARMTRACK_CHECK(config_.fuzzifier > 1.0, "fcm.fuzzifier must exceed 1");
 }
 
 Clustering FcmClusterer::cluster(const Points& uavs, int groups, Rng& rng) const {
-  if (groups < 1 || groups > uavs.rows()) throw std::invalid_argument("fcm: need 1 <= M <= N");
+  SWARMTRACK_CHECK(groups >= 1 && groups <= uavs.rows(), "fcm: need 1 <= M <= N");
   FuzzyResult fuzzy = fuzzyCmeans(uavs, randomMemberships(static_cast<int>(uavs.rows()), groups, rng),
                                   config_.fuzzifier, config_.tolerance, config_.max_iterations);
   Clustering result;

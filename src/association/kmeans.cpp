@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <stdexcept>
 
 namespace swarmtrack {
 
@@ -21,7 +20,7 @@ inline double squaredDistanceTo(const Points& points, Eigen::Index i, const Poin
 }
 
 void checkArguments(const Points& points, int groups, const char* who) {
-  if (groups < 1 || groups > points.rows()) throw std::invalid_argument(std::string(who) + ": need 1 <= M <= N");
+  SWARMTRACK_CHECK(groups >= 1 && groups <= points.rows(), std::string(who) + ": need 1 <= M <= N");
 }
 
 // Moves the points farthest from their centres (from groups with more than
@@ -170,7 +169,7 @@ LloydResult lloyd(const Points& points, const Points& initialCentres, int maxIte
 
 Points kmeansPlusPlusCentres(const Points& points, int groups, Rng& rng, int localTrials) {
   checkArguments(points, groups, "kmeans++");
-  if (localTrials < 0) throw std::invalid_argument("kmeans++: local trials must be >= 0");
+  SWARMTRACK_CHECK(localTrials >= 0, "kmeans++: local trials must be >= 0");
   const int trials = localTrials > 0 ? localTrials : 2 + static_cast<int>(std::log(static_cast<double>(groups)));
   const Eigen::Index n = points.rows();
   const auto un = static_cast<std::size_t>(n);

@@ -2,10 +2,10 @@
 #include "swarmtrack/association/matching.hpp"
 
 #include "swarmtrack/association/clusterer.hpp"
+#include "swarmtrack/core/check.hpp"
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 namespace swarmtrack {
 
@@ -14,8 +14,8 @@ Matching hungarian(const Eigen::MatrixXd& cost) {
   // O(R^2 C) form); 1-based arrays, column 0 is the virtual start.
   const auto rows = static_cast<int>(cost.rows());
   const auto cols = static_cast<int>(cost.cols());
-  if (rows > cols) throw std::invalid_argument("hungarian: more rows than columns");
-  if (!cost.allFinite()) throw std::invalid_argument("hungarian: costs must be finite");
+  SWARMTRACK_CHECK(rows <= cols, "hungarian: more rows than columns");
+  SWARMTRACK_CHECK(cost.allFinite(), "hungarian: costs must be finite");
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double> u(static_cast<std::size_t>(rows) + 1, 0.0);
   std::vector<double> v(static_cast<std::size_t>(cols) + 1, 0.0);
@@ -72,7 +72,7 @@ Matching hungarian(const Eigen::MatrixXd& cost) {
 }
 
 Matching nearestColumns(const Eigen::MatrixXd& cost) {
-  if (cost.cols() < 1) throw std::invalid_argument("nearest: no columns");
+  SWARMTRACK_CHECK(cost.cols() >= 1, "nearest: no columns");
   Matching result;
   result.columnOfRow.resize(static_cast<std::size_t>(cost.rows()));
   for (Eigen::Index i = 0; i < cost.rows(); ++i) {
@@ -92,14 +92,14 @@ Eigen::MatrixXd distanceMatrix(const Points& a, const Points& b) {
 std::vector<int> groupSizes(const std::vector<int>& labels, int groups) {
   std::vector<int> sizes(static_cast<std::size_t>(groups), 0);
   for (int label : labels) {
-    if (label < 0 || label >= groups) throw std::invalid_argument("label outside 0..M-1");
+    SWARMTRACK_CHECK(label >= 0 && label < groups, "label outside 0..M-1");
     ++sizes[static_cast<std::size_t>(label)];
   }
   return sizes;
 }
 
 Points centroidsOf(const Points& points, const std::vector<int>& labels, int groups) {
-  if (static_cast<Eigen::Index>(labels.size()) != points.rows()) throw std::invalid_argument("one label per point");
+  SWARMTRACK_CHECK(static_cast<Eigen::Index>(labels.size()) == points.rows(), "centroids: one label per point");
   const std::vector<int> sizes = groupSizes(labels, groups);
   Points centroids = Points::Zero(groups, 3);
   for (Eigen::Index i = 0; i < points.rows(); ++i) centroids.row(labels[static_cast<std::size_t>(i)]) += points.row(i);
@@ -132,7 +132,7 @@ bool useNearest(const config::AssociationConfig& config) { return config.match =
 Association associate(const Clusterer& clusterer, const config::AssociationConfig& config, const Points& uavs,
                       const Points& targets, Rng& rng) {
   const auto groups = static_cast<int>(targets.rows());
-  if (groups < 1) throw std::invalid_argument("associate: no targets");
+  SWARMTRACK_CHECK(groups >= 1, "associate: no targets");
   const bool nearest = useNearest(config);
   Clustering clustering = clusterer.cluster(uavs, groups, rng);
   Association result;
@@ -152,7 +152,7 @@ bool reassociationNeeded(const Association& current, const config::AssociationCo
   const bool nearest = useNearest(config);
   if (config.every_step) return true;
   const auto groups = static_cast<int>(current.targetOfSubswarm.size());
-  if (targets.rows() != groups) throw std::invalid_argument("reassociationNeeded: one target per sub-swarm expected");
+  SWARMTRACK_CHECK(targets.rows() == groups, "reassociationNeeded: one target per sub-swarm expected");
   const Eigen::MatrixXd cost = matchingCost(uavs, current.subswarm, groups, targets);
   // Ties are not a reason to re-associate: require a gain above round-off.
   constexpr double kRelativeTolerance = 1e-9;

@@ -2,11 +2,11 @@
 #include "swarmtrack/association/metrics.hpp"
 
 #include "swarmtrack/association/matching.hpp"
+#include "swarmtrack/core/check.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 namespace swarmtrack {
 
@@ -22,7 +22,7 @@ double sumSquaredErrors(const Points& points, const std::vector<int>& labels, in
 std::vector<double> silhouetteSamples(const Points& points, const std::vector<int>& labels, int groups) {
   const Eigen::Index n = points.rows();
   const std::vector<int> sizes = groupSizes(labels, groups);
-  if (static_cast<Eigen::Index>(labels.size()) != n) throw std::invalid_argument("one label per point");
+  SWARMTRACK_CHECK(static_cast<Eigen::Index>(labels.size()) == n, "silhouette: one label per point");
   // sums(k, i): summed distance from point i to the members of group k (one pass over pairs).
   Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(groups, n);
   const double* x = points.col(0).data();
@@ -60,9 +60,7 @@ std::vector<double> silhouetteSamples(const Points& points, const std::vector<in
 double silhouetteScore(const Points& points, const std::vector<int>& labels, int groups) {
   const std::vector<int> sizes = groupSizes(labels, groups);
   const auto used = std::count_if(sizes.begin(), sizes.end(), [](int size) { return size > 0; });
-  if (used < 2 || used > points.rows() - 1) {
-    throw std::invalid_argument("silhouette: needs 2 <= non-empty groups <= N - 1");
-  }
+  SWARMTRACK_CHECK(used >= 2 && used <= points.rows() - 1, "silhouette: needs 2 <= non-empty groups <= N - 1");
   const std::vector<double> s = silhouetteSamples(points, labels, groups);
   double total = 0.0;
   for (double value : s) total += value;

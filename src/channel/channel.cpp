@@ -1,11 +1,12 @@
 #include "swarmtrack/channel/channel.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <nanoflann.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <string>
 
 namespace swarmtrack {
@@ -41,9 +42,7 @@ int channelCount(const ChannelParams& params, int subswarms) { return params.per
 
 std::vector<int> channelLabels(const ChannelParams& params, std::span<const int> subswarm, std::size_t uavCount) {
   if (!params.perSubswarm) return std::vector<int>(uavCount, 0);
-  if (subswarm.size() != uavCount) {
-    throw std::invalid_argument("channel plan per_subswarm needs a sub-swarm label for every UAV");
-  }
+  SWARMTRACK_CHECK(subswarm.size() == uavCount, "channel plan per_subswarm needs a sub-swarm label for every UAV");
   return std::vector<int>(subswarm.begin(), subswarm.end());
 }
 
@@ -174,18 +173,17 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
 
 void findReceivers(const Points& uavs, std::span<const int> channel, std::vector<Index>& receiver) {
   const auto n = static_cast<std::size_t>(uavs.rows());
-  if (channel.size() != n) throw std::invalid_argument("findReceivers: one channel label per UAV needed");
+  SWARMTRACK_CHECK(channel.size() == n, "findReceivers: one channel label per UAV needed");
   for (std::size_t i = 0; i < n; ++i) {
     const auto row = static_cast<Eigen::Index>(i);
-    if (!std::isfinite(uavs(row, 0)) || !std::isfinite(uavs(row, 1)) || !std::isfinite(uavs(row, 2))) {
-      throw std::invalid_argument("findReceivers: UAV " + std::to_string(i) + " is not at a finite position");
-    }
+    SWARMTRACK_CHECK(std::isfinite(uavs(row, 0)) && std::isfinite(uavs(row, 1)) && std::isfinite(uavs(row, 2)),
+                     "findReceivers: UAV " + std::to_string(i) + " is not at a finite position");
   }
   receiver.assign(n, kNoIndex);
   const int channels = n == 0 ? 0 : *std::max_element(channel.begin(), channel.end()) + 1;
   std::vector<std::vector<Index>> members(static_cast<std::size_t>(std::max(channels, 0)));
   for (std::size_t i = 0; i < n; ++i) {
-    if (channel[i] < 0) throw std::invalid_argument("findReceivers: negative channel label");
+    SWARMTRACK_CHECK(channel[i] >= 0, "findReceivers: negative channel label");
     members[static_cast<std::size_t>(channel[i])].push_back(static_cast<Index>(i));
   }
   for (const auto& group : members) nearestWithin(uavs, group, receiver);
@@ -228,10 +226,9 @@ void ChannelModel::evaluate(const Points& uavs, const Points& jammers, std::span
 void ChannelModel::evaluateWithReceivers(const Points& uavs, const Points& jammers, std::span<const double> power,
                                          std::span<const int> channel, Rng& rng, LinkState& links) {
   const auto n = static_cast<std::size_t>(uavs.rows());
-  if (power.size() != n || channel.size() != n) {
-    throw std::invalid_argument("ChannelModel: one power and one channel label per UAV needed");
-  }
-  if (links.receiver.size() != n) throw std::invalid_argument("ChannelModel: receivers not set");
+  SWARMTRACK_CHECK(power.size() == n && channel.size() == n,
+                   "ChannelModel: one power and one channel label per UAV needed");
+  SWARMTRACK_CHECK(links.receiver.size() == n, "ChannelModel: receivers not set");
   if (links.distance.size() != n) {  // allocate only when N changes; keep the receivers
     std::vector<Index> receivers = std::move(links.receiver);
     links.resize(n);

@@ -1,17 +1,18 @@
 #include "swarmtrack/channel/mean_field.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace swarmtrack {
 
 namespace {
 
 struct ChannelView {
-  std::vector<Index> members;                 // UAVs on the channel
-  std::vector<double> x, y, z, unitPower;     // SoA, unit power
-  std::vector<int> population;                // per label
+  std::vector<Index> members;              // UAVs on the channel
+  std::vector<double> x, y, z, unitPower;  // SoA, unit power
+  std::vector<int> population;             // per label
 };
 
 // Members of the channel a link's receiver sits on, in SoA form.
@@ -56,12 +57,13 @@ bool selected(std::span<const int> channel, std::size_t i, int channelId) {
 MeanFieldGains exactMeanGains(const Points& uavs, const Points& jammers, std::span<const Index> receiver,
                               std::span<const int> channel, int channelId, const ChannelParams& params) {
   const auto n = static_cast<std::size_t>(uavs.rows());
-  if (receiver.size() != n || channel.size() != n) throw std::invalid_argument("exactMeanGains: size mismatch");
+  SWARMTRACK_CHECK(receiver.size() == n && channel.size() == n, "exactMeanGains: size mismatch");
   const std::vector<int> population = populations(channel);
   const auto m = static_cast<double>(jammers.rows());
   MeanFieldGains result;
   if (channelId >= 0) {
-    result.population = channelId < static_cast<int>(population.size()) ? population[static_cast<std::size_t>(channelId)] : 0;
+    result.population =
+        channelId < static_cast<int>(population.size()) ? population[static_cast<std::size_t>(channelId)] : 0;
   } else {
     result.population = population.empty() ? 0 : *std::max_element(population.begin(), population.end());
   }
@@ -87,8 +89,8 @@ MeanFieldGains exactMeanGains(const Points& uavs, const Points& jammers, std::sp
                                         view.members.size(), rx, ry, rz, params.alpha, params.dRef);
     // Remove the receiver itself (clamped to d_ref) and the link's own transmitter.
     const double self = pathGain(0.0, params.alpha, params.dRef);
-    const double own =
-        pathGainFromSquared((uavs.row(static_cast<Eigen::Index>(i)) - uavs.row(j)).squaredNorm(), params.alpha, params.dRef);
+    const double own = pathGainFromSquared((uavs.row(static_cast<Eigen::Index>(i)) - uavs.row(j)).squaredNorm(),
+                                           params.alpha, params.dRef);
     const double interferers = std::max(0.0, all - self - own);
     if (nc > 2) sumUav += params.nakagamiOmega * interferers / (nc - 2);
     if (m > 0) {
@@ -115,8 +117,8 @@ MeanGainEstimate estimateMeanGains(const Points& uavs, const Points& jammers, st
                                    std::span<const int> channel, int channelId, const ChannelParams& params,
                                    double probePower1, double probePower2, int probes, Rng& rng) {
   const auto n = static_cast<std::size_t>(uavs.rows());
-  if (receiver.size() != n || channel.size() != n) throw std::invalid_argument("estimateMeanGains: size mismatch");
-  if (probePower1 == probePower2) throw std::invalid_argument("estimateMeanGains: probe powers must differ");
+  SWARMTRACK_CHECK(receiver.size() == n && channel.size() == n, "estimateMeanGains: size mismatch");
+  SWARMTRACK_CHECK(probePower1 != probePower2, "estimateMeanGains: probe powers must differ");
   const std::vector<int> population = populations(channel);
   const auto m = static_cast<std::size_t>(jammers.rows());
   const GammaSampler sampler(params.nakagamiM, params.nakagamiOmega / params.nakagamiM);
@@ -137,11 +139,13 @@ MeanGainEstimate estimateMeanGains(const Points& uavs, const Points& jammers, st
     for (std::size_t k = 0; k < n; ++k) {
       if (channel[k] != channel[i] || static_cast<Eigen::Index>(k) == j) continue;
       if (k == i) ownSlot = uavGain.size();
-      uavGain.push_back(pathGain((uavs.row(static_cast<Eigen::Index>(k)) - uavs.row(j)).norm(), params.alpha, params.dRef));
+      uavGain.push_back(
+          pathGain((uavs.row(static_cast<Eigen::Index>(k)) - uavs.row(j)).norm(), params.alpha, params.dRef));
     }
     std::vector<double> jamGain(m);
     for (std::size_t k = 0; k < m; ++k) {
-      jamGain[k] = pathGain((jammers.row(static_cast<Eigen::Index>(k)) - uavs.row(j)).norm(), params.alpha, params.dRef);
+      jamGain[k] =
+          pathGain((jammers.row(static_cast<Eigen::Index>(k)) - uavs.row(j)).norm(), params.alpha, params.dRef);
     }
     fading.resize(uavGain.size());
     // One probe: every UAV at p, jammers at p^J; returns received power minus
@@ -157,7 +161,8 @@ MeanGainEstimate estimateMeanGains(const Points& uavs, const Points& jammers, st
         if (k == ownSlot) continue;
         uavSum += (params.fading ? fading[k] : params.nakagamiOmega) * uavGain[k];
       }
-      for (std::size_t k = 0; k < m; ++k) jamSum += (params.fading ? jammerFading[k] : params.nakagamiOmega) * jamGain[k];
+      for (std::size_t k = 0; k < m; ++k)
+        jamSum += (params.fading ? jammerFading[k] : params.nakagamiOmega) * jamGain[k];
       return p * uavSum + pJ * jamSum;
     };
     double estimateUav = 0.0;
@@ -186,8 +191,9 @@ MeanGainEstimate estimateMeanGains(const Points& uavs, const Points& jammers, st
   const MeanFieldGains exact = exactMeanGains(uavs, jammers, receiver, channel, channelId, params);
   estimate.relativeErrorUav =
       exact.meanGainUav > 0.0 ? std::abs(estimate.meanGainUav - exact.meanGainUav) / exact.meanGainUav : 0.0;
-  estimate.relativeErrorJammer =
-      exact.meanGainJammer > 0.0 ? std::abs(estimate.meanGainJammer - exact.meanGainJammer) / exact.meanGainJammer : 0.0;
+  estimate.relativeErrorJammer = exact.meanGainJammer > 0.0
+                                     ? std::abs(estimate.meanGainJammer - exact.meanGainJammer) / exact.meanGainJammer
+                                     : 0.0;
   return estimate;
 }
 

@@ -1,12 +1,12 @@
 #include "swarmtrack/core/distributions.hpp"
 
+#include "swarmtrack/core/check.hpp"
 #include "swarmtrack/core/wide_rng.hpp"
 
 #include "swarmtrack/core/vector_math.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 namespace swarmtrack {
@@ -18,10 +18,9 @@ constexpr int kMaxProductShape = 16;
 }  // namespace
 
 GammaSampler::GammaSampler(double shape, double scale) : shape_(shape), scale_(scale) {
-  if (!(shape > 0.0) || !std::isfinite(shape) || !(scale > 0.0) || !std::isfinite(scale)) {
-    throw std::invalid_argument("GammaSampler: shape and scale must be positive and finite, got shape=" +
-                                std::to_string(shape) + " scale=" + std::to_string(scale));
-  }
+  SWARMTRACK_CHECK(shape > 0.0 && std::isfinite(shape) && scale > 0.0 && std::isfinite(scale),
+                   "GammaSampler: shape and scale must be positive and finite, got shape=" + std::to_string(shape) +
+                       " scale=" + std::to_string(scale));
   const double rounded = std::round(shape);
   if (rounded == shape && rounded >= 1.0 && rounded <= kMaxProductShape) {
     integerShape_ = static_cast<int>(rounded);

@@ -1,15 +1,16 @@
 #include "swarmtrack/engine/sweep.hpp"
 
+#include "swarmtrack/core/config/archive.hpp"
 #include "swarmtrack/engine/run_output.hpp"
 #include "swarmtrack/io/output.hpp"
 
 #include <omp.h>
 
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <stdexcept>
 
 namespace swarmtrack {
 
@@ -25,8 +26,8 @@ void checkUniqueNames(const std::vector<config::ScenarioConfig>& scenarios) {
   std::set<std::string> names;
   for (const auto& scenario : scenarios) {
     if (!names.insert(scenario.name).second) {
-      throw std::invalid_argument("sweep: two scenarios are both named '" + scenario.name +
-                                  "'; names must be unique (they name the output folders)");
+      throw config::ConfigError("sweep: two scenarios are both named '" + scenario.name +
+                                "'; names must be unique (they name the output folders)");
     }
   }
 }
@@ -51,13 +52,13 @@ std::vector<std::string> checkStamps(const std::vector<config::ScenarioConfig>& 
       std::stringstream previous;
       previous << in.rdbuf();
       if (previous.str() != stamps.back()) {
-        throw std::invalid_argument("sweep: " + folder.string() + " holds runs of a different configuration of '" +
-                                    scenario.name + "'; choose another --out or delete that folder");
+        throw config::ConfigError("sweep: " + folder.string() + " holds runs of a different configuration of '" +
+                                  scenario.name + "'; choose another --out or delete that folder");
       }
     } else if (std::filesystem::exists(folder) && !std::filesystem::is_empty(folder)) {
-      throw std::invalid_argument("sweep: " + folder.string() +
-                                  " holds runs without a sweep-config.yaml (their configuration is unknown); "
-                                  "choose another --out or delete that folder");
+      throw config::ConfigError("sweep: " + folder.string() +
+                                " holds runs without a sweep-config.yaml (their configuration is unknown); "
+                                "choose another --out or delete that folder");
     }
   }
   return stamps;
@@ -68,8 +69,7 @@ void writeStamps(const std::vector<config::ScenarioConfig>& scenarios, const std
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     const auto stamp = out / scenarios[k].name / "sweep-config.yaml";
     if (std::filesystem::exists(stamp)) continue;
-    std::filesystem::create_directories(stamp.parent_path());
-    io::writeFileAtomically(stamp, stamps[k]);
+    io::writeFileAtomically(stamp, stamps[k]);  // creates the folder
   }
 }
 
@@ -105,7 +105,7 @@ SweepResult runSweep(const std::vector<config::ScenarioConfig>& scenarios, const
   const int total = static_cast<int>(scenarios.size() * seeds.size());
   int done = 0;
   int resumed = 0;
-  std::string failure;
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(total));
   // Jobs are independent; each writes only its own folder and its own slot of
   // `result`, so the outcome does not depend on the thread count or order.
 #pragma omp parallel for schedule(dynamic, 1) num_threads(options.threads)
@@ -122,12 +122,15 @@ SweepResult runSweep(const std::vector<config::ScenarioConfig>& scenarios, const
         if (wasResumed) ++resumed;
         if (options.progress) options.progress(done, total, resumed);
       }
-    } catch (const std::exception& error) {
-#pragma omp critical(sweep_failure)
-      failure = error.what();
+    } catch (...) {
+      failures[static_cast<std::size_t>(job)] = std::current_exception();
     }
   }
-  if (!failure.empty()) throw std::runtime_error("sweep: " + failure);
+  // The first failed job's own exception, so its kind (bad input or a bug) is
+  // kept and the report does not depend on the threads.
+  for (const auto& failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
   result.resumed = resumed;
   return result;
 }

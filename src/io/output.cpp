@@ -1,5 +1,6 @@
 #include "swarmtrack/io/output.hpp"
 
+#include "swarmtrack/core/check.hpp"
 #include "swarmtrack/core/config/archive.hpp"
 
 #include <unistd.h>
@@ -13,12 +14,16 @@ namespace swarmtrack::io {
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
   std::error_code error;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), error);
-  if (error) throw std::runtime_error("cannot create directory " + path.parent_path().string() + ": " + error.message());
+  // Where the outputs go is the user's choice (--out), so a path that cannot be
+  // a directory or file there is bad input.
+  if (error) {
+    throw config::ConfigError("cannot create directory " + path.parent_path().string() + ": " + error.message());
+  }
   std::filesystem::path temporary = path;
   temporary += ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+    if (!out) throw config::ConfigError("cannot write " + temporary.string());
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
@@ -35,9 +40,8 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
 
 namespace {
 void checkFinite(const nlohmann::json& value, const std::string& where) {
-  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
-    throw std::invalid_argument("non-finite number in output at " + where);
-  }
+  SWARMTRACK_CHECK(!value.is_number_float() || std::isfinite(value.get<double>()),
+                   "non-finite number in output at " + where);
   if (value.is_object()) {
     for (auto it = value.begin(); it != value.end(); ++it) checkFinite(it.value(), where + "/" + it.key());
   } else if (value.is_array()) {
@@ -63,14 +67,14 @@ CsvTable& CsvTable::row(const std::vector<double>& values) {
   std::vector<std::string> cells;
   cells.reserve(values.size());
   for (double v : values) {
-    if (!std::isfinite(v)) throw std::invalid_argument("non-finite number in CSV row");
+    SWARMTRACK_CHECK(std::isfinite(v), "non-finite number in CSV row");
     cells.push_back(formatCell(v));
   }
   return rowText(cells);
 }
 
 CsvTable& CsvTable::rowText(const std::vector<std::string>& cells) {
-  if (cells.size() != columns_) throw std::invalid_argument("CSV row has the wrong number of cells");
+  SWARMTRACK_CHECK(cells.size() == columns_, "CSV row has the wrong number of cells");
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (i > 0) text_ += ',';
     text_ += cells[i];

@@ -1,18 +1,18 @@
 #include "swarmtrack/world/cell_list.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <bit>
-#include <stdexcept>
 #include <string>
 
 namespace swarmtrack {
 
 void CellList::build(const Points& points, double cellSize) {
-  if (!(cellSize > 0.0) || !std::isfinite(cellSize)) {
-    throw std::invalid_argument("CellList: cell size must be positive and finite, got " + std::to_string(cellSize));
-  }
+  SWARMTRACK_CHECK(cellSize > 0.0 && std::isfinite(cellSize),
+                   "CellList: cell size must be positive and finite, got " + std::to_string(cellSize));
   const auto n = static_cast<std::size_t>(points.rows());
-  if (n > std::size_t{0xffffffffU} / 4) throw std::invalid_argument("CellList: too many points");
+  SWARMTRACK_CHECK(n <= std::size_t{0xffffffffU} / 4, "CellList: too many points");
   cellSize_ = cellSize;
   inverseCellSize_ = 1.0 / cellSize;
   // 2^k >= 2N buckets (at least 64): few cells share a bucket.
@@ -32,9 +32,8 @@ void CellList::build(const Points& points, double cellSize) {
   const double* py = points.col(1).data();
   const double* pz = points.col(2).data();
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(px[i]) || !std::isfinite(py[i]) || !std::isfinite(pz[i])) {
-      throw std::invalid_argument("CellList: point " + std::to_string(i) + " is not finite");
-    }
+    SWARMTRACK_CHECK(std::isfinite(px[i]) && std::isfinite(py[i]) && std::isfinite(pz[i]),
+                     "CellList: point " + std::to_string(i) + " is not finite");
     const std::uint64_t b = bucketOfKey(cellKey(cellCoordinate(px[i]), cellCoordinate(py[i]), cellCoordinate(pz[i])));
     bucketOfPoint_[i] = b;
     ++bucketStart_[b + 1];

@@ -1,6 +1,7 @@
 #include "swarmtrack/world/collisions.hpp"
 
-#include <stdexcept>
+#include "swarmtrack/core/check.hpp"
+
 #include <string>
 
 namespace swarmtrack {
@@ -49,7 +50,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) int countClosePairs
 
 CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obstacles, const Points& jammers,
                                 double rCollide, CellList& scratch, std::vector<int>* perUav) {
-  if (!(rCollide > 0.0)) throw std::invalid_argument("countCollisions: r_collide must be positive");
+  SWARMTRACK_CHECK(rCollide > 0.0, "countCollisions: r_collide must be positive");
   const Index n = static_cast<Index>(uavs.rows());
   if (perUav != nullptr) perUav->resize(static_cast<std::size_t>(n), 0);
   CollisionCounts counts;
@@ -57,9 +58,8 @@ CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obst
 
   if (n < kPairScanLimit) {
     for (Index i = 0; i < n; ++i) {  // as CellList::build checks on the other path
-      if (!uavs.row(i).allFinite()) {
-        throw std::invalid_argument("countCollisions: UAV " + std::to_string(i) + " is not at a finite position");
-      }
+      SWARMTRACK_CHECK(uavs.row(i).allFinite(),
+                       "countCollisions: UAV " + std::to_string(i) + " is not at a finite position");
     }
     counts.uavUav = countClosePairs(uavs.col(0).data(), uavs.col(1).data(), uavs.col(2).data(), n, r2, perUav);
   } else {

@@ -1,8 +1,9 @@
 #include "swarmtrack/world/neighbour_lists.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 namespace swarmtrack {
@@ -39,9 +40,8 @@ void NeighbourLists::build(const Points& points, double radius) {
 }
 
 void NeighbourLists::buildWith(const Points& points, double radius, bool useCells) {
-  if (!(radius > 0.0) || !std::isfinite(radius)) {
-    throw std::invalid_argument("NeighbourLists: radius must be positive and finite, got " + std::to_string(radius));
-  }
+  SWARMTRACK_CHECK(radius > 0.0 && std::isfinite(radius),
+                   "NeighbourLists: radius must be positive and finite, got " + std::to_string(radius));
   const auto n = static_cast<std::size_t>(points.rows());
   start_.resize(n + 1);
   start_[0] = 0;
@@ -69,9 +69,8 @@ void NeighbourLists::buildWith(const Points& points, double radius, bool useCell
   const double* y = points.col(1).data();
   const double* z = points.col(2).data();
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i])) {
-      throw std::invalid_argument("NeighbourLists: point " + std::to_string(i) + " is not finite");
-    }
+    SWARMTRACK_CHECK(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i]),
+                     "NeighbourLists: point " + std::to_string(i) + " is not finite");
   }
   // Each pair once (j > i), then both entries: x_j - x_i is exactly
   // -(x_i - x_j) and the squares are equal, so the lists are what a full

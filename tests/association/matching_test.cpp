@@ -3,6 +3,7 @@
 
 #include "swarmtrack/association/clusterer.hpp"
 #include "swarmtrack/association/matching.hpp"
+#include "swarmtrack/core/check.hpp"
 
 #include <gtest/gtest.h>
 
@@ -34,7 +35,7 @@ TEST(Matching, HungarianIsOptimalOnSmallMatrices) {
       EXPECT_NEAR(hungarian(cost).cost, bruteForceOptimum(cost), 1e-9);
     }
   }
-  EXPECT_THROW(hungarian(Eigen::MatrixXd::Zero(3, 2)), std::invalid_argument);
+  EXPECT_THROW(hungarian(Eigen::MatrixXd::Zero(3, 2)), InternalError);
 }
 
 TEST(Matching, NearestRuleCanLeaveATargetUntracked) {

@@ -3,6 +3,7 @@
 
 #include "swarmtrack/association/comparison.hpp"
 #include "swarmtrack/association/metrics.hpp"
+#include "swarmtrack/core/check.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,8 +29,8 @@ TEST(Metrics, SilhouetteByHand) {
   EXPECT_DOUBLE_EQ(s[4], 0.0);
   // Point 3: a = 1, b = min(mean(11, 10) = 10.5, 19) = 10.5.
   EXPECT_DOUBLE_EQ(s[3], (10.5 - 1.0) / 10.5);
-  EXPECT_THROW(silhouetteScore(p, {0, 0, 0, 0, 0}, 1), std::invalid_argument);
-  EXPECT_THROW(silhouetteScore(p, {0, 1, 2, 3, 4}, 5), std::invalid_argument);
+  EXPECT_THROW(silhouetteScore(p, {0, 0, 0, 0, 0}, 1), InternalError);
+  EXPECT_THROW(silhouetteScore(p, {0, 1, 2, 3, 4}, 5), InternalError);
 }
 
 TEST(Metrics, KmeansCalibrationOfTheDefaultDeployment) {

@@ -1,5 +1,6 @@
-#include "swarmtrack/core/distributions.hpp"
 #include "swarmtrack/core/rng.hpp"
+#include "swarmtrack/core/check.hpp"
+#include "swarmtrack/core/distributions.hpp"
 #include "swarmtrack/core/wide_rng.hpp"
 
 #include <gtest/gtest.h>
@@ -204,7 +205,7 @@ TEST(GammaSampler, GeneralMethodAgreesInDistributionForIntegerShape) {
 }
 
 TEST(GammaSampler, RejectsBadParameters) {
-  EXPECT_THROW(GammaSampler(0.0, 1.0), std::invalid_argument);
-  EXPECT_THROW(GammaSampler(1.0, -1.0), std::invalid_argument);
-  EXPECT_THROW(GammaSampler(std::nan(""), 1.0), std::invalid_argument);
+  EXPECT_THROW(GammaSampler(0.0, 1.0), swarmtrack::InternalError);
+  EXPECT_THROW(GammaSampler(1.0, -1.0), swarmtrack::InternalError);
+  EXPECT_THROW(GammaSampler(std::nan(""), 1.0), swarmtrack::InternalError);
 }

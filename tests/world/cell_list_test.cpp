@@ -1,5 +1,6 @@
 // CellList and NeighbourLists: the neighbour sets equal brute force on random swarms.
 #include "swarmtrack/world/cell_list.hpp"
+#include "swarmtrack/core/check.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/world/neighbour_lists.hpp"
 
@@ -9,7 +10,6 @@
 #include <array>
 #include <limits>
 #include <set>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -124,10 +124,10 @@ TEST(CellList, RejectsBadInput) {
   CellList cells;
   Points p(1, 3);
   p << 0.0, std::numeric_limits<double>::quiet_NaN(), 0.0;
-  EXPECT_THROW(cells.build(p, 1.0), std::invalid_argument);
+  EXPECT_THROW(cells.build(p, 1.0), InternalError);
   p << 0.0, 0.0, 0.0;
-  EXPECT_THROW(cells.build(p, 0.0), std::invalid_argument);
-  EXPECT_THROW(cells.build(p, -1.0), std::invalid_argument);
+  EXPECT_THROW(cells.build(p, 0.0), InternalError);
+  EXPECT_THROW(cells.build(p, -1.0), InternalError);
   const Points empty(0, 3);
   cells.build(empty, 1.0);
   int calls = 0;
@@ -176,10 +176,10 @@ TEST(NeighbourLists, RejectsABadRadiusAndNonFinitePoints) {
   NeighbourLists lists;
   Points points(2, 3);
   points << 0.0, 0.0, 0.0, 1.0, 0.0, 0.0;
-  EXPECT_THROW(lists.build(points, 0.0), std::invalid_argument);
+  EXPECT_THROW(lists.build(points, 0.0), InternalError);
   points(1, 2) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(lists.buildWith(points, 1.0, false), std::invalid_argument);
-  EXPECT_THROW(lists.buildWith(points, 1.0, true), std::invalid_argument);
+  EXPECT_THROW(lists.buildWith(points, 1.0, false), InternalError);
+  EXPECT_THROW(lists.buildWith(points, 1.0, true), InternalError);
 }
 
 }  // namespace

@@ -137,7 +137,7 @@ struct WorldConfig {
     a.field("step_length", step_length, "L, UAV step length per step, m", positive());
     a.field("v_max", v_max, "V_max, maximum UAV speed, m/s", positive());
     a.field("d_max", d_max, "completion radius around the associated target, m", positive());
-    a.field("r_collide", r_collide, "collision distance, m", nonNegative());
+    a.field("r_collide", r_collide, "collision distance, m", positive());
     a.field("deployment", deployment, "");
     a.field("target", target, "");
     a.field("jammer", jammer, "");

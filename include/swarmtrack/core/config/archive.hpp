@@ -35,8 +35,10 @@
 
 namespace swarmtrack::config {
 
-/// A bad config value. `what()` is the full message for the user:
-/// "FILE:LINE: field.path = value: reason".
+/// Bad input: a config value, a command-line flag or an output path the user
+/// chose. `what()` is the full message for the user, for a config value
+/// "FILE:LINE: field.path = value: reason", for a flag "--flag = value: reason".
+/// The CLI exits with code 2.
 class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
