@@ -1,6 +1,7 @@
 // `swarmtrack config FILE`: the fully resolved scenario (defaults filled in).
 #include "commands.hpp"
 
+#include "swarmtrack/core/config/archive.hpp"
 #include "swarmtrack/engine/scenario_config.hpp"
 
 #include <iostream>
@@ -15,7 +16,7 @@ void addConfigCommand(CLI::App& app, Invocation& invocation) {
   command->add_flag("--defaults", *defaults, "print the built-in defaults instead of a file");
   command->callback([&invocation, file, defaults] {
     invocation.run = [file, defaults] {
-      if (!*defaults && file->empty()) throw std::invalid_argument("config: give a scenario FILE or --defaults");
+      if (!*defaults && file->empty()) throw config::ConfigError("config: give a scenario FILE or --defaults");
       const config::ScenarioConfig scenario = *defaults ? config::ScenarioConfig{} : config::loadScenario(*file);
       std::cout << config::toYaml(scenario);
       return kExitOk;

@@ -1,6 +1,7 @@
 // `swarmtrack sweep FILE... --seeds A..B --threads T --out DIR`.
 #include "commands.hpp"
 
+#include "swarmtrack/core/config/archive.hpp"
 #include "swarmtrack/engine/sweep.hpp"
 
 #include <cstdio>
@@ -20,7 +21,7 @@ std::vector<std::uint64_t> parseSeedRange(const std::string& text) {
     for (std::uint64_t s = first; s <= last; ++s) seeds.push_back(s);
     return seeds;
   } catch (const std::exception&) {
-    throw std::invalid_argument("--seeds = " + text + ": expected A..B with A <= B (at most 10^6 seeds) or one seed");
+    throw config::ConfigError("--seeds = " + text + ": expected A..B with A <= B (at most 10^6 seeds) or one seed");
   }
 }
 
@@ -29,7 +30,7 @@ namespace {
 int runSweepCommand(const std::vector<std::string>& files, const std::string& seedText, int threads,
                     const std::string& out, bool quiet) {
   const std::vector<std::uint64_t> seeds = parseSeedRange(seedText);
-  if (threads < 1) throw std::invalid_argument("--threads = " + std::to_string(threads) + ": must be at least 1");
+  if (threads < 1) throw config::ConfigError("--threads = " + std::to_string(threads) + ": must be at least 1");
   std::vector<config::ScenarioConfig> scenarios;
   for (const auto& file : files) scenarios.push_back(config::loadScenario(file));
   SweepOptions options;
@@ -47,11 +48,11 @@ int runSweepCommand(const std::vector<std::string>& files, const std::string& se
   std::cout << "swarmtrack sweep: " << scenarios.size() << " scenario(s) x " << seeds.size() << " seed(s), "
             << result.resumed << " resumed\n";
   for (const auto& a : aggregates) {
-    std::printf("  %-16s steps %7.1f [%.1f, %.1f]  completed %.2f  switches/UAV %.2f  interference %.2f dBm  "
-                "SINR %.2f dB  outage %.3f\n",
-                a.scenario.c_str(), a.completionStep.mean, a.completionStep.low, a.completionStep.high,
-                a.completed.mean, a.averageSwitches.mean, a.meanInterferenceDbm.mean, a.meanSinrDb.mean,
-                a.meanOutage.mean);
+    std::printf(
+        "  %-16s steps %7.1f [%.1f, %.1f]  completed %.2f  switches/UAV %.2f  interference %.2f dBm  "
+        "SINR %.2f dB  outage %.3f\n",
+        a.scenario.c_str(), a.completionStep.mean, a.completionStep.low, a.completionStep.high, a.completed.mean,
+        a.averageSwitches.mean, a.meanInterferenceDbm.mean, a.meanSinrDb.mean, a.meanOutage.mean);
   }
   std::cout << "  wrote " << out << "/{aggregate.json, aggregate.md, runs.csv, <scenario>/seed-<S>/}\n";
   return kExitOk;

@@ -11,7 +11,8 @@
 
 namespace swarmtrack::cli {
 
-/// Exit codes: 0 success, 1 runtime failure, 2 bad input (config or flags).
+/// Exit codes: 0 success, 1 failure (an internal error: see guard.hpp), 2 bad
+/// input (a config value, flag or output path: config::ConfigError).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
@@ -26,7 +27,7 @@ void addScenarioCommand(CLI::App& app, Invocation& invocation);
 void addListCommand(CLI::App& app, Invocation& invocation);
 void addRunCommand(CLI::App& app, Invocation& invocation);
 void addSweepCommand(CLI::App& app, Invocation& invocation);
-/// "A..B" (inclusive) or one seed; std::invalid_argument naming the flag otherwise.
+/// "A..B" (inclusive) or one seed; config::ConfigError naming the flag otherwise.
 std::vector<std::uint64_t> parseSeedRange(const std::string& text);
 /// `swarmtrack repro <target>`: every reproduction target of SPEC §7.
 void addReproCommand(CLI::App& app, Invocation& invocation);

@@ -1,9 +1,7 @@
 // swarmtrack: command-line front end.
 #include "commands.hpp"
+#include "guard.hpp"
 
-#include "swarmtrack/core/config/archive.hpp"
-
-#include <exception>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -29,16 +27,5 @@ int main(int argc, char** argv) {
     return cli::kExitBadInput;
   }
   if (!invocation.run) return cli::kExitBadInput;
-  try {
-    return invocation.run();
-  } catch (const config::ConfigError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return cli::kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return cli::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return cli::kExitFailure;
-  }
+  return cli::runGuarded(invocation.run, std::cerr);
 }

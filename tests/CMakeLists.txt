@@ -21,3 +21,9 @@ foreach(dir ${SWARMTRACK_TEST_DIRS})
     endif()
   endif()
 endforeach()
+
+# The CLI's error mapping is tested on its own (tests/e2e/guard_test.cpp): no
+# honest command line makes swarmtrack fail one of its own checks.
+target_sources(test_e2e PRIVATE ${PROJECT_SOURCE_DIR}/apps/guard.cpp)
+target_include_directories(test_e2e PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(test_e2e PRIVATE CLI11::CLI11)

@@ -46,8 +46,9 @@ TEST_P(CliBadInput, ExitsWithCodeTwoNamingFieldAndValueAndWritesNothing) {
   const auto dir = scratchDirectory(std::string("bad-") + c.name);
   const auto file = dir / "bad.yaml";
   writeText(file, c.yaml);
-  for (const std::string& command : {"config '" + file.string() + "'",
-                                    "scenario '" + file.string() + "' --seed 1 --out '" + (dir / "out").string() + "'"}) {
+  for (const std::string& command :
+       {"config '" + file.string() + "'",
+        "scenario '" + file.string() + "' --seed 1 --out '" + (dir / "out").string() + "'"}) {
     const auto result = runCli(command, dir);
     EXPECT_EQ(result.exitCode, 2) << command << "\n" << result.err;
     EXPECT_NE(result.err.find(c.expected), std::string::npos) << "stderr: " << result.err;
@@ -58,24 +59,22 @@ TEST_P(CliBadInput, ExitsWithCodeTwoNamingFieldAndValueAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliBadInput,
-    ::testing::Values(BadInput{"typo", "world:\n  uav: 100\n", "bad.yaml:2: unknown key 'world.uav'"},
-                      BadInput{"unknown_section", "wrld:\n  uavs: 100\n", "unknown key 'wrld' (did you mean 'world'?)"},
-                      BadInput{"wrong_type", "world:\n  uavs: hundred\n", "world.uavs = hundred: expected an integer"},
-                      BadInput{"n_below_2", "world:\n  uavs: 1\n  targets: 1\n", "world.uavs = 1: must be at least 2"},
-                      BadInput{"m_below_1", "world:\n  targets: 0\n", "world.targets = 0: must be at least 1"},
-                      BadInput{"m_above_n", "world:\n  uavs: 3\n  targets: 4\n",
-                               "world.targets = 4: M must not exceed N = 3"},
-                      BadInput{"negative_power", "channel:\n  p_max: -0.5\n", "channel.p_max = -0.5: must be at least 0"},
-                      BadInput{"nan_power", "channel:\n  jammer_power: .nan\n",
-                               "channel.jammer_power = .nan: must be a finite number"},
-                      BadInput{"d0_zero", "planning:\n  d0_obstacle: 0\n",
-                               "planning.d0_obstacle = 0: must be greater than 0"},
-                      BadInput{"m_below_half", "channel:\n  nakagami_m: 0.25\n",
-                               "channel.nakagami_m = 0.25: must be at least 0.5"},
-                      BadInput{"box_min_above_max", "world:\n  obstacles:\n    - {min: [0, 5, 0], max: [1, 1, 1]}\n",
-                               "world.obstacles[0].min = [0, 5, 0] (max [1, 1, 1]): box has min > max on axis y"},
-                      BadInput{"bad_choice", "channel:\n  fading: rayleigh\n",
-                               "channel.fading = rayleigh: must be one of: nakagami | none"}),
+    ::testing::Values(
+        BadInput{"typo", "world:\n  uav: 100\n", "bad.yaml:2: unknown key 'world.uav'"},
+        BadInput{"unknown_section", "wrld:\n  uavs: 100\n", "unknown key 'wrld' (did you mean 'world'?)"},
+        BadInput{"wrong_type", "world:\n  uavs: hundred\n", "world.uavs = hundred: expected an integer"},
+        BadInput{"n_below_2", "world:\n  uavs: 1\n  targets: 1\n", "world.uavs = 1: must be at least 2"},
+        BadInput{"m_below_1", "world:\n  targets: 0\n", "world.targets = 0: must be at least 1"},
+        BadInput{"m_above_n", "world:\n  uavs: 3\n  targets: 4\n", "world.targets = 4: M must not exceed N = 3"},
+        BadInput{"negative_power", "channel:\n  p_max: -0.5\n", "channel.p_max = -0.5: must be at least 0"},
+        BadInput{"nan_power", "channel:\n  jammer_power: .nan\n",
+                 "channel.jammer_power = .nan: must be a finite number"},
+        BadInput{"d0_zero", "planning:\n  d0_obstacle: 0\n", "planning.d0_obstacle = 0: must be greater than 0"},
+        BadInput{"m_below_half", "channel:\n  nakagami_m: 0.25\n", "channel.nakagami_m = 0.25: must be at least 0.5"},
+        BadInput{"box_min_above_max", "world:\n  obstacles:\n    - {min: [0, 5, 0], max: [1, 1, 1]}\n",
+                 "world.obstacles[0].min = [0, 5, 0] (max [1, 1, 1]): box has min > max on axis y"},
+        BadInput{"bad_choice", "channel:\n  fading: rayleigh\n",
+                 "channel.fading = rayleigh: must be one of: nakagami | none"}),
     [](const ::testing::TestParamInfo<BadInput>& param) { return std::string(param.param.name); });
 
 TEST(CliBadInput, MissingFileAndBadFlags) {
@@ -92,8 +91,8 @@ TEST(CliBadInput, MissingFileAndBadFlags) {
 
 TEST(CliScenario, SameSeedGivesByteIdenticalOutput) {
   const auto dir = scratchDirectory("scenario-determinism");
-  const char* files[] = {"world.json", "channel.json", "config.yaml", "uavs.csv", "targets.csv",
-                         "jammers.csv", "obstacles.csv", "links.csv"};
+  const char* files[] = {"world.json",  "channel.json", "config.yaml",   "uavs.csv",
+                         "targets.csv", "jammers.csv",  "obstacles.csv", "links.csv"};
   for (const char* run : {"a", "b"}) {
     const auto result = runCli("scenario '" + kPaper + "' --seed 11 --out '" + (dir / run).string() + "'", dir);
     ASSERT_EQ(result.exitCode, 0) << result.err;
@@ -122,5 +121,42 @@ TEST(CliScenario, OutputHoldsNoNonFiniteNumbers) {
     for (const char* bad : {"nan", "inf", "NaN", "Infinity", "null"}) {
       EXPECT_EQ(text.find(bad), std::string::npos) << name << " contains " << bad;
     }
+  }
+}
+
+TEST(CliBadInput, RunAndSweepReportFileLineFieldValueAndReason) {
+  const auto dir = scratchDirectory("bad-run");
+  const auto file = dir / "bad.yaml";
+  writeText(file, "world:\n  r_collide: 0\n");  // collisions need a positive distance
+  const std::string expected = file.string() + ":2: world.r_collide = 0: must be greater than 0";
+  const std::string out = (dir / "out").string();
+  for (const std::string& command : {"run '" + file.string() + "' --quiet --out '" + out + "'",
+                                     "sweep '" + file.string() + "' --seeds 1..2 --quiet --out '" + out + "'"}) {
+    const auto result = runCli(command, dir);
+    EXPECT_EQ(result.exitCode, 2) << command << "\n" << result.err;
+    EXPECT_NE(result.err.find(expected), std::string::npos) << command << "\n" << result.err;
+    EXPECT_EQ(result.err.find("internal error"), std::string::npos) << result.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "a bad input must write nothing";
+  }
+}
+
+TEST(CliBadInput, BadFlagsAndAnOutputThatIsAFileAreBadInput) {
+  const auto dir = scratchDirectory("bad-flags-out");
+  const std::string small = std::string(SWARMTRACK_TEST_DIR) + "/e2e/data/small.yaml";
+  auto result = runCli("config", dir);
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("give a scenario FILE or --defaults"), std::string::npos) << result.err;
+  result = runCli("sweep '" + small + "' --seeds 1..2 --threads 0 --quiet --out '" + (dir / "o").string() + "'", dir);
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("--threads = 0: must be at least 1"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o"));
+  const auto taken = dir / "taken";
+  writeText(taken, "a file, not a folder\n");
+  for (const std::string& command : {"scenario '" + kPaper + "' --seed 1 --out '" + taken.string() + "'",
+                                     "sweep '" + small + "' --seeds 1..1 --quiet --out '" + taken.string() + "'"}) {
+    result = runCli(command, dir);
+    EXPECT_EQ(result.exitCode, 2) << command << "\n" << result.err;
+    EXPECT_NE(result.err.find("cannot create directory " + taken.string()), std::string::npos) << result.err;
+    EXPECT_EQ(readText(taken), "a file, not a folder\n");
   }
 }
