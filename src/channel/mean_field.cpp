@@ -52,6 +52,9 @@ bool selected(std::span<const int> channel, std::size_t i, int channelId) {
   return channelId < 0 || channel[i] == channelId;
 }
 
+// |estimate - exact| / exact, or 0 when there is nothing to compare with.
+double relativeError(double estimate, double exact) { return exact > 0.0 ? std::abs(estimate - exact) / exact : 0.0; }
+
 }  // namespace
 
 MeanFieldGains exactMeanGains(const Points& uavs, const Points& jammers, std::span<const Index> receiver,
@@ -189,11 +192,8 @@ MeanGainEstimate estimateMeanGains(const Points& uavs, const Points& jammers, st
   estimate.meanGainUav = sumUav / links;
   estimate.meanGainJammer = sumJam / links;
   const MeanFieldGains exact = exactMeanGains(uavs, jammers, receiver, channel, channelId, params);
-  estimate.relativeErrorUav =
-      exact.meanGainUav > 0.0 ? std::abs(estimate.meanGainUav - exact.meanGainUav) / exact.meanGainUav : 0.0;
-  estimate.relativeErrorJammer = exact.meanGainJammer > 0.0
-                                     ? std::abs(estimate.meanGainJammer - exact.meanGainJammer) / exact.meanGainJammer
-                                     : 0.0;
+  estimate.relativeErrorUav = relativeError(estimate.meanGainUav, exact.meanGainUav);
+  estimate.relativeErrorJammer = relativeError(estimate.meanGainJammer, exact.meanGainJammer);
   return estimate;
 }
 
