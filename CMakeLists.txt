@@ -60,10 +60,6 @@ if(ompl_FOUND OR OMPL_FOUND)
   target_link_libraries(swarmtrack_lib PRIVATE ${OMPL_LIBRARIES})
   target_compile_definitions(swarmtrack_lib PUBLIC SWARMTRACK_HAVE_OMPL=1)
 endif()
-target_compile_definitions(swarmtrack_lib PUBLIC
-  SWARMTRACK_PYTHON="${SWARMTRACK_PYTHON}"
-  SWARMTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
 # The experiment drivers (one per reproduction target, SPEC §7). Their own
 # library with only experiments/ on the include path, so that an include of
 # the CLI's headers from a driver fails to compile: the CLI depends on the
@@ -72,6 +68,11 @@ file(GLOB SWARMTRACK_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/
 add_library(swarmtrack_experiments STATIC ${SWARMTRACK_EXPERIMENT_SOURCES})
 target_include_directories(swarmtrack_experiments PUBLIC ${PROJECT_SOURCE_DIR}/experiments)
 target_link_libraries(swarmtrack_experiments PUBLIC swarmtrack_lib CLI11::CLI11 PRIVATE swarmtrack_warnings)
+# The drivers find scenarios/, python/ and docs/ in the source tree and run plots with this Python
+# (public: their option structs default to paths under it).
+target_compile_definitions(swarmtrack_experiments PUBLIC
+  SWARMTRACK_PYTHON="${SWARMTRACK_PYTHON}"
+  SWARMTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The CLI: one file per subcommand; `repro` builds its subcommands from the experiments' target list.
 file(GLOB SWARMTRACK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)

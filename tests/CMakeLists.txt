@@ -13,12 +13,20 @@ foreach(dir ${SWARMTRACK_TEST_DIRS})
       target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
       target_compile_definitions(test_${module} PRIVATE
         SWARMTRACK_CLI="$<TARGET_FILE:swarmtrack>"
-        SWARMTRACK_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+        SWARMTRACK_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+        SWARMTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        SWARMTRACK_PYTHON="${SWARMTRACK_PYTHON}")
       add_dependencies(test_${module} swarmtrack)
       gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
     endif()
   endif()
 endforeach()
+
+# The CLI's error mapping is tested on its own (tests/e2e/guard_test.cpp): no
+# honest command line makes swarmtrack fail one of its own checks.
+target_sources(test_e2e PRIVATE ${PROJECT_SOURCE_DIR}/apps/guard.cpp)
+target_include_directories(test_e2e PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(test_e2e PRIVATE CLI11::CLI11)
 
 # Structural checks of the sources (function lengths, option-name comparisons)
 # and the byte-identical outputs of seeds 1-5 of every scenario against
