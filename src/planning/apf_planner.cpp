@@ -45,7 +45,7 @@ ApfPlanner::ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& 
       jitterRule_(variant.singularCases && config.jitter_rule),
       escapeEnabled_(variant.singularCases),
       progressByGoal_(config.balance_progress == config::BalanceProgress::kGoal),
-      escape_(config.escape == config::EscapeRule::kPaper ? Escape::Paper : Escape::Tangent),
+      escape_(config.escape),
       slide_(config.escape_slide),
       balanceEpsilon_(config.balance_epsilon),
       window_(config.balance_window),
@@ -148,14 +148,14 @@ Vec3 ApfPlanner::balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, cons
   int& remaining = memory.escapeRemaining[slot];
   const Vec3 nGoal = field.nGoal;
   if (remaining > 0) {
-    const Vec3 e = escape_ == Escape::Paper ? nGoal : Vec3(memory.escapeDirection.row(i).transpose());
+    const Vec3 e = escape_ == config::EscapeRule::kPaper ? nGoal : Vec3(memory.escapeDirection.row(i).transpose());
     if (!balance && force.dot(e) > 0.0) remaining = 0;  // the field itself now carries the UAV on
   }
   if (remaining == 0 && balance) {
     ++memory.balanceEvents[slot];
     clearRecent(memory, slot);
     remaining = escapeSteps_;
-    if (escape_ == Escape::Tangent) {
+    if (escape_ == config::EscapeRule::kTangent) {
       // Perpendicular to n_im, on the side the repulsion already pushes to;
       // when the repulsion is collinear with n_im, a deterministic side.
       const Vec3 repulsion = field.repulsion();
@@ -174,8 +174,8 @@ Vec3 ApfPlanner::balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, cons
     if (sum > 0.0) product *= sum;
   }
   double magnitude = 0.5 * kExt_ * product;
-  if (!std::isfinite(magnitude)) magnitude = 1.0;          // only the direction moves the UAV (eq. 14)
-  if (escape_ == Escape::Paper) return magnitude * nGoal;  // along n_im, literally
+  if (!std::isfinite(magnitude)) magnitude = 1.0;                       // only the direction moves the UAV (eq. 14)
+  if (escape_ == config::EscapeRule::kPaper) return magnitude * nGoal;  // along n_im, literally
   Vec3 e = memory.escapeDirection.row(i).transpose();
   if (slide_) e = slide(i, x, e, nGoal, input, params, memory);
   return magnitude * e;

@@ -13,7 +13,7 @@ namespace swarmtrack::planning {
 
 struct ApfVariant {
   std::string_view name;
-  RepulsionLaw law = RepulsionLaw::GoalScaled;
+  RepulsionLaw law = RepulsionLaw::kGoalScaled;
   bool jammerTerms = true;    ///< jammers repel (jssct only)
   bool singularCases = true;  ///< jitter rule and balance-point escape (sct, jssct); off: traditional
 };
@@ -27,8 +27,6 @@ class ApfPlanner final : public Planner {
   void step(const PlanningInput& input, PlannerMemory& memory, Points& next, Rng& rng) const override;
 
  private:
-  enum class Escape { Tangent, Paper };
-
   /// Balance detection and escape for UAV i: returns the force to move along
   /// (the field's, or F_ext during an escape).
   Vec3 balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, const Field& field, const Vec3& force,
@@ -42,7 +40,7 @@ class ApfPlanner final : public Planner {
   bool jitterRule_;
   bool escapeEnabled_;
   bool progressByGoal_;
-  Escape escape_;
+  config::EscapeRule escape_;
   bool slide_;
   double balanceEpsilon_;
   int window_;

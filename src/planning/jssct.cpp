@@ -8,7 +8,8 @@ namespace swarmtrack::planning {
 
 std::unique_ptr<Planner> makeJssctPlanner(const config::PlanningConfig& config) {
   return std::make_unique<ApfPlanner>(
-      ApfVariant{.name = "jssct", .law = RepulsionLaw::GoalScaled, .jammerTerms = true, .singularCases = true}, config);
+      ApfVariant{.name = "jssct", .law = RepulsionLaw::kGoalScaled, .jammerTerms = true, .singularCases = true},
+      config);
 }
 
 }  // namespace swarmtrack::planning

@@ -8,7 +8,7 @@ namespace swarmtrack::planning {
 
 std::unique_ptr<Planner> makeSctPlanner(const config::PlanningConfig& config) {
   return std::make_unique<ApfPlanner>(
-      ApfVariant{.name = "sct", .law = RepulsionLaw::GoalScaled, .jammerTerms = false, .singularCases = true}, config);
+      ApfVariant{.name = "sct", .law = RepulsionLaw::kGoalScaled, .jammerTerms = false, .singularCases = true}, config);
 }
 
 }  // namespace swarmtrack::planning

@@ -10,7 +10,7 @@ namespace swarmtrack::planning {
 
 std::unique_ptr<Planner> makeTraditionalPlanner(const config::PlanningConfig& config) {
   return std::make_unique<ApfPlanner>(
-      ApfVariant{.name = "traditional", .law = RepulsionLaw::Khatib, .jammerTerms = false, .singularCases = false},
+      ApfVariant{.name = "traditional", .law = RepulsionLaw::kKhatib, .jammerTerms = false, .singularCases = false},
       config);
 }
 

@@ -120,21 +120,21 @@ void checkKind(Kind kind, RepulsionLaw law, double q, const std::string& what) {
   EXPECT_EQ(tested, 200);
 }
 
-TEST(Forces, AttractionIsMinusGradient) { checkKind(Kind::Attraction, RepulsionLaw::GoalScaled, 1.0, "attraction"); }
+TEST(Forces, AttractionIsMinusGradient) { checkKind(Kind::Attraction, RepulsionLaw::kGoalScaled, 1.0, "attraction"); }
 TEST(Forces, UavRepulsionIsMinusGradient) {
-  checkKind(Kind::Uav, RepulsionLaw::GoalScaled, 1.0, "uav goal-scaled q=1");
-  checkKind(Kind::Uav, RepulsionLaw::GoalScaled, 2.0, "uav goal-scaled q=2");
-  checkKind(Kind::Uav, RepulsionLaw::Khatib, 1.0, "uav khatib");
+  checkKind(Kind::Uav, RepulsionLaw::kGoalScaled, 1.0, "uav goal-scaled q=1");
+  checkKind(Kind::Uav, RepulsionLaw::kGoalScaled, 2.0, "uav goal-scaled q=2");
+  checkKind(Kind::Uav, RepulsionLaw::kKhatib, 1.0, "uav khatib");
 }
 TEST(Forces, ObstacleRepulsionIsMinusGradient) {
-  checkKind(Kind::Obstacle, RepulsionLaw::GoalScaled, 1.0, "obstacle goal-scaled q=1");
-  checkKind(Kind::Obstacle, RepulsionLaw::GoalScaled, 2.0, "obstacle goal-scaled q=2");
-  checkKind(Kind::Obstacle, RepulsionLaw::Khatib, 1.0, "obstacle khatib");
+  checkKind(Kind::Obstacle, RepulsionLaw::kGoalScaled, 1.0, "obstacle goal-scaled q=1");
+  checkKind(Kind::Obstacle, RepulsionLaw::kGoalScaled, 2.0, "obstacle goal-scaled q=2");
+  checkKind(Kind::Obstacle, RepulsionLaw::kKhatib, 1.0, "obstacle khatib");
 }
 TEST(Forces, JammerRepulsionIsMinusGradient) {
-  checkKind(Kind::Jammer, RepulsionLaw::GoalScaled, 1.0, "jammer goal-scaled q=1");
-  checkKind(Kind::Jammer, RepulsionLaw::GoalScaled, 2.0, "jammer goal-scaled q=2");
-  checkKind(Kind::Jammer, RepulsionLaw::Khatib, 1.0, "jammer khatib");
+  checkKind(Kind::Jammer, RepulsionLaw::kGoalScaled, 1.0, "jammer goal-scaled q=1");
+  checkKind(Kind::Jammer, RepulsionLaw::kGoalScaled, 2.0, "jammer goal-scaled q=2");
+  checkKind(Kind::Jammer, RepulsionLaw::kKhatib, 1.0, "jammer khatib");
 }
 
 TEST(Forces, MatchesThePaperTermsOnAConstructedCase) {
@@ -151,7 +151,7 @@ TEST(Forces, MatchesThePaperTermsOnAConstructedCase) {
   EXPECT_TRUE(f.uav.isApprox(rep1 + rep2)) << f.uav.transpose();
   EXPECT_DOUBLE_EQ(f.sumBUav, s * s);
   // Khatib: k (1/d - 1/d0) / d^2, no goal factor.
-  params.law = RepulsionLaw::Khatib;
+  params.law = RepulsionLaw::kKhatib;
   const Field k = evaluateField(params, x, goal, neighbour, {}, {});
   EXPECT_TRUE(k.uav.isApprox(10.0 * s / 4.0 * Vec3(0, -1, 0)));
 }

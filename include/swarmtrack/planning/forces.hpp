@@ -25,13 +25,13 @@
 namespace swarmtrack::planning {
 
 enum class RepulsionLaw {
-  Khatib,      ///< traditional APF: no goal factor
-  GoalScaled,  ///< JSSCT/SCT: rep1 + rep2 with the goal-distance factor rho^q
+  kKhatib,      ///< traditional APF: no goal factor
+  kGoalScaled,  ///< JSSCT/SCT: rep1 + rep2 with the goal-distance factor rho^q
 };
 
 /// Everything the field needs. Gains k_rep, k_jam are per slot (PlanningInput::gains).
 struct FieldParams {
-  RepulsionLaw law = RepulsionLaw::GoalScaled;
+  RepulsionLaw law = RepulsionLaw::kGoalScaled;
   double kAtt = 5.0;          ///< attraction gain (eq. 8)
   double kRep = 10.0;         ///< UAV repulsion gain k_rep(lambda)
   double kObs = 10.0;         ///< obstacle repulsion gain
@@ -39,7 +39,7 @@ struct FieldParams {
   double d0Uav = 5.0;         ///< UAV influence distance, m
   double d0Obstacle = 5.0;    ///< obstacle influence distance, m
   double d0Jammer = 5.0;      ///< jammer influence distance, m
-  double q = 1.0;             ///< goal-distance exponent (GoalScaled only)
+  double q = 1.0;             ///< goal-distance exponent (kGoalScaled only)
   double minDistance = 1e-3;  ///< distances are clamped to at least this, m
   bool jammerTerms = true;    ///< false: jammers exert no force (traditional, sct)
 };
@@ -54,7 +54,7 @@ inline double influence(double d, double d0) {
 /// Potential of one repulsive source (eq. 7 form; Khatib without rho^q).
 inline double repulsionPotential(RepulsionLaw law, double k, double d, double d0, double rho, double q) {
   const double b = influence(d, d0);
-  return law == RepulsionLaw::Khatib ? 0.5 * k * b : 0.5 * k * b * std::pow(rho, q);
+  return law == RepulsionLaw::kKhatib ? 0.5 * k * b : 0.5 * k * b * std::pow(rho, q);
 }
 
 /// Force of one repulsive source: -grad of repulsionPotential (eqs. 10-12).
@@ -64,7 +64,7 @@ inline Vec3 repulsionForce(RepulsionLaw law, double k, double d, double d0, cons
                            double rhoQm1, const Vec3& nGoal, double q) {
   if (d > d0) return Vec3::Zero();
   const double s = 1.0 / d - 1.0 / d0;  // B^{1/2}
-  if (law == RepulsionLaw::Khatib) return (k * s / (d * d)) * away;
+  if (law == RepulsionLaw::kKhatib) return (k * s / (d * d)) * away;
   const double rep1 = k * s * rhoQ / (d * d);        // eq. (11)
   const double rep2 = 0.5 * q * k * s * s * rhoQm1;  // eq. (12): q/2 k B rho^{q-1}
   return rep1 * away + rep2 * nGoal;
