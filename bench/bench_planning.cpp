@@ -3,6 +3,7 @@
 // ring and obstacle ring scaled by sqrt(N / 100) so UAVs per area stay fixed.
 // Goals (one core): N = 100 under 50 us, N = 100 000 under 100 ms, linear.
 // Run through scripts/bench.sh, which writes CSV under bench/results/.
+#include "swarmtrack/planning/apf_state.hpp"
 #include "swarmtrack/planning/planner.hpp"
 #include "swarmtrack/world/cell_list.hpp"
 #include "swarmtrack/world/collisions.hpp"
@@ -63,18 +64,18 @@ void planningStep(benchmark::State& state, const char* name) {
   // steps see a moving swarm (a frozen one would sit in balance-point escapes).
   constexpr int kFrames = 20;
   std::vector<Points> frames{swarm.uavs};
-  PlannerMemory memory = planner->initialMemory(n);
+  const std::unique_ptr<PlannerState> plannerState = planner->initialState(n);
   Points next(n, 3);
   for (int k = 1; k < kFrames; ++k) {
     input.uavs = &frames.back();
-    planner->step(input, memory, next, rng);
+    planner->step(input, *plannerState, next, rng);
     frames.push_back(next);
   }
   std::size_t frame = 0;
   for (auto _ : state) {
     input.uavs = &frames[frame];
     frame = (frame + 1) % frames.size();
-    planner->step(input, memory, next, rng);
+    planner->step(input, *plannerState, next, rng);
     benchmark::DoNotOptimize(next.data());
     benchmark::ClobberMemory();
   }
@@ -86,7 +87,7 @@ void planningStep(benchmark::State& state, const char* name) {
   cells.forEachPair(config.d0_uav, [&](Index, Index, double) { pairs += 1.0; });
   state.counters["neighbours_per_uav"] = 2.0 * pairs / n;
   int escaping = 0;
-  for (int r : memory.escapeRemaining) escaping += r > 0 ? 1 : 0;
+  for (int r : dynamic_cast<const planning::ApfState&>(*plannerState).escapeRemaining()) escaping += r > 0 ? 1 : 0;
   state.counters["escaping_fraction"] = static_cast<double>(escaping) / n;
   // Seconds per UAV per step (printed with an SI prefix: 300n = 300 ns).
   state.counters["time_per_uav"] = benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),

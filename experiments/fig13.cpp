@@ -7,8 +7,10 @@
 #include "fig13.hpp"
 
 #include "swarmtrack/io/output.hpp"
+#include "swarmtrack/planning/apf_state.hpp"
 #include "swarmtrack/planning/config.hpp"
 #include "swarmtrack/planning/planner.hpp"
+#include "swarmtrack/planning/sampling_state.hpp"
 #include "swarmtrack/planning/trajectory_metrics.hpp"
 #include "swarmtrack/world/collisions.hpp"
 
@@ -155,7 +157,7 @@ std::string paperSays(const std::string& caseId, const std::string& runId) {
 
 Result runOne(const Case& scene, const Run& run, std::uint64_t seed, int maxSteps) {
   const auto planner = makePlanner(run.planning);
-  PlannerMemory memory = planner->initialMemory(1);
+  const std::unique_ptr<PlannerState> state = planner->initialState(1);
   Points uav(1, 3);
   uav.row(0) = scene.start.transpose();
   Points goals(1, 3);
@@ -179,16 +181,20 @@ Result runOne(const Case& scene, const Run& run, std::uint64_t seed, int maxStep
   Result result;
   result.path.push_back(scene.start);
   for (int step = 0; step < maxSteps && !recorder.metrics()[0].reached; ++step) {
-    planner->step(input, memory, next, rng);
+    planner->step(input, *state, next, rng);
     perUav.assign(1, 0);
     countCollisions(next, scene.obstacles, jammers, kCollide, scratch, &perUav);
     recorder.record(uav, next, goals, &perUav);
     uav = next;
     result.path.push_back(uav.row(0).transpose());
   }
-  recorder.setBalanceEvents(memory.balanceEvents);
+  if (const auto* apf = dynamic_cast<const planning::ApfState*>(state.get())) {
+    recorder.setBalanceEvents(apf->balanceEvents());
+  }
   result.metrics = recorder.metrics()[0];
-  result.planStatus = memory.planStatus[0];
+  if (const auto* sampling = dynamic_cast<const planning::SamplingState*>(state.get())) {
+    result.planStatus = static_cast<int>(sampling->planStatus()[0]);
+  }
   return result;
 }
 

@@ -27,7 +27,7 @@ struct RunState {
   std::vector<double> interferenceUav;  // last measured I^U per link
   std::vector<double> jamming;          // last measured I^J per link
   Points estimates;                     // each UAV's knowledge of its target's position
-  PlannerMemory memory;
+  std::unique_ptr<PlannerState> state;
   PlannerGains gains;
   LinkState links;
 };
@@ -49,7 +49,7 @@ struct PredictedPath {
   std::vector<Points> goals;                  // the goals of sub-slot y's move
   std::vector<Points> jammers;                // the jammers at sub-slot y's move
   std::vector<std::vector<Index>> receivers;  // nearest receivers before sub-slot y's move
-  PlannerMemory memoryAfter;                  // planner memory after the Y moves
+  std::unique_ptr<PlannerState> stateAfter;   // planner state after the Y moves
   Rng rngAfter;                               // planner stream after the Y moves
 };
 
@@ -89,7 +89,7 @@ RunResult Engine::run(const RunOptions& options) const {
   EnergyBook energy(cfg.power, drawEnergyBudgets(static_cast<std::size_t>(n), cfg.power.energy_max, energyRng));
   s.power.assign(static_cast<std::size_t>(n), 0.0);
   goalsOf(s.association, s.world.targets, s.estimates);
-  s.memory = planner_->initialMemory(n);
+  s.state = planner_->initialState(n);
   s.gains = PlannerGains{cfg.planning.k_rep, cfg.planning.k_jam};
 
   const int channels = params.perSubswarm ? cfg.world.targets : 1;
@@ -132,6 +132,7 @@ RunResult Engine::run(const RunOptions& options) const {
   path.goals.resize(static_cast<std::size_t>(subslots));
   path.jammers.resize(static_cast<std::size_t>(subslots));
   path.receivers.resize(static_cast<std::size_t>(subslots));
+  path.stateAfter = s.state->clone();
   for (int slot = 0; step < maxSteps && !completed; ++slot) {
     energy.beginSlot();
 
@@ -144,7 +145,7 @@ RunResult Engine::run(const RunOptions& options) const {
     }
     {
       WorldState ahead = s.world;  // targets advance exactly as the execution advances them
-      path.memoryAfter = s.memory;
+      path.stateAfter->assign(*s.state);
       path.rngAfter = plannerRng;  // a copy: prediction must not shift the run's stream
       PlanningInput predictInput = input;
       predictInput.gains = s.gains;
@@ -167,12 +168,12 @@ RunResult Engine::run(const RunOptions& options) const {
         predictInput.uavs = &path.uavs[k];
         predictInput.goals = &path.goals[k];
         predictInput.jammers = &path.jammers[k];
-        planner_->step(predictInput, path.memoryAfter, path.uavs[k + 1], path.rngAfter);
+        planner_->step(predictInput, *path.stateAfter, path.uavs[k + 1], path.rngAfter);
       }
     }
     // The execution reuses the predicted moves while its inputs are the
     // predicted ones (same positions, goals, jammers, gains and channels):
-    // `followed` moves of this slot are taken from `path`, and s.memory and
+    // `followed` moves of this slot are taken from `path`, and s.state and
     // plannerRng stand at the slot start until `leavePath` catches them up.
     bool following = options.reusePrediction;
     int followed = 0;
@@ -186,7 +187,7 @@ RunResult Engine::run(const RunOptions& options) const {
         replay.uavs = &path.uavs[kk];
         replay.goals = &path.goals[kk];
         replay.jammers = &path.jammers[kk];
-        planner_->step(replay, s.memory, next, plannerRng);
+        planner_->step(replay, *s.state, next, plannerRng);
       }
     };
 
@@ -301,7 +302,7 @@ RunResult Engine::run(const RunOptions& options) const {
         input.goals = &s.estimates;
         input.jammers = &s.world.jammers;
         input.gains = s.gains;
-        planner_->step(input, s.memory, next, plannerRng);
+        planner_->step(input, *s.state, next, plannerRng);
         s.world.uavs = next;
       }
       const CollisionCounts collisions =
@@ -359,7 +360,7 @@ RunResult Engine::run(const RunOptions& options) const {
     // prediction's. (A slot cut short by completion or max_steps ends the
     // run, so its planner state is never used again and is not caught up.)
     if (following && followed == subslots) {
-      std::swap(s.memory, path.memoryAfter);
+      std::swap(s.state, path.stateAfter);
       plannerRng = path.rngAfter;
     }
 

@@ -1,5 +1,7 @@
 #include "apf_planner.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -21,24 +23,44 @@ Vec3 halfTurn(const Vec3& h, const Vec3& f, double c) {
   return (std::cos(0.5 * theta) * h + std::sin(0.5 * theta) * u).normalized();
 }
 
-/// The ring of recent positions of one UAV (PlannerMemory::recent).
-void pushRecent(PlannerMemory& memory, std::size_t i, const Vec3& x, int window) {
-  auto& ring = memory.recent[i];
-  if (static_cast<int>(ring.size()) < window) {
-    ring.push_back(x);
-    return;
-  }
-  int& head = memory.recentHead[i];
-  ring[static_cast<std::size_t>(head)] = x;
-  head = (head + 1) % window;
-}
-
-void clearRecent(PlannerMemory& memory, std::size_t i) {
-  memory.recent[i].clear();
-  memory.recentHead[i] = 0;
+ApfState& ownState(PlannerState& state) {
+  auto* own = dynamic_cast<ApfState*>(&state);
+  SWARMTRACK_CHECK(own != nullptr, "an APF planner was handed another variant's state");
+  return *own;
 }
 
 }  // namespace
+
+ApfState::ApfState(int uavCount, int window)
+    : previousDirection_(Points::Zero(uavCount, 3)),
+      recent_(static_cast<std::size_t>(uavCount)),
+      recentHead_(static_cast<std::size_t>(uavCount), 0),
+      balanceEvents_(static_cast<std::size_t>(uavCount), 0),
+      escapeRemaining_(static_cast<std::size_t>(uavCount), 0),
+      escapeDirection_(Points::Zero(uavCount, 3)),
+      window_(window) {
+  for (auto& ring : recent_) ring.reserve(static_cast<std::size_t>(window));
+}
+
+std::unique_ptr<PlannerState> ApfState::clone() const {
+  // Sized and reserved first, so the copy's rings have room for W positions.
+  auto copy = std::make_unique<ApfState>(static_cast<int>(uavCount()), window_);
+  copy->assign(*this);
+  return copy;
+}
+
+void ApfState::assign(const PlannerState& other) {
+  const auto* source = dynamic_cast<const ApfState*>(&other);
+  SWARMTRACK_CHECK(source != nullptr, "ApfState::assign from another variant's state");
+  // Copy-assignment keeps each vector's storage when it is large enough.
+  previousDirection_ = source->previousDirection_;
+  recent_ = source->recent_;
+  recentHead_ = source->recentHead_;
+  balanceEvents_ = source->balanceEvents_;
+  escapeRemaining_ = source->escapeRemaining_;
+  escapeDirection_ = source->escapeDirection_;
+  window_ = source->window_;
+}
 
 ApfPlanner::ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& config)
     : variant_(variant),
@@ -64,22 +86,20 @@ ApfPlanner::ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& 
   params_.jammerTerms = variant.jammerTerms;
 }
 
-PlannerMemory ApfPlanner::initialMemory(int uavCount) const {
-  PlannerMemory memory = PlannerMemory::sized(uavCount);
-  for (auto& ring : memory.recent) ring.reserve(static_cast<std::size_t>(window_));
-  return memory;
+std::unique_ptr<PlannerState> ApfPlanner::initialState(int uavCount) const {
+  return std::make_unique<ApfState>(uavCount, window_);
 }
 
-void ApfPlanner::step(const PlanningInput& input, PlannerMemory& memory, Points& next, Rng& /*rng*/) const {
+void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Points& next, Rng& /*rng*/) const {
+  ApfState& state = ownState(plannerState);
   if (input.uavs == nullptr || input.goals == nullptr) throw std::invalid_argument("planner: uavs and goals required");
   const Points& uavs = *input.uavs;
   const Points& goals = *input.goals;
   const Index n = static_cast<Index>(uavs.rows());
   if (goals.rows() != n) throw std::invalid_argument("planner: one goal per UAV required");
-  if (memory.previousDirection.rows() != n || memory.recent.size() != static_cast<std::size_t>(n) ||
-      memory.escapeRemaining.size() != static_cast<std::size_t>(n)) {
-    throw std::invalid_argument("planner: memory is for " + std::to_string(memory.previousDirection.rows()) +
-                                " UAVs, input has " + std::to_string(n));
+  if (state.uavCount() != n) {
+    throw std::invalid_argument("planner: state is for " + std::to_string(state.uavCount()) + " UAVs, input has " +
+                                std::to_string(n));
   }
   static const std::vector<Box> kNoObstacles;
   static const Points kNoJammers(0, 3);
@@ -90,7 +110,7 @@ void ApfPlanner::step(const PlanningInput& input, PlannerMemory& memory, Points&
   params.kRep = input.gains.kRep;
   params.kJam = input.gains.kJam;
   next.resize(n, 3);
-  if (n > 1) memory.neighbours.build(uavs, params.d0Uav);
+  if (n > 1) state.neighbours_.build(uavs, params.d0Uav);
 
   for (Index i = 0; i < n; ++i) {
     const auto slot = static_cast<std::size_t>(i);
@@ -98,14 +118,14 @@ void ApfPlanner::step(const PlanningInput& input, PlannerMemory& memory, Points&
     const Vec3 goal = goals.row(i).transpose();
     if ((goal - x).norm() <= input.holdRadius) {  // holds within d_max of its goal
       next.row(i) = x.transpose();
-      memory.previousDirection.row(i).setZero();
-      memory.escapeRemaining[slot] = 0;
-      clearRecent(memory, slot);
+      state.previousDirection_.row(i).setZero();
+      state.escapeRemaining_[slot] = 0;
+      state.clearRecent(slot);
       continue;
     }
     FieldAccumulator accumulator(params, x, goal);
     if (n > 1) {
-      memory.neighbours.forEachNeighbour(
+      state.neighbours_.forEachNeighbour(
           i, [&](Index, double dx, double dy, double dz, double d2) { accumulator.addUavDelta(Vec3(dx, dy, dz), d2); });
     }
     for (const Box& box : obstacles) accumulator.addObstacle(box);
@@ -114,7 +134,7 @@ void ApfPlanner::step(const PlanningInput& input, PlannerMemory& memory, Points&
     }
     const Field& field = accumulator.field();
     Vec3 force = field.total();  // eq. (13)
-    if (escapeEnabled_) force = balanceAndEscape(i, x, goal, field, force, input, params, memory);
+    if (escapeEnabled_) force = balanceAndEscape(i, x, goal, field, force, input, params, state);
 
     const double norm = force.norm();
     if (!(norm > 0.0) || !std::isfinite(norm)) {  // no direction (an exact balance with no escape): park
@@ -122,38 +142,37 @@ void ApfPlanner::step(const PlanningInput& input, PlannerMemory& memory, Points&
       continue;
     }
     Vec3 direction = force / norm;
-    const Vec3 previous = memory.previousDirection.row(i).transpose();
+    const Vec3 previous = state.previousDirection_.row(i).transpose();
     if (jitterRule_ && previous.squaredNorm() > 0.0) {
       const double c = previous.dot(direction);                    // cos of the turning angle (eq. 13)
       if (c <= 0.0) direction = halfTurn(previous, direction, c);  // turn >= 90 deg: half of it (eq. 16)
     }
     next.row(i) = (x + input.stepLength * direction).transpose();  // eq. (14)
-    memory.previousDirection.row(i) = direction.transpose();
-    pushRecent(memory, slot, x, window_);
+    state.previousDirection_.row(i) = direction.transpose();
+    state.pushRecent(slot, x);
   }
 }
 
 Vec3 ApfPlanner::balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, const Field& field, const Vec3& force,
-                                  const PlanningInput& input, const FieldParams& params, PlannerMemory& memory) const {
+                                  const PlanningInput& input, const FieldParams& params, ApfState& state) const {
   const auto slot = static_cast<std::size_t>(i);
   // Balance point: the forces cancel, or no net progress over the last W moving steps.
   bool balance = force.norm() <= balanceEpsilon_ * field.attraction.norm();
-  const auto& ring = memory.recent[slot];
-  if (!balance && static_cast<int>(ring.size()) == window_) {
-    const Vec3& oldest = ring[static_cast<std::size_t>(memory.recentHead[slot])];
+  if (!balance && state.recentFull(slot)) {
+    const Vec3& oldest = state.oldestRecent(slot);
     const double progress = progressByGoal_ ? (goal - oldest).norm() - field.goalDistance : (x - oldest).norm();
     balance = progress < input.stepLength;
   }
 
-  int& remaining = memory.escapeRemaining[slot];
+  int& remaining = state.escapeRemaining_[slot];
   const Vec3 nGoal = field.nGoal;
   if (remaining > 0) {
-    const Vec3 e = escape_ == config::EscapeRule::kPaper ? nGoal : Vec3(memory.escapeDirection.row(i).transpose());
+    const Vec3 e = escape_ == config::EscapeRule::kPaper ? nGoal : Vec3(state.escapeDirection_.row(i).transpose());
     if (!balance && force.dot(e) > 0.0) remaining = 0;  // the field itself now carries the UAV on
   }
   if (remaining == 0 && balance) {
-    ++memory.balanceEvents[slot];
-    clearRecent(memory, slot);
+    ++state.balanceEvents_[slot];
+    state.clearRecent(slot);
     remaining = escapeSteps_;
     if (escape_ == config::EscapeRule::kTangent) {
       // Perpendicular to n_im, on the side the repulsion already pushes to;
@@ -162,7 +181,7 @@ Vec3 ApfPlanner::balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, cons
       const Vec3 across = repulsion - repulsion.dot(nGoal) * nGoal;
       const Vec3 e = across.norm() > 1e-6 * repulsion.norm() && across.norm() > 0.0 ? Vec3(across.normalized())
                                                                                     : deterministicPerpendicular(nGoal);
-      memory.escapeDirection.row(i) = e.transpose();
+      state.escapeDirection_.row(i) = e.transpose();
     }
   }
   if (remaining == 0) return force;
@@ -176,13 +195,13 @@ Vec3 ApfPlanner::balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, cons
   double magnitude = 0.5 * kExt_ * product;
   if (!std::isfinite(magnitude)) magnitude = 1.0;                       // only the direction moves the UAV (eq. 14)
   if (escape_ == config::EscapeRule::kPaper) return magnitude * nGoal;  // along n_im, literally
-  Vec3 e = memory.escapeDirection.row(i).transpose();
-  if (slide_) e = slide(i, x, e, nGoal, input, params, memory);
+  Vec3 e = state.escapeDirection_.row(i).transpose();
+  if (slide_) e = slide(i, x, e, nGoal, input, params, state);
   return magnitude * e;
 }
 
 Vec3 ApfPlanner::slide(Index i, const Vec3& x, const Vec3& direction, const Vec3& nGoal, const PlanningInput& input,
-                       const FieldParams& params, const PlannerMemory& memory) const {
+                       const FieldParams& params, const ApfState& state) const {
   // Remove the component of the escape direction that points into any source
   // within its influence distance (two passes: a later projection can undo an
   // earlier one at a concave corner). When nothing is left, back away.
@@ -211,7 +230,7 @@ Vec3 ApfPlanner::slide(Index i, const Vec3& x, const Vec3& direction, const Vec3
       }
     }
     if (input.uavs->rows() > 1) {
-      memory.neighbours.forEachNeighbour(i, [&](Index, double dx, double dy, double dz, double d2) {
+      state.neighbours_.forEachNeighbour(i, [&](Index, double dx, double dy, double dz, double d2) {
         if (d2 == 0.0) return;
         const Vec3 away = Vec3(dx, dy, dz) / std::sqrt(d2);
         project(away);

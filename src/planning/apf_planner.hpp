@@ -4,6 +4,7 @@
 // jitter rule (eq. 16) -> step of L (eq. 14). A variant is a set of flags.
 // Internal to the library.
 
+#include "swarmtrack/planning/apf_state.hpp"
 #include "swarmtrack/planning/forces.hpp"
 #include "swarmtrack/planning/planner.hpp"
 
@@ -23,17 +24,17 @@ class ApfPlanner final : public Planner {
   ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& config);
 
   [[nodiscard]] std::string_view name() const override { return variant_.name; }
-  [[nodiscard]] PlannerMemory initialMemory(int uavCount) const override;
-  void step(const PlanningInput& input, PlannerMemory& memory, Points& next, Rng& rng) const override;
+  [[nodiscard]] std::unique_ptr<PlannerState> initialState(int uavCount) const override;
+  void step(const PlanningInput& input, PlannerState& state, Points& next, Rng& rng) const override;
 
  private:
   /// Balance detection and escape for UAV i: returns the force to move along
   /// (the field's, or F_ext during an escape).
   Vec3 balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, const Field& field, const Vec3& force,
-                        const PlanningInput& input, const FieldParams& params, PlannerMemory& memory) const;
+                        const PlanningInput& input, const FieldParams& params, ApfState& state) const;
   /// The tangent escape direction with the component into nearby sources removed.
   Vec3 slide(Index i, const Vec3& x, const Vec3& direction, const Vec3& nGoal, const PlanningInput& input,
-             const FieldParams& params, const PlannerMemory& memory) const;
+             const FieldParams& params, const ApfState& state) const;
 
   ApfVariant variant_;
   FieldParams params_;  ///< kRep and kJam are replaced by PlanningInput::gains each step

@@ -130,10 +130,10 @@ SamplingResult solveWithOmpl(const SamplingProblem& problem, const OmplPlannerFa
 
   SamplingResult result;
   if (status != ob::PlannerStatus::EXACT_SOLUTION && status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
-    result.status = kPlanFailed;
+    result.status = PlanStatus::kFailed;
     return result;
   }
-  result.status = status == ob::PlannerStatus::EXACT_SOLUTION ? kPlanExact : kPlanApproximate;
+  result.status = status == ob::PlannerStatus::EXACT_SOLUTION ? PlanStatus::kExact : PlanStatus::kApproximate;
   const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   result.path.reserve(path->getStateCount());
   for (std::size_t k = 0; k < path->getStateCount(); ++k)

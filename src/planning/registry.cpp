@@ -10,21 +10,6 @@
 
 namespace swarmtrack {
 
-PlannerMemory PlannerMemory::sized(int uavCount) {
-  const auto n = static_cast<std::size_t>(uavCount);
-  PlannerMemory memory;
-  memory.previousDirection = Points::Zero(uavCount, 3);
-  memory.recent.assign(n, {});
-  memory.recentHead.assign(n, 0);
-  memory.balanceEvents.assign(n, 0);
-  memory.paths.assign(n, {});
-  memory.pathCursor.assign(n, 0);
-  memory.escapeRemaining.assign(n, 0);
-  memory.escapeDirection = Points::Zero(uavCount, 3);
-  memory.planStatus.assign(n, 0);
-  return memory;
-}
-
 namespace {
 
 struct Entry {

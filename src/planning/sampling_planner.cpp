@@ -1,9 +1,37 @@
 #include "sampling_planner.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <stdexcept>
 #include <string>
 
 namespace swarmtrack::planning {
+
+namespace {
+
+SamplingState& ownState(PlannerState& state) {
+  auto* own = dynamic_cast<SamplingState*>(&state);
+  SWARMTRACK_CHECK(own != nullptr, "a sampling planner was handed another variant's state");
+  return *own;
+}
+
+}  // namespace
+
+SamplingState::SamplingState(int uavCount)
+    : paths_(static_cast<std::size_t>(uavCount)),
+      pathCursor_(static_cast<std::size_t>(uavCount), 0),
+      planStatus_(static_cast<std::size_t>(uavCount), PlanStatus::kNone) {}
+
+std::unique_ptr<PlannerState> SamplingState::clone() const { return std::make_unique<SamplingState>(*this); }
+
+void SamplingState::assign(const PlannerState& other) {
+  const auto* source = dynamic_cast<const SamplingState*>(&other);
+  SWARMTRACK_CHECK(source != nullptr, "SamplingState::assign from another variant's state");
+  // Copy-assignment keeps each vector's storage when it is large enough.
+  paths_ = source->paths_;
+  pathCursor_ = source->pathCursor_;
+  planStatus_ = source->planStatus_;
+}
 
 bool pointIsFree(const Vec3& p, const std::vector<Box>& obstacles, const Points& jammers, double margin,
                  double jammerRadius) {
@@ -20,20 +48,18 @@ bool pointIsFree(const Vec3& p, const std::vector<Box>& obstacles, const Points&
 SamplingPlanner::SamplingPlanner(std::string_view name, const config::PlanningConfig& config, SamplingSearch search)
     : name_(name), rrt_(config.rrt), search_(search) {}
 
-PlannerMemory SamplingPlanner::initialMemory(int uavCount) const {
-  PlannerMemory memory = PlannerMemory::sized(uavCount);
-  memory.planStatus.assign(static_cast<std::size_t>(uavCount), kPlanNone);
-  return memory;
+std::unique_ptr<PlannerState> SamplingPlanner::initialState(int uavCount) const {
+  return std::make_unique<SamplingState>(uavCount);
 }
 
-void SamplingPlanner::step(const PlanningInput& input, PlannerMemory& memory, Points& next, Rng& rng) const {
+void SamplingPlanner::step(const PlanningInput& input, PlannerState& plannerState, Points& next, Rng& rng) const {
+  SamplingState& state = ownState(plannerState);
   if (input.uavs == nullptr || input.goals == nullptr) throw std::invalid_argument("planner: uavs and goals required");
   const Points& uavs = *input.uavs;
   const Index n = static_cast<Index>(uavs.rows());
   if (input.goals->rows() != n) throw std::invalid_argument("planner: one goal per UAV required");
-  if (memory.paths.size() != static_cast<std::size_t>(n) || memory.planStatus.size() != static_cast<std::size_t>(n) ||
-      memory.previousDirection.rows() != n) {
-    throw std::invalid_argument("planner: memory is for " + std::to_string(memory.paths.size()) + " UAVs, input has " +
+  if (state.uavCount() != static_cast<std::size_t>(n)) {
+    throw std::invalid_argument("planner: state is for " + std::to_string(state.uavCount()) + " UAVs, input has " +
                                 std::to_string(n));
   }
   static const std::vector<Box> kNoObstacles;
@@ -45,7 +71,7 @@ void SamplingPlanner::step(const PlanningInput& input, PlannerMemory& memory, Po
     const Vec3 goal = input.goals->row(i).transpose();
     next.row(i) = x.transpose();
     if ((goal - x).norm() <= input.holdRadius) continue;
-    if (memory.planStatus[slot] == kPlanNone) {
+    if (state.planStatus_[slot] == PlanStatus::kNone) {
       // One stream per (variant, UAV), derived without advancing `rng`: a
       // UAV's path does not depend on the order or number of the others, and
       // rrt and rrt_connect do not share their samples.
@@ -57,13 +83,13 @@ void SamplingPlanner::step(const PlanningInput& input, PlannerMemory& memory, Po
                                     &rrt_,
                                     uavRng()};
       SamplingResult result = search_(problem);
-      memory.planStatus[slot] = result.status;
-      memory.paths[slot] = std::move(result.path);
-      memory.pathCursor[slot] = 1;  // waypoint 0 is the start
+      state.planStatus_[slot] = result.status;
+      state.paths_[slot] = std::move(result.path);
+      state.pathCursor_[slot] = 1;  // waypoint 0 is the start
     }
     // Fly the polyline: arc length L per step (the chord is never longer).
-    const auto& path = memory.paths[slot];
-    auto cursor = static_cast<std::size_t>(memory.pathCursor[slot]);
+    const auto& path = state.paths_[slot];
+    auto cursor = static_cast<std::size_t>(state.pathCursor_[slot]);
     double remaining = input.stepLength;
     Vec3 position = x;
     while (remaining > 0.0 && cursor < path.size()) {
@@ -78,9 +104,7 @@ void SamplingPlanner::step(const PlanningInput& input, PlannerMemory& memory, Po
         remaining = 0.0;
       }
     }
-    memory.pathCursor[slot] = static_cast<int>(cursor);
-    const Vec3 moved = position - x;
-    if (moved.norm() > 0.0) memory.previousDirection.row(i) = moved.normalized().transpose();
+    state.pathCursor_[slot] = static_cast<int>(cursor);
     next.row(i) = position.transpose();
   }
 }

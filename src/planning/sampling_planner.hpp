@@ -6,18 +6,13 @@
 // Internal to the library.
 
 #include "swarmtrack/planning/planner.hpp"
+#include "swarmtrack/planning/sampling_state.hpp"
 
 #include <cstdint>
 #include <string_view>
 #include <vector>
 
 namespace swarmtrack::planning {
-
-/// Plan status codes stored in PlannerMemory::planStatus.
-inline constexpr int kPlanNone = 0;
-inline constexpr int kPlanExact = 1;
-inline constexpr int kPlanApproximate = 2;
-inline constexpr int kPlanFailed = 3;
 
 struct SamplingProblem {
   Vec3 start = Vec3::Zero();
@@ -29,7 +24,7 @@ struct SamplingProblem {
 };
 
 struct SamplingResult {
-  int status = kPlanFailed;
+  PlanStatus status = PlanStatus::kFailed;
   std::vector<Vec3> path;  ///< waypoints from the start; empty on failure
 };
 
@@ -44,8 +39,8 @@ class SamplingPlanner final : public Planner {
   SamplingPlanner(std::string_view name, const config::PlanningConfig& config, SamplingSearch search);
 
   [[nodiscard]] std::string_view name() const override { return name_; }
-  [[nodiscard]] PlannerMemory initialMemory(int uavCount) const override;
-  void step(const PlanningInput& input, PlannerMemory& memory, Points& next, Rng& rng) const override;
+  [[nodiscard]] std::unique_ptr<PlannerState> initialState(int uavCount) const override;
+  void step(const PlanningInput& input, PlannerState& state, Points& next, Rng& rng) const override;
 
  private:
   std::string_view name_;

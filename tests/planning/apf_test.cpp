@@ -10,6 +10,7 @@
 namespace swarmtrack {
 namespace {
 
+using testing::apfState;
 using testing::fly;
 using testing::plannerConfig;
 using testing::SceneSpec;
@@ -39,7 +40,7 @@ TEST(Apf, TraditionalStallsAtTheSymmetricBalancePoint) {
   EXPECT_NEAR(end.x(), end.y(), 1e-9);
   EXPECT_LT((end - Vec3(5, 5, 0)).norm(), 1.2);
   EXPECT_LE(tailDisplacement(f, 50), 0.5 + 1e-9);
-  EXPECT_EQ(f.memory.balanceEvents[0], 0);  // traditional has no detection
+  EXPECT_EQ(apfState(*f.state).balanceEvents()[0], 0);  // traditional has no detection
 }
 
 TEST(Apf, JssctReachesTheTargetFromTheTraditionalBalancePoint) {
@@ -64,7 +65,7 @@ TEST(Apf, WithTheJitterRuleOffTheBalanceDetectionFiresAndTheEscapeGetsOut) {
     config.escape = escape.value;
     const auto f = fly(*makePlanner(config), balanceScene(), 300);
     EXPECT_TRUE(f.reached) << escape.name;
-    EXPECT_GE(f.memory.balanceEvents[0], 1) << escape.name;
+    EXPECT_GE(apfState(*f.state).balanceEvents()[0], 1) << escape.name;
     // Without an escape the same planner oscillates forever: the escape is what gets it out.
     config.escape_steps = 1;
     config.k_ext = 0.0;  // F_ext = 0: the UAV cannot move during an escape step
@@ -114,12 +115,13 @@ TEST(Apf, ExactForceBalanceIsDetectedByTheEpsilonTest) {
   s.goals = single(goal);
   s.obstacles = obstacle;
   const auto planner = makePlanner(config);
-  auto memory = planner->initialMemory(1);
+  auto state = planner->initialState(1);
   PlanningInput input{&s.start, &s.goals, &s.jammers, &s.obstacles, {}, 0.5, 0.5};
   Points next;
   Rng rng(1);
-  planner->step(input, memory, next, rng);
-  EXPECT_EQ(memory.balanceEvents[0], 1);
+  planner->step(input, *state, next, rng);
+  EXPECT_EQ(apfState(*state).balanceEvents()[0], 1);
+  EXPECT_EQ(apfState(*state).escapeRemaining()[0], config.escape_steps - 1);  // the escape has begun
   EXPECT_NEAR((next.row(0) - s.start.row(0)).norm(), 0.5, 1e-12);
   EXPECT_NEAR(next(0, 0), lo, 1e-9);  // tangent escape: perpendicular to n_im
 }
@@ -178,7 +180,7 @@ TEST(Apf, TangentEscapeSlidesAlongBuildingsInsteadOfEnteringThem) {
     int inside = 0;
     for (const Points& frame : f.frames)
       inside += countCollisions(frame, gap.obstacles, gap.jammers, 0.5, scratch).uavObstacle;
-    return std::pair{inside, f.memory.balanceEvents[0]};
+    return std::pair{inside, apfState(*f.state).balanceEvents()[0]};
   };
   const auto [withSlide, eventsWith] = count(true);
   EXPECT_GE(eventsWith, 1);
@@ -197,15 +199,15 @@ TEST(Apf, HoldsWithinTheHoldRadiusAndUsesTheGivenGains) {
   const Points jammers(0, 3);
   const std::vector<Box> none;
   PlanningInput input{&uavs, &goals, &jammers, &none, {}, 0.5, 10.0};
-  auto memory = planner->initialMemory(2);
+  auto state = planner->initialState(2);
   Points next;
   Rng rng(1);
-  planner->step(input, memory, next, rng);
+  planner->step(input, *state, next, rng);
   EXPECT_EQ(next.row(0), uavs.row(0));
   const double pushWeak = next(1, 0) - 1.0;
   input.gains.kRep = 1000.0;
-  memory = planner->initialMemory(2);
-  planner->step(input, memory, next, rng);
+  state = planner->initialState(2);
+  planner->step(input, *state, next, rng);
   EXPECT_GT(next(1, 0) - 1.0, pushWeak + 0.05);  // a larger k_rep pushes UAV 1 further from UAV 0
 }
 
@@ -222,17 +224,38 @@ TEST(Apf, GoalProgressTestCatchesTheOrbitTheDisplacementTestMisses) {
   EXPECT_TRUE(fly(*makePlanner(config), gap, 400).reached);
 }
 
-TEST(Apf, RejectsMemoryOfAnotherSize) {
+TEST(Apf, RejectsStateOfAnotherSize) {
   const auto planner = makePlanner(plannerConfig("jssct"));
-  auto memory = planner->initialMemory(3);
+  auto state = planner->initialState(3);
   const SceneSpec s = balanceScene();
   PlanningInput input{&s.start, &s.goals, &s.jammers, &s.obstacles, {}, 0.5, 0.5};
   Points next;
   Rng rng(1);
-  EXPECT_THROW(planner->step(input, memory, next, rng), std::invalid_argument);
+  EXPECT_THROW(planner->step(input, *state, next, rng), std::invalid_argument);
   config::PlanningConfig bad;
   bad.planner = "nope";
   EXPECT_THROW((void)makePlanner(bad), std::invalid_argument);
+}
+
+TEST(Apf, StateAssignReusesItsStorage) {
+  // The engine copies the state once per slot for its prediction; once sizes
+  // are stable that copy must not allocate.
+  const auto planner = makePlanner(plannerConfig("jssct"));
+  SceneSpec s = balanceScene();
+  s.start = Points(2, 3);
+  s.start << 0, 0, 0, 0, 1, 0;
+  s.goals = Points(2, 3);
+  s.goals << 10, 10, 0, 10, 11, 0;
+  const auto f = fly(*planner, s, 30);
+  auto copy = planner->initialState(2);
+  const double* directions = apfState(*copy).previousDirection().data();
+  const int* events = apfState(*copy).balanceEvents().data();
+  copy->assign(*f.state);
+  EXPECT_EQ(apfState(*copy).previousDirection().data(), directions);
+  EXPECT_EQ(apfState(*copy).balanceEvents().data(), events);
+  EXPECT_EQ(apfState(*copy).previousDirection(), apfState(*f.state).previousDirection());
+  EXPECT_EQ(apfState(*copy).balanceEvents(), apfState(*f.state).balanceEvents());
+  EXPECT_EQ(apfState(*copy).escapeRemaining(), apfState(*f.state).escapeRemaining());
 }
 
 }  // namespace

@@ -2,9 +2,12 @@
 // step and is deterministic for the same seed (SPEC §4, STYLE 7).
 #include "planning_helpers.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
 
 namespace swarmtrack {
 namespace {
@@ -62,29 +65,67 @@ TEST_P(Conformance, NeverMovesMoreThanLPerStep) {
   }
 }
 
-TEST_P(Conformance, DeterministicForTheSameSeedAndFromAMemoryCopy) {
+TEST_P(Conformance, DeterministicForTheSameSeedAndFromAStateCopy) {
   const auto config = testing::plannerConfig(GetParam().c_str());
   const auto scene = swarmScene();
   const auto first = testing::fly(*makePlanner(config), scene, 150, 5);
   const auto second = testing::fly(*makePlanner(config), scene, 150, 5);
   EXPECT_EQ(hashFrames(first.frames), hashFrames(second.frames)) << GetParam();
 
-  // A dry run from a copy of the memory (what the engine's predict does)
-  // gives the same steps and leaves the original untouched.
+  // A dry run from a copy of the state (what the engine's predict does)
+  // flies the same steps and leaves the original untouched, whether the copy
+  // is a clone or an assign into a state that had flown elsewhere.
   const auto planner = makePlanner(config);
-  auto memory = planner->initialMemory(static_cast<int>(scene.start.rows()));
-  Points current = scene.start, next, dry;
+  const int n = static_cast<int>(scene.start.rows());
+  auto state = planner->initialState(n);
+  auto elsewhere = planner->initialState(n);
+  Points current = scene.start, next, scratch;
   PlanningInput input{&current, &scene.goals, &scene.jammers, &scene.obstacles, scene.gains, 0.5, scene.holdRadius};
   Rng rng = Rng::stream(5, 0, "planning");
+  Rng elsewhereRng = Rng::stream(6, 0, "planning");
   for (int k = 0; k < 20; ++k) {
-    planner->step(input, memory, next, rng);
+    if (k < 10) planner->step(input, *elsewhere, scratch, elsewhereRng);
+    planner->step(input, *state, next, rng);
     current = next;
   }
-  PlannerMemory copy = memory;
-  Rng dryRng = rng;
-  planner->step(input, copy, dry, dryRng);
-  planner->step(input, memory, next, rng);
-  EXPECT_EQ(dry, next) << GetParam();
+  const auto cloned = state->clone();
+  elsewhere->assign(*state);
+  const auto flyOn = [&](PlannerState& from, Rng stream) {
+    Points at = current, out;
+    PlanningInput on = input;
+    on.uavs = &at;
+    std::vector<Points> frames;
+    for (int k = 0; k < 10; ++k) {
+      planner->step(on, from, out, stream);
+      at = out;
+      frames.push_back(at);
+    }
+    return hashFrames(frames);
+  };
+  const std::uint64_t fromClone = flyOn(*cloned, rng);
+  const std::uint64_t fromAssign = flyOn(*elsewhere, rng);
+  const std::uint64_t original = flyOn(*state, rng);
+  EXPECT_EQ(fromClone, original) << GetParam();
+  EXPECT_EQ(fromAssign, original) << GetParam();
+}
+
+/// A state no planner made.
+class ForeignState final : public PlannerState {
+ public:
+  [[nodiscard]] std::unique_ptr<PlannerState> clone() const override { return std::make_unique<ForeignState>(); }
+  void assign(const PlannerState& /*other*/) override {}
+};
+
+TEST_P(Conformance, AnotherVariantsStateIsAnInternalError) {
+  const auto planner = makePlanner(testing::plannerConfig(GetParam().c_str()));
+  const auto scene = swarmScene();
+  PlanningInput input{&scene.start, &scene.goals, &scene.jammers, &scene.obstacles, scene.gains, 0.5, 2.0};
+  ForeignState foreign;
+  Points next;
+  Rng rng(1);
+  EXPECT_THROW(planner->step(input, foreign, next, rng), InternalError) << GetParam();
+  const auto state = planner->initialState(static_cast<int>(scene.start.rows()));
+  EXPECT_THROW(state->assign(foreign), InternalError) << GetParam();
 }
 
 std::vector<std::string> plannerNames() {

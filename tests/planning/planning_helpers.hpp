@@ -1,18 +1,21 @@
 #pragma once
 // Small drivers shared by the planning tests.
+#include "swarmtrack/planning/apf_state.hpp"
 #include "swarmtrack/planning/planner.hpp"
+#include "swarmtrack/planning/sampling_state.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <vector>
 
 namespace swarmtrack::testing {
 
 struct Flight {
-  std::vector<Points> frames;  ///< positions at step 0..steps
-  PlannerMemory memory;
-  bool reached = false;  ///< every UAV within reachRadius at the end
+  std::vector<Points> frames;           ///< positions at step 0..steps
+  std::unique_ptr<PlannerState> state;  ///< the planner's state after the last step
+  bool reached = false;                 ///< every UAV within reachRadius at the end
   int steps = 0;
 };
 
@@ -29,7 +32,7 @@ struct SceneSpec {
 /// Flies until every UAV is within holdRadius of its goal or maxSteps.
 inline Flight fly(const Planner& planner, const SceneSpec& scene, int maxSteps, std::uint64_t seed = 7) {
   Flight flight;
-  flight.memory = planner.initialMemory(static_cast<int>(scene.start.rows()));
+  flight.state = planner.initialState(static_cast<int>(scene.start.rows()));
   Points current = scene.start;
   flight.frames.push_back(current);
   PlanningInput input;
@@ -44,13 +47,22 @@ inline Flight fly(const Planner& planner, const SceneSpec& scene, int maxSteps, 
   Points next;
   const auto allReached = [&] { return ((current - scene.goals).rowwise().norm().array() <= scene.holdRadius).all(); };
   while (flight.steps < maxSteps && !allReached()) {
-    planner.step(input, flight.memory, next, rng);
+    planner.step(input, *flight.state, next, rng);
     current = next;
     flight.frames.push_back(current);
     ++flight.steps;
   }
   flight.reached = allReached();
   return flight;
+}
+
+/// The state of an APF variant (traditional, sct, jssct); std::bad_cast for another.
+inline const planning::ApfState& apfState(const PlannerState& state) {
+  return dynamic_cast<const planning::ApfState&>(state);
+}
+/// The state of a sampling variant (rrt, rrt_connect); std::bad_cast for another.
+inline const planning::SamplingState& samplingState(const PlannerState& state) {
+  return dynamic_cast<const planning::SamplingState&>(state);
 }
 
 /// Largest turning angle (degrees) between successive non-zero moves of UAV i.

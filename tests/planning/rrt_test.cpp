@@ -22,17 +22,18 @@ double segmentPointDistance(const Vec3& a, const Vec3& b, const Vec3& p) {
 
 struct Planned {
   std::vector<Vec3> path;
-  int status = 0;
+  planning::PlanStatus status = planning::PlanStatus::kNone;
 };
 
 Planned planOnce(const config::PlanningConfig& config, const testing::SceneSpec& scene, std::uint64_t seed) {
   const auto planner = makePlanner(config);
-  auto memory = planner->initialMemory(1);
+  auto state = planner->initialState(1);
   PlanningInput input{&scene.start, &scene.goals, &scene.jammers, &scene.obstacles, {}, 0.5, 0.5};
   Points next;
   Rng rng = Rng::stream(seed, 0, "planning");
-  planner->step(input, memory, next, rng);
-  return {memory.paths[0], memory.planStatus[0]};
+  planner->step(input, *state, next, rng);
+  const auto& sampling = testing::samplingState(*state);
+  return {sampling.paths()[0], sampling.planStatus()[0]};
 }
 
 testing::SceneSpec wallScene() {
@@ -47,7 +48,7 @@ testing::SceneSpec wallScene() {
 
 void expectCollisionFree(const Planned& planned, const testing::SceneSpec& scene, const config::RrtConfig& rrt,
                          const char* what) {
-  ASSERT_EQ(planned.status, 1) << what << ": exact solution expected";
+  ASSERT_EQ(planned.status, planning::PlanStatus::kExact) << what << ": exact solution expected";
   ASSERT_GE(planned.path.size(), 2u) << what;
   EXPECT_EQ(planned.path.front(), Vec3(scene.start.row(0).transpose())) << what;
   EXPECT_LE((planned.path.back() - scene.goals.row(0).transpose()).norm(), rrt.goal_tolerance + 1e-9) << what;
@@ -114,12 +115,14 @@ TEST(Rrt, AnInvalidStartFailsAndTheUavHolds) {
   s.goals = single(Vec3(30, 0, 5));
   s.obstacles = {Box{Vec3(0, 0, 0), Vec3(10, 10, 10)}};  // the start is inside
   const auto planner = makePlanner(plannerConfig("rrt"));
-  auto memory = planner->initialMemory(1);
+  auto state = planner->initialState(1);
   PlanningInput input{&s.start, &s.goals, &s.jammers, &s.obstacles, {}, 0.5, 0.5};
   Points next;
   Rng rng(1);
-  planner->step(input, memory, next, rng);
-  EXPECT_EQ(memory.planStatus[0], 3);
+  EXPECT_EQ(testing::samplingState(*state).planStatus()[0], planning::PlanStatus::kNone);
+  planner->step(input, *state, next, rng);
+  EXPECT_EQ(testing::samplingState(*state).planStatus()[0], planning::PlanStatus::kFailed);
+  EXPECT_TRUE(testing::samplingState(*state).paths()[0].empty());
   EXPECT_EQ(next.row(0), s.start.row(0));
 }
 

@@ -1,12 +1,13 @@
 #pragma once
-// Trajectory planning (SPEC §4, Algorithm 2): one interface per family.
-// CONTRACT used by the engine (issue 6); variants may add members, not change these.
+// Trajectory planning (SPEC §4, Algorithm 2): one interface per family. A
+// planner is immutable after construction; all it remembers between steps
+// is its PlannerState, which the engine copies to dry-run a slot (predict)
+// and throws away.
 
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/planning/config.hpp"
 #include "swarmtrack/world/box.hpp"
-#include "swarmtrack/world/neighbour_lists.hpp"
 
 #include <memory>
 #include <span>
@@ -32,24 +33,14 @@ struct PlanningInput {
   double holdRadius = 10.0;  ///< a UAV within this of its goal holds position (d_max)
 };
 
-/// Everything a planner remembers between steps, as a plain copyable value,
-/// so the engine can dry-run a slot (predict) from a copy and throw it away.
-struct PlannerMemory {
-  Points previousDirection;               ///< N x 3 unit direction of the last move (0: none yet)
-  std::vector<std::vector<Vec3>> recent;  ///< last W positions of each moving UAV (balance detection)
-  std::vector<int> balanceEvents;         ///< per UAV: balance points detected
-  std::vector<std::vector<Vec3>> paths;   ///< sampling planners: the planned path per UAV
-  std::vector<int> pathCursor;            ///< sampling planners: next waypoint per UAV
-
-  // Added by the planning module (issue 4); all per UAV unless stated.
-  std::vector<int> recentHead;       ///< APF: `recent` is a ring of capacity W; index of its oldest entry once full
-  std::vector<int> escapeRemaining;  ///< APF: steps left in the current balance-point escape (0: none)
-  Points escapeDirection;            ///< APF: N x 3 escape direction e of the current escape (tangent escape)
-  std::vector<int> planStatus;       ///< sampling planners: 0 not planned, 1 exact, 2 approximate, 3 failed (holds)
-  NeighbourLists neighbours;  ///< scratch: UAV neighbours within d0 (rebuilt each step), kept to avoid re-allocation
-
-  /// Every per-UAV field sized for `uavCount` UAVs and zeroed (no history, no path, no escape).
-  static PlannerMemory sized(int uavCount);
+/// Everything one planner variant remembers between steps. Each variant
+/// defines its own (ApfState, SamplingState) and accepts only that one.
+class PlannerState {
+ public:
+  virtual ~PlannerState() = default;
+  [[nodiscard]] virtual std::unique_ptr<PlannerState> clone() const = 0;
+  /// Becomes a copy of `other` (the same variant), reusing this one's storage.
+  virtual void assign(const PlannerState& other) = 0;
 };
 
 /// Moves every UAV at most L per step.
@@ -57,10 +48,11 @@ class Planner {
  public:
   virtual ~Planner() = default;
   [[nodiscard]] virtual std::string_view name() const = 0;
-  /// Fresh memory for N UAVs.
-  [[nodiscard]] virtual PlannerMemory initialMemory(int uavCount) const = 0;
-  /// Writes the next position of every UAV into `next` (N x 3).
-  virtual void step(const PlanningInput& input, PlannerMemory& memory, Points& next, Rng& rng) const = 0;
+  /// Fresh state for N UAVs: no history, no path, no escape.
+  [[nodiscard]] virtual std::unique_ptr<PlannerState> initialState(int uavCount) const = 0;
+  /// Writes the next position of every UAV into `next` (N x 3). `state` must
+  /// come from this planner's initialState (another variant's: InternalError).
+  virtual void step(const PlanningInput& input, PlannerState& state, Points& next, Rng& rng) const = 0;
 };
 
 /// The planner named by `planning.planner`. Throws std::invalid_argument

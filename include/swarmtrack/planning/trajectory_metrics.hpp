@@ -7,7 +7,7 @@
 //   turnSum/Max     turning angles between successive non-zero moves, degrees
 //   sharpTurns      turns of 90 degrees or more (a 180-degree reversal halved
 //                   by the jitter rule is exactly 90 and counts)
-//   balanceEvents   balance points detected by the planner (PlannerMemory)
+//   balanceEvents   balance points detected by the planner (ApfState)
 //   collisions      collisions the UAV was part of (collisions.hpp), summed over steps
 //   minClearance    smallest distance from the flown polyline (segments, not
 //                   only positions) to any obstacle box, m
