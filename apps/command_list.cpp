@@ -27,7 +27,7 @@ void addListCommand(CLI::App& app, Invocation& invocation) {
   command->callback([&invocation] {
     invocation.run = [] {
       printFamily("clusterers", "association.clusterer", clustererRegistry().entries());
-      printFamily("planners", "planning.planner", plannerCatalog());
+      printFamily("planners", "planning.planner", plannerRegistry().entries());
       printFamily("power policies", "power.policy", powerPolicies());
       return kExitOk;
     };

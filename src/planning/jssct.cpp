@@ -2,14 +2,16 @@
 // repulsion from UAVs, obstacles and jammers (eqs. 7-12), turning angle and
 // jitter rule (eqs. 13, 16), balance-point escape (eq. 15, SPEC §4).
 #include "apf_planner.hpp"
-#include "variants.hpp"
 
-namespace swarmtrack::planning {
+namespace swarmtrack::planning_variants {
 
-std::unique_ptr<Planner> makeJssctPlanner(const config::PlanningConfig& config) {
-  return std::make_unique<ApfPlanner>(
-      ApfVariant{.name = "jssct", .law = RepulsionLaw::kGoalScaled, .jammerTerms = true, .singularCases = true},
-      config);
+PlannerRegistry::Entry jssctEntry() {
+  static constexpr planning::ApfVariant kVariant{
+      .name = "jssct", .law = planning::RepulsionLaw::kGoalScaled, .jammerTerms = true, .singularCases = true};
+  return {kVariant.name, "JSSCT-APF (eqs. 7-16): jammer terms, jitter rule, balance-point escape",
+          [](const config::PlanningConfig& c) -> std::unique_ptr<Planner> {
+            return std::make_unique<planning::ApfPlanner>(kVariant, c);
+          }};
 }
 
-}  // namespace swarmtrack::planning
+}  // namespace swarmtrack::planning_variants

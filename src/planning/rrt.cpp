@@ -2,19 +2,16 @@
 // path planning", TR 98-11, 1998) through OMPL's geometric::RRT, the paper's
 // sampling baseline in Fig. 13 ([47]). Static scenes; see sampling_planner.hpp.
 #include "sampling_planner.hpp"
-#include "variants.hpp"
 
 #include <stdexcept>
+#include <string_view>
 
 #ifdef SWARMTRACK_HAVE_OMPL
 #include "ompl_backend.hpp"
 
 #include <ompl/geometric/planners/rrt/RRT.h>
-#endif
 
 namespace swarmtrack::planning {
-
-#ifdef SWARMTRACK_HAVE_OMPL
 namespace {
 
 class SeededRrt final : public ompl::geometric::RRT {
@@ -33,15 +30,22 @@ SamplingResult searchRrt(const SamplingProblem& problem) {
 }
 
 }  // namespace
+}  // namespace swarmtrack::planning
 #endif
 
-std::unique_ptr<Planner> makeRrtPlanner(const config::PlanningConfig& config) {
+namespace swarmtrack::planning_variants {
+
+PlannerRegistry::Entry rrtEntry() {
+  static constexpr std::string_view kName = "rrt";
+  return {kName, "OMPL RRT, planned once per UAV in a static scene, flown at step L",
+          [](const config::PlanningConfig& c) -> std::unique_ptr<Planner> {
 #ifdef SWARMTRACK_HAVE_OMPL
-  return std::make_unique<SamplingPlanner>("rrt", config, &searchRrt);
+            return std::make_unique<planning::SamplingPlanner>(kName, c, &planning::searchRrt);
 #else
-  (void)config;
-  throw std::invalid_argument("planning.planner: rrt needs OMPL, and this build has none");
+            (void)c;
+            throw std::invalid_argument("planning.planner: rrt needs OMPL, and this build has none");
 #endif
+          }};
 }
 
-}  // namespace swarmtrack::planning
+}  // namespace swarmtrack::planning_variants

@@ -2,19 +2,16 @@
 // approach to single-query path planning", ICRA 2000) through OMPL's
 // geometric::RRTConnect (bidirectional, no goal bias). Static scenes; see sampling_planner.hpp.
 #include "sampling_planner.hpp"
-#include "variants.hpp"
 
 #include <stdexcept>
+#include <string_view>
 
 #ifdef SWARMTRACK_HAVE_OMPL
 #include "ompl_backend.hpp"
 
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
-#endif
 
 namespace swarmtrack::planning {
-
-#ifdef SWARMTRACK_HAVE_OMPL
 namespace {
 
 class SeededRrtConnect final : public ompl::geometric::RRTConnect {
@@ -34,15 +31,22 @@ SamplingResult searchRrtConnect(const SamplingProblem& problem) {
 }
 
 }  // namespace
+}  // namespace swarmtrack::planning
 #endif
 
-std::unique_ptr<Planner> makeRrtConnectPlanner(const config::PlanningConfig& config) {
+namespace swarmtrack::planning_variants {
+
+PlannerRegistry::Entry rrtConnectEntry() {
+  static constexpr std::string_view kName = "rrt_connect";
+  return {kName, "OMPL RRTConnect, planned once per UAV in a static scene, flown at step L",
+          [](const config::PlanningConfig& c) -> std::unique_ptr<Planner> {
 #ifdef SWARMTRACK_HAVE_OMPL
-  return std::make_unique<SamplingPlanner>("rrt_connect", config, &searchRrtConnect);
+            return std::make_unique<planning::SamplingPlanner>(kName, c, &planning::searchRrtConnect);
 #else
-  (void)config;
-  throw std::invalid_argument("planning.planner: rrt_connect needs OMPL, and this build has none");
+            (void)c;
+            throw std::invalid_argument("planning.planner: rrt_connect needs OMPL, and this build has none");
 #endif
+          }};
 }
 
-}  // namespace swarmtrack::planning
+}  // namespace swarmtrack::planning_variants

@@ -2,13 +2,16 @@
 // JSSCT-APF (eqs. 7-16) without the jammer terms. Gain adaptation is the
 // engine's: it passes k_rep(0) for the baselines.
 #include "apf_planner.hpp"
-#include "variants.hpp"
 
-namespace swarmtrack::planning {
+namespace swarmtrack::planning_variants {
 
-std::unique_ptr<Planner> makeSctPlanner(const config::PlanningConfig& config) {
-  return std::make_unique<ApfPlanner>(
-      ApfVariant{.name = "sct", .law = RepulsionLaw::kGoalScaled, .jammerTerms = false, .singularCases = true}, config);
+PlannerRegistry::Entry sctEntry() {
+  static constexpr planning::ApfVariant kVariant{
+      .name = "sct", .law = planning::RepulsionLaw::kGoalScaled, .jammerTerms = false, .singularCases = true};
+  return {kVariant.name, "singular-case-tolerant APF without jammer terms (the paper's baselines)",
+          [](const config::PlanningConfig& c) -> std::unique_ptr<Planner> {
+            return std::make_unique<planning::ApfPlanner>(kVariant, c);
+          }};
 }
 
-}  // namespace swarmtrack::planning
+}  // namespace swarmtrack::planning_variants

@@ -4,14 +4,16 @@
 // attraction k_att rho n_im, no balance-point escape, no jitter rule. Jammers
 // exert no force (the jamming-sensitive term is JSSCT's).
 #include "apf_planner.hpp"
-#include "variants.hpp"
 
-namespace swarmtrack::planning {
+namespace swarmtrack::planning_variants {
 
-std::unique_ptr<Planner> makeTraditionalPlanner(const config::PlanningConfig& config) {
-  return std::make_unique<ApfPlanner>(
-      ApfVariant{.name = "traditional", .law = RepulsionLaw::kKhatib, .jammerTerms = false, .singularCases = false},
-      config);
+PlannerRegistry::Entry traditionalEntry() {
+  static constexpr planning::ApfVariant kVariant{
+      .name = "traditional", .law = planning::RepulsionLaw::kKhatib, .jammerTerms = false, .singularCases = false};
+  return {kVariant.name, "Khatib APF: no goal factor, no escape, no jitter rule (Fig. 13 baseline)",
+          [](const config::PlanningConfig& c) -> std::unique_ptr<Planner> {
+            return std::make_unique<planning::ApfPlanner>(kVariant, c);
+          }};
 }
 
-}  // namespace swarmtrack::planning
+}  // namespace swarmtrack::planning_variants

@@ -232,9 +232,6 @@ TEST(Apf, RejectsStateOfAnotherSize) {
   Points next;
   Rng rng(1);
   EXPECT_THROW(planner->step(input, *state, next, rng), std::invalid_argument);
-  config::PlanningConfig bad;
-  bad.planner = "nope";
-  EXPECT_THROW((void)makePlanner(bad), std::invalid_argument);
 }
 
 TEST(Apf, StateAssignReusesItsStorage) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 
@@ -128,29 +129,44 @@ TEST_P(Conformance, AnotherVariantsStateIsAnInternalError) {
   EXPECT_THROW(state->assign(foreign), InternalError) << GetParam();
 }
 
-std::vector<std::string> plannerNames() {
+std::vector<std::string> testedPlanners() {
   std::vector<std::string> names;
-  for (const PlannerInfo& info : plannerCatalog()) {
+  for (const auto& entry : plannerRegistry().entries()) {
 #ifndef SWARMTRACK_HAVE_OMPL
-    if (info.name.starts_with("rrt")) continue;
+    if (entry.name.starts_with("rrt")) continue;
 #endif
-    names.emplace_back(info.name);
+    names.emplace_back(entry.name);
   }
   return names;
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryPlanner, Conformance, ::testing::ValuesIn(plannerNames()),
+INSTANTIATE_TEST_SUITE_P(EveryPlanner, Conformance, ::testing::ValuesIn(testedPlanners()),
                          [](const auto& paramInfo) { return paramInfo.param; });
 
-TEST(Catalog, HasEveryVariantWithADescription) {
+TEST(PlannerRegistry, HasEveryVariantWithADescription) {
   std::vector<std::string> names;
-  for (const PlannerInfo& info : plannerCatalog()) {
-    names.emplace_back(info.name);
-    EXPECT_FALSE(info.description.empty());
+  for (const auto& entry : plannerRegistry().entries()) {
+    names.emplace_back(entry.name);
+    EXPECT_FALSE(entry.description.empty());
   }
   EXPECT_EQ(names, (std::vector<std::string>{"traditional", "sct", "jssct", "rrt", "rrt_connect"}));
-  for (const auto& name : plannerNames()) EXPECT_EQ(makePlanner(testing::plannerConfig(name.c_str()))->name(), name);
+  EXPECT_TRUE(std::equal(plannerNames().begin(), plannerNames().end(), names.begin(), names.end()));
+  for (const auto& name : testedPlanners()) EXPECT_EQ(makePlanner(testing::plannerConfig(name.c_str()))->name(), name);
 }
+
+TEST(PlannerRegistry, AnUnknownNameIsRefusedByTheReaderAndABugPastIt) {
+  EXPECT_EQ(config::loadString<config::PlanningConfig>("planner: sct").planner, "sct");
+  EXPECT_THROW((void)config::loadString<config::PlanningConfig>("planner: foo"), config::ConfigError);
+  EXPECT_THROW((void)plannerRegistry().make("foo", config::PlanningConfig{}), InternalError);
+}
+
+#ifndef SWARMTRACK_HAVE_OMPL
+TEST(PlannerRegistry, SamplingPlannersNeedOmpl) {
+  for (const char* name : {"rrt", "rrt_connect"}) {
+    EXPECT_THROW((void)makePlanner(testing::plannerConfig(name)), std::invalid_argument) << name;
+  }
+}
+#endif
 
 }  // namespace
 }  // namespace swarmtrack

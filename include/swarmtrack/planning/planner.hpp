@@ -1,16 +1,16 @@
 #pragma once
-// Trajectory planning (SPEC §4, Algorithm 2): one interface per family. A
-// planner is immutable after construction; all it remembers between steps
-// is its PlannerState, which the engine copies to dry-run a slot (predict)
-// and throws away.
+// Trajectory planning (SPEC §4, Algorithm 2): the planner family (one
+// interface, one registry). A planner is immutable after construction; all
+// it remembers between steps is its PlannerState, which the engine copies to
+// dry-run a slot (predict) and throws away.
 
+#include "swarmtrack/core/registry.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/planning/config.hpp"
 #include "swarmtrack/world/box.hpp"
 
 #include <memory>
-#include <span>
 #include <string_view>
 #include <vector>
 
@@ -55,17 +55,12 @@ class Planner {
   virtual void step(const PlanningInput& input, PlannerState& state, Points& next, Rng& rng) const = 0;
 };
 
-/// The planner named by `planning.planner`. Throws std::invalid_argument
-/// for an unknown name (and for rrt/rrt_connect when built without OMPL).
+/// The planner variants by config name; each variant's file defines its entry.
+using PlannerRegistry = Registry<Planner, const config::PlanningConfig&>;
+const PlannerRegistry& plannerRegistry();
+
+/// The planner named by `planning.planner`, with its tunables. rrt and
+/// rrt_connect throw std::invalid_argument when built without OMPL.
 std::unique_ptr<Planner> makePlanner(const config::PlanningConfig& config);
-
-/// A registered planner variant: its config name and a one-line description.
-struct PlannerInfo {
-  std::string_view name;
-  std::string_view description;
-};
-
-/// Every variant makePlanner knows, in a fixed order.
-std::span<const PlannerInfo> plannerCatalog();
 
 }  // namespace swarmtrack
