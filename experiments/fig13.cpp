@@ -4,7 +4,9 @@
 
 #include "swarmtrack/core/check.hpp"
 #include "swarmtrack/io/output.hpp"
+#include "swarmtrack/planning/apf_state.hpp"
 #include "swarmtrack/planning/planner.hpp"
+#include "swarmtrack/planning/sampling_state.hpp"
 #include "swarmtrack/world/collisions.hpp"
 
 #include <algorithm>
@@ -143,7 +145,7 @@ std::string paperSays(const Case& scene, const Variant& variant) {
 
 Flight fly(const Case& scene, const Variant& variant, std::uint64_t seed, int maxSteps) {
   const auto planner = makePlanner(variant.planning);
-  PlannerMemory memory = planner->initialMemory(1);
+  const std::unique_ptr<PlannerState> state = planner->initialState(1);
   Points uav(1, 3);
   uav.row(0) = scene.start.transpose();
   Points goals(1, 3);
@@ -167,16 +169,20 @@ Flight fly(const Case& scene, const Variant& variant, std::uint64_t seed, int ma
   Flight flight;
   flight.path.push_back(scene.start);
   for (int step = 0; step < maxSteps && !recorder.metrics()[0].reached; ++step) {
-    planner->step(input, memory, next, rng);
+    planner->step(input, *state, next, rng);
     perUav.assign(1, 0);
     countCollisions(next, scene.obstacles, jammers, kCollide, scratch, &perUav);
     recorder.record(uav, next, goals, &perUav);
     uav = next;
     flight.path.push_back(uav.row(0).transpose());
   }
-  recorder.setBalanceEvents(memory.balanceEvents);
+  if (const auto* apf = dynamic_cast<const planning::ApfState*>(state.get())) {
+    recorder.setBalanceEvents(apf->balanceEvents());
+  }
   flight.metrics = recorder.metrics()[0];
-  flight.planStatus = memory.planStatus[0];
+  if (const auto* sampling = dynamic_cast<const planning::SamplingState*>(state.get())) {
+    flight.planStatus = static_cast<int>(sampling->planStatus()[0]);
+  }
   return flight;
 }
 

@@ -77,7 +77,7 @@ void startRun(const RunContext& c) {
   s.energy.emplace(cfg.power, drawEnergyBudgets(n, cfg.power.energy_max, c.streams.energy));
   s.power.assign(n, 0.0);
   goalsOf(s.association, s.world.targets, s.estimates);
-  s.memory = c.planner.initialMemory(c.settings.uavs);
+  s.planner = c.planner.initialState(c.settings.uavs);
   s.gains = c.settings.initialGains;
   for (int k = 0; k < c.settings.channels; ++k) s.policies.push_back(makePowerPolicy(cfg.power, cfg.channel));
   s.channelModel.emplace(c.settings.channel);

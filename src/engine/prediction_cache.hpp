@@ -16,6 +16,7 @@
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/planning/planner.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace swarmtrack::engine_detail {
@@ -29,7 +30,7 @@ class PredictionCache {
   // ---- filled by the prediction, sub-slot y = 0..Y-1 ----
   /// Starts a slot from the execution's positions, planner state and stream;
   /// `input` holds the slot's obstacles, step length and gains.
-  void start(const Points& uavs, const PlannerMemory& memory, const Rng& rng, const PlanningInput& input);
+  void start(const Points& uavs, const PlannerState& state, const Rng& rng, const PlanningInput& input);
   [[nodiscard]] Points& positionsBefore(int y) { return uavs_[index(y)]; }
   [[nodiscard]] Points& goals(int y) { return goals_[index(y)]; }
   [[nodiscard]] Points& jammers(int y) { return jammers_[index(y)]; }
@@ -46,17 +47,17 @@ class PredictionCache {
   /// The execution took move y from the prediction.
   void take() { ++followed_; }
   [[nodiscard]] int followed() const { return followed_; }
-  /// Stops following: the followed moves are replayed into `memory` and
+  /// Stops following: the followed moves are replayed into `state` and
   /// `rng` (which stood at the slot start). A no-op when not following.
-  void leave(PlannerMemory& memory, Rng& rng);
+  void leave(PlannerState& state, Rng& rng);
   /// At the slot end: a slot flown wholly on the path takes the prediction's
   /// planner state and stream. (A slot cut short by completion or max_steps
   /// ends the run, so its planner state is never used again.)
-  void finishSlot(PlannerMemory& memory, Rng& rng);
+  void finishSlot(std::unique_ptr<PlannerState>& state, Rng& rng);
 
  private:
   [[nodiscard]] static std::size_t index(int y) { return static_cast<std::size_t>(y); }
-  void move(int y, PlannerMemory& memory, Rng& rng, Points& next) const;
+  void move(int y, PlannerState& state, Rng& rng, Points& next) const;
 
   const Planner& planner_;
   bool reuse_;
@@ -67,7 +68,7 @@ class PredictionCache {
   std::vector<Points> jammers_;                // the jammers at move y
   std::vector<std::vector<Index>> receivers_;  // nearest receivers before move y
   PlanningInput input_;                        // the slot's obstacles, L, d_max and gains
-  PlannerMemory predicted_;                    // the prediction's planner state
+  std::unique_ptr<PlannerState> predicted_;    // the prediction's planner state
   Rng stream_{0};                              // the prediction's copy of the planner stream
   Points replayed_;                            // scratch: a replayed move's output
 };

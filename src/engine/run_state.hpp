@@ -52,13 +52,13 @@ struct RunStreams {
 struct RunState {
   WorldState world;
   Association association;
-  std::vector<int> channel;             ///< channel label per UAV
-  std::vector<double> power;            ///< p_i this step, W
-  std::vector<double> interferenceUav;  ///< last measured I^U per link, W
-  std::vector<double> jamming;          ///< last measured I^J per link, W
-  Points estimates;                     ///< each UAV's knowledge of its target's position
-  Points truth;                         ///< each UAV's true target position this step
-  PlannerMemory memory;
+  std::vector<int> channel;               ///< channel label per UAV
+  std::vector<double> power;              ///< p_i this step, W
+  std::vector<double> interferenceUav;    ///< last measured I^U per link, W
+  std::vector<double> jamming;            ///< last measured I^J per link, W
+  Points estimates;                       ///< each UAV's knowledge of its target's position
+  Points truth;                           ///< each UAV's true target position this step
+  std::unique_ptr<PlannerState> planner;  ///< the planner variant's own state
   PlannerGains gains;
   LinkState links;
   std::optional<EnergyBook> energy;

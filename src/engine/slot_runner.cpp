@@ -46,7 +46,7 @@ void SlotRunner::run() {
   for (int y = 0; y < c_.settings.subslots && s_.step < c_.settings.maxSteps && !s_.completed; ++y) {
     executeStep(y, totals);
   }
-  c_.cache.finishSlot(s_.memory, c_.streams.planner);
+  c_.cache.finishSlot(s_.planner, c_.streams.planner);
   adaptGains(totals, records);
   if (c_.options.progress) c_.options.progress(s_.step, c_.settings.maxSteps);
 }
@@ -65,7 +65,7 @@ std::vector<SlotGeometry> SlotRunner::predict() {
   WorldState ahead = s_.world;
   PlanningInput input = set.planning;
   input.gains = s_.gains;
-  cache.start(s_.world.uavs, s_.memory, c_.streams.planner, input);
+  cache.start(s_.world.uavs, *s_.planner, c_.streams.planner, input);
   for (int y = 0; y < set.subslots; ++y) {
     ahead.advanceTargets(set.stepDuration);
     cache.jammers(y) = ahead.jammers;
@@ -207,7 +207,7 @@ void SlotRunner::moveUavs(int y, StepRecord& record) {
     c_.cache.take();
     ++c_.result.reusedMoves;
   } else {
-    c_.cache.leave(s_.memory, c_.streams.planner);
+    c_.cache.leave(*s_.planner, c_.streams.planner);
     planLive(s_.estimates);
   }
   const CollisionCounts collisions = countCollisions(s_.world.uavs, c_.scenario.obstacles, s_.world.jammers,
@@ -223,14 +223,14 @@ void SlotRunner::planLive(const Points& goals) {
   input.goals = &goals;
   input.jammers = &s_.world.jammers;
   input.gains = s_.gains;
-  c_.planner.step(input, s_.memory, s_.next, c_.streams.planner);
+  c_.planner.step(input, *s_.planner, s_.next, c_.streams.planner);
   s_.world.uavs = s_.next;
 }
 
 void SlotRunner::reassociateIfNeeded(StepRecord& record) {
   const config::AssociationConfig& config = c_.scenario.config.association;
   if (!reassociationNeeded(s_.association, config, s_.world.uavs, s_.world.targets)) return;
-  c_.cache.leave(s_.memory, c_.streams.planner);  // channels and goals change: the rest of the slot is planned live
+  c_.cache.leave(*s_.planner, c_.streams.planner);  // channels and goals change: the rest of the slot is planned live
   Association fresh = associate(c_.clusterer, config, s_.world.uavs, s_.world.targets, c_.streams.association);
   record.reassociated = 1;
   record.switches = countSwitches(s_.association.targetOfUav, fresh.targetOfUav);
