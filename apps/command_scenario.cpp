@@ -4,6 +4,7 @@
 
 #include "swarmtrack/channel/channel.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
+#include "swarmtrack/core/streams.hpp"
 #include "swarmtrack/engine/scenario.hpp"
 #include "swarmtrack/engine/scenario_config.hpp"
 #include "swarmtrack/io/snapshot.hpp"
@@ -29,11 +30,11 @@ int runScenario(const std::string& file, std::optional<std::uint64_t> seedOption
   const std::vector<int> channel(n, 0);
   ChannelModel model(params);
   LinkState links;
-  Rng fadingRng = Rng::stream(seed, 0, "fading");
+  Rng fadingRng = Rng::stream(seed, 0, streams::kFading);
   model.evaluate(state.uavs, state.jammers, powers, channel, fadingRng, links);
   const SwarmMetrics metrics = summarize(links, params.sinrThreshold);
   const MeanFieldGains exact = exactMeanGains(state.uavs, state.jammers, links.receiver, channel, -1, params);
-  Rng probeRng = Rng::stream(seed, 0, "probes");
+  Rng probeRng = Rng::stream(seed, 0, streams::kProbes);
   const MeanGainEstimate estimate = estimateMeanGains(
       state.uavs, state.jammers, links.receiver, channel, -1, params, scenario.config.channel.probe_power_1,
       scenario.config.channel.probe_power_2, scenario.config.channel.probes, probeRng);

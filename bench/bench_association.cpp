@@ -8,6 +8,7 @@
 #include "swarmtrack/association/fcm.hpp"
 #include "swarmtrack/association/kmeans.hpp"
 #include "swarmtrack/association/metrics.hpp"
+#include "swarmtrack/core/streams.hpp"
 #include "swarmtrack/engine/scenario.hpp"
 #include "swarmtrack/world/world.hpp"
 
@@ -22,7 +23,7 @@ Points deployment(int n, int kind) {
   config::WorldConfig world;
   world.uavs = n;
   world.deployment.kind = kind == 0 ? config::DeploymentKind::kClustered : config::DeploymentKind::kUniform;
-  Rng rng = Rng::stream(1, 0, "deployment");
+  Rng rng = Rng::stream(1, 0, streams::kDeployment);
   return deployUavs(world, rng);
 }
 
@@ -31,7 +32,7 @@ void runClusterer(benchmark::State& state, Make make) {
   const int n = static_cast<int>(state.range(0));
   const Points points = deployment(n, static_cast<int>(state.range(1)));
   const auto clusterer = make();
-  const Rng stream = Rng::stream(1, 0, "association");
+  const Rng stream = Rng::stream(1, 0, streams::kAssociation);
   int iterations = 0;
   for (auto _ : state) {
     Rng rng = stream;

@@ -3,6 +3,7 @@
 // ring and obstacle ring scaled by sqrt(N / 100) so UAVs per area stay fixed.
 // Goals (one core): N = 100 under 50 us, N = 100 000 under 100 ms, linear.
 // Run through scripts/bench.sh, which writes CSV under bench/results/.
+#include "swarmtrack/core/streams.hpp"
 #include "swarmtrack/planning/apf_state.hpp"
 #include "swarmtrack/planning/planner.hpp"
 #include "swarmtrack/world/cell_list.hpp"
@@ -32,7 +33,7 @@ Swarm makeSwarm(int n) {
   world.uavs = n;
   world.deployment.groups = std::max(1, n / 20);
   world.deployment.launch_square = 121.1 * scale;
-  Rng rng = Rng::stream(1, 0, "deployment");
+  Rng rng = Rng::stream(1, 0, streams::kDeployment);
   Swarm swarm;
   swarm.uavs = deployUavs(world, rng);
   constexpr int kTargets = 5;

@@ -3,6 +3,7 @@
 #include "process.hpp"
 
 #include "swarmtrack/core/check.hpp"
+#include "swarmtrack/core/streams.hpp"
 #include "swarmtrack/io/output.hpp"
 #include "swarmtrack/planning/apf_state.hpp"
 #include "swarmtrack/planning/planner.hpp"
@@ -160,7 +161,7 @@ Flight fly(const Case& scene, const Variant& variant, std::uint64_t seed, int ma
   input.stepLength = kStepLength;
   input.holdRadius = kReachRadius;
 
-  Rng rng = Rng::stream(seed, 0, "planning");
+  Rng rng = Rng::stream(seed, 0, streams::kSingleFlight);
   TrajectoryRecorder recorder(1, kReachRadius, scene.obstacles);
   recorder.start(uav, goals);
   CellList scratch;

@@ -14,5 +14,8 @@ inline constexpr std::string_view kPlanner = "planner";
 inline constexpr std::string_view kFading = "fading";             ///< small-scale fading draws
 inline constexpr std::string_view kEnergy = "energy";             ///< energy budgets e_i(0)
 inline constexpr std::string_view kEnergyNoise = "energy-noise";  ///< nu dW in execution
+inline constexpr std::string_view kProbes = "probes";             ///< Proposition 1 probe pairs (`scenario`)
+/// One planner flown alone (Fig. 13); not the engine's `planner` stream.
+inline constexpr std::string_view kSingleFlight = "planning";
 
 }  // namespace swarmtrack::streams
