@@ -6,23 +6,26 @@
 
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 namespace swarmtrack::cli {
 
 std::vector<std::uint64_t> parseSeedRange(const std::string& text) {
+  const config::ConfigError bad("--seeds = " + text + ": expected A..B with A <= B (at most 10^6 seeds) or one seed");
   const auto dots = text.find("..");
-  try {
+  std::uint64_t first = 0;
+  std::uint64_t last = 0;
+  try {  // std::stoull's own exceptions: not a number, or out of range
     if (dots == std::string::npos) return {std::stoull(text)};
-    const std::uint64_t first = std::stoull(text.substr(0, dots));
-    const std::uint64_t last = std::stoull(text.substr(dots + 2));
-    if (last < first) throw std::invalid_argument("empty");
-    if (last - first >= 1000000) throw std::invalid_argument("too many");
-    std::vector<std::uint64_t> seeds;
-    for (std::uint64_t s = first; s <= last; ++s) seeds.push_back(s);
-    return seeds;
-  } catch (const std::exception&) {
-    throw config::ConfigError("--seeds = " + text + ": expected A..B with A <= B (at most 10^6 seeds) or one seed");
+    first = std::stoull(text.substr(0, dots));
+    last = std::stoull(text.substr(dots + 2));
+  } catch (const std::logic_error&) {
+    throw bad;
   }
+  if (last < first || last - first >= 1000000) throw bad;
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t s = first; s <= last; ++s) seeds.push_back(s);
+  return seeds;
 }
 
 namespace {

@@ -7,7 +7,6 @@
 
 #include <exception>
 #include <ostream>
-#include <stdexcept>
 
 namespace swarmtrack::cli {
 
@@ -20,10 +19,6 @@ int runGuarded(const std::function<int()>& command, std::ostream& err) {
   } catch (const InternalError& e) {
     err << "swarmtrack: internal error: " << e.what() << "\n";
     return kExitFailure;
-  } catch (const std::invalid_argument& e) {
-    // The repro targets (experiments/) report a bad flag of theirs this way.
-    err << "error: " << e.what() << "\n";
-    return kExitBadInput;
   } catch (const std::exception& e) {
     err << "swarmtrack: internal error: " << e.what() << "\n";
     return kExitFailure;

@@ -106,8 +106,8 @@ struct SlotVerdicts {
   Checks alternative;
 };
 
-/// Sets up and solves both slots. Throws std::invalid_argument on --slot
-/// without --paper-slot engine, std::runtime_error when the run never plans --slot.
+/// Sets up and solves both slots. Throws config::ConfigError on --slot
+/// without --paper-slot engine and when the run never plans --slot.
 Result compute(const Options& options);
 /// One entry per slot of `result`.
 std::vector<SlotVerdicts> judge(const Result& result);

@@ -4,6 +4,7 @@
 
 #include "swarmtrack/channel/channel.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
+#include "swarmtrack/core/config/archive.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/streams.hpp"
 #include "swarmtrack/engine/engine.hpp"
@@ -14,7 +15,6 @@
 #include <algorithm>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 
 namespace swarmtrack::experiments::fig6_9 {
 
@@ -94,10 +94,10 @@ Captured runToSlot(const config::ScenarioConfig& runCfg, std::uint64_t seed, int
   captured.run = engine.run(options).summary;
   if (!captured.planned) {
     const RunSummary& s = captured.run;
-    throw std::runtime_error("fig6-9: the engine never planned slot " + std::to_string(slotIndex) + " (the run " +
-                             (s.completed ? "completed at step " + std::to_string(s.completionStep)
-                                          : "stopped after " + std::to_string(s.steps) + " steps") +
-                             "); choose a smaller --slot");
+    throw config::ConfigError("fig6-9: the engine never planned slot " + std::to_string(slotIndex) + " (the run " +
+                              (s.completed ? "completed at step " + std::to_string(s.completionStep)
+                                           : "stopped after " + std::to_string(s.steps) + " steps") +
+                              "); choose a smaller --slot");
   }
   return captured;
 }
@@ -108,7 +108,7 @@ SlotSetup engineSlot(const config::ScenarioConfig& cfg, std::uint64_t seed, int 
   // The engine plans slot K before its first step, and plans it only while
   // step < max_steps: K·Y + 1 steps run (the slots before K and one step of K).
   const long long steps = static_cast<long long>(slotIndex) * cfg.time.subslots + 1;
-  if (steps > std::numeric_limits<int>::max()) throw std::invalid_argument("fig6-9: --slot too large");
+  if (steps > std::numeric_limits<int>::max()) throw config::ConfigError("fig6-9: --slot too large");
   runCfg.time.max_steps = static_cast<int>(steps);
   const Captured captured = runToSlot(runCfg, seed, slotIndex);
   const int channels = channelCount(ChannelParams::fromConfig(cfg.channel), cfg.world.targets);

@@ -3,9 +3,8 @@
 // solver method on the same slot.
 #include "fig6_9_internal.hpp"
 
+#include "swarmtrack/core/config/archive.hpp"
 #include "swarmtrack/power/mfg_policy.hpp"
-
-#include <stdexcept>
 
 namespace swarmtrack::experiments::fig6_9 {
 
@@ -101,7 +100,7 @@ Result compute(const Options& options) {
   result.engineSlot = config::valueOf(options.paperSlot, kPaperSlotIsEngine);
   result.slot = options.slot;
   if (!result.engineSlot && options.slot != 0) {
-    throw std::invalid_argument("--slot needs --paper-slot engine (the held slot is the initial deployment)");
+    throw config::ConfigError("--slot needs --paper-slot engine (the held slot is the initial deployment)");
   }
   for (const SlotSetup& setup : setUpSlots(result)) {
     SlotResult r = solveSlot(setup, result.cfg, initialDensity(result.uniformDensity, result.cfg, setup.energies));

@@ -3,6 +3,7 @@
 #include "process.hpp"
 
 #include "swarmtrack/core/check.hpp"
+#include "swarmtrack/core/config/archive.hpp"
 #include "swarmtrack/core/statistics.hpp"
 #include "swarmtrack/engine/scenario.hpp"
 #include "swarmtrack/engine/scenario_config.hpp"
@@ -13,7 +14,6 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <stdexcept>
 #include <string_view>
 
 namespace swarmtrack::experiments::table3 {
@@ -93,9 +93,9 @@ void summarizeMethod(Method& method, int groups) {
 }  // namespace
 
 Result compute(const Options& options) {
-  if (options.runs < 1) throw std::invalid_argument("table3: --runs must be at least 1");
+  if (options.runs < 1) throw config::ConfigError("table3: --runs must be at least 1");
   if (options.plotRun < 0 || options.plotRun >= options.runs) {
-    throw std::invalid_argument("table3: --plot-run must be in [0, runs)");
+    throw config::ConfigError("table3: --plot-run must be in [0, runs)");
   }
   const Scenario scenario(config::loadScenario(options.scenario));
   Result result;

@@ -61,7 +61,7 @@ struct Result {
 };
 
 /// Clusters options.runs deployments with every setting. Throws
-/// std::invalid_argument on a bad --runs or --plot-run.
+/// config::ConfigError on a bad --runs or --plot-run.
 Result compute(const Options& options);
 /// One check: CETA (index) significantly best on SSE and SC (absent without the three rows).
 Checks judge(const Result& result);

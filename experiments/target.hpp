@@ -11,8 +11,8 @@
 
 namespace swarmtrack::experiments {
 
-/// Runs a target with its parsed options. Throws std::invalid_argument (or
-/// config::ConfigError) on bad input and any other exception on failure.
+/// Runs a target with its parsed options. Throws config::ConfigError on bad
+/// input and any other exception on failure.
 using Run = std::function<void()>;
 
 struct Target {

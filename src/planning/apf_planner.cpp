@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 namespace swarmtrack::planning {
@@ -92,15 +91,13 @@ std::unique_ptr<PlannerState> ApfPlanner::initialState(int uavCount) const {
 
 void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Points& next, Rng& /*rng*/) const {
   ApfState& state = ownState(plannerState);
-  if (input.uavs == nullptr || input.goals == nullptr) throw std::invalid_argument("planner: uavs and goals required");
+  SWARMTRACK_CHECK(input.uavs != nullptr && input.goals != nullptr, "planner: uavs and goals required");
   const Points& uavs = *input.uavs;
   const Points& goals = *input.goals;
   const Index n = static_cast<Index>(uavs.rows());
-  if (goals.rows() != n) throw std::invalid_argument("planner: one goal per UAV required");
-  if (state.uavCount() != n) {
-    throw std::invalid_argument("planner: state is for " + std::to_string(state.uavCount()) + " UAVs, input has " +
-                                std::to_string(n));
-  }
+  SWARMTRACK_CHECK(goals.rows() == n, "planner: one goal per UAV required");
+  SWARMTRACK_CHECK(state.uavCount() == n, "planner: state is for " + std::to_string(state.uavCount()) +
+                                              " UAVs, input has " + std::to_string(n));
   static const std::vector<Box> kNoObstacles;
   static const Points kNoJammers(0, 3);
   const std::vector<Box>& obstacles = input.obstacles != nullptr ? *input.obstacles : kNoObstacles;

@@ -3,7 +3,8 @@
 // sampling baseline in Fig. 13 ([47]). Static scenes; see sampling_planner.hpp.
 #include "sampling_planner.hpp"
 
-#include <stdexcept>
+#include "swarmtrack/core/config/archive.hpp"
+
 #include <string_view>
 
 #ifdef SWARMTRACK_HAVE_OMPL
@@ -43,7 +44,7 @@ PlannerRegistry::Entry rrtEntry() {
             return std::make_unique<planning::SamplingPlanner>(kName, c, &planning::searchRrt);
 #else
             (void)c;
-            throw std::invalid_argument("planning.planner: rrt needs OMPL, and this build has none");
+            throw config::ConfigError("planning.planner: rrt needs OMPL, and this build has none");
 #endif
           }};
 }

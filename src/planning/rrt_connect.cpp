@@ -3,7 +3,8 @@
 // geometric::RRTConnect (bidirectional, no goal bias). Static scenes; see sampling_planner.hpp.
 #include "sampling_planner.hpp"
 
-#include <stdexcept>
+#include "swarmtrack/core/config/archive.hpp"
+
 #include <string_view>
 
 #ifdef SWARMTRACK_HAVE_OMPL
@@ -44,7 +45,7 @@ PlannerRegistry::Entry rrtConnectEntry() {
             return std::make_unique<planning::SamplingPlanner>(kName, c, &planning::searchRrtConnect);
 #else
             (void)c;
-            throw std::invalid_argument("planning.planner: rrt_connect needs OMPL, and this build has none");
+            throw config::ConfigError("planning.planner: rrt_connect needs OMPL, and this build has none");
 #endif
           }};
 }

@@ -2,7 +2,6 @@
 
 #include "swarmtrack/core/check.hpp"
 
-#include <stdexcept>
 #include <string>
 
 namespace swarmtrack::planning {
@@ -54,14 +53,13 @@ std::unique_ptr<PlannerState> SamplingPlanner::initialState(int uavCount) const 
 
 void SamplingPlanner::step(const PlanningInput& input, PlannerState& plannerState, Points& next, Rng& rng) const {
   SamplingState& state = ownState(plannerState);
-  if (input.uavs == nullptr || input.goals == nullptr) throw std::invalid_argument("planner: uavs and goals required");
+  SWARMTRACK_CHECK(input.uavs != nullptr && input.goals != nullptr, "planner: uavs and goals required");
   const Points& uavs = *input.uavs;
   const Index n = static_cast<Index>(uavs.rows());
-  if (input.goals->rows() != n) throw std::invalid_argument("planner: one goal per UAV required");
-  if (state.uavCount() != static_cast<std::size_t>(n)) {
-    throw std::invalid_argument("planner: state is for " + std::to_string(state.uavCount()) + " UAVs, input has " +
-                                std::to_string(n));
-  }
+  SWARMTRACK_CHECK(input.goals->rows() == n, "planner: one goal per UAV required");
+  SWARMTRACK_CHECK(
+      state.uavCount() == static_cast<std::size_t>(n),
+      "planner: state is for " + std::to_string(state.uavCount()) + " UAVs, input has " + std::to_string(n));
   static const std::vector<Box> kNoObstacles;
   static const Points kNoJammers(0, 3);
   next.resize(n, 3);

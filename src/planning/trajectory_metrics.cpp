@@ -1,9 +1,10 @@
 #include "swarmtrack/planning/trajectory_metrics.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 namespace swarmtrack {
 
@@ -54,9 +55,8 @@ void TrajectoryRecorder::start(const Points& positions, const Points& goals) {
 void TrajectoryRecorder::record(const Points& before, const Points& after, const Points& goals,
                                 const std::vector<int>* collisionsPerUav) {
   const auto n = static_cast<Index>(metrics_.size());
-  if (before.rows() != n || after.rows() != n || goals.rows() != n) {
-    throw std::invalid_argument("TrajectoryRecorder: wrong number of UAVs");
-  }
+  SWARMTRACK_CHECK(before.rows() == n && after.rows() == n && goals.rows() == n,
+                   "TrajectoryRecorder: wrong number of UAVs");
   ++recorded_;
   for (Index i = 0; i < n; ++i) {
     auto& m = metrics_[static_cast<std::size_t>(i)];

@@ -1,8 +1,9 @@
 #include "swarmtrack/power/energy.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace swarmtrack {
 
@@ -25,9 +26,7 @@ EnergyBook::EnergyBook(const config::PowerConfig& power, std::vector<double> bud
       noise_(power.execution_noise),
       budgets_(std::move(budgets)),
       energies_(budgets_) {
-  for (double b : budgets_) {
-    if (!(b >= 0.0 && b <= energyMax_)) throw std::invalid_argument("EnergyBook: budgets must lie in [0, e0]");
-  }
+  for (double b : budgets_) SWARMTRACK_CHECK(b >= 0.0 && b <= energyMax_, "EnergyBook: budgets must lie in [0, e0]");
 }
 
 void EnergyBook::beginSlot() {
@@ -35,7 +34,7 @@ void EnergyBook::beginSlot() {
 }
 
 void EnergyBook::step(std::span<const double> power, double dt, Rng& rng) {
-  if (power.size() != energies_.size()) throw std::invalid_argument("EnergyBook: one power per UAV needed");
+  SWARMTRACK_CHECK(power.size() == energies_.size(), "EnergyBook: one power per UAV needed");
   for (std::size_t i = 0; i < energies_.size(); ++i) {
     const double spent = std::min(power[i] * dt, energies_[i]);
     consumed_ += spent;

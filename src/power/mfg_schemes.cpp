@@ -3,9 +3,10 @@
 // evaluation of Φ (HJB backward with the policy of eq. 21, FPK forward).
 #include "swarmtrack/power/mfg_solver.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace swarmtrack {
 
@@ -41,7 +42,7 @@ int fpkSubsteps(double stepDuration, double energyStep, double pMax, double nu) 
 void fpkStep(std::span<const double> m, std::span<const double> p, double dt, double energyStep, double nu,
              std::span<double> out) {
   const std::size_t n = m.size();
-  if (n < 2) throw std::invalid_argument("fpkStep: needs at least two energy nodes");
+  SWARMTRACK_CHECK(n >= 2, "fpkStep: needs at least two energy nodes");
   const double r = dt / energyStep;
   const double d = nu * nu * dt / (2.0 * energyStep * energyStep);
   // Downward flux through face z+1/2: advection of the upper node's mass plus
@@ -193,7 +194,7 @@ std::vector<double> MfgSolver::policyValue(const MfgProblem& problem, std::span<
   problem.validate();
   const auto y = static_cast<std::size_t>(problem.subslots());
   const auto n = static_cast<std::size_t>(problem.nodes());
-  if (policy.size() != y * n || cost.size() != y * n) throw std::invalid_argument("policyValue: tables are Y x nodes");
+  SWARMTRACK_CHECK(policy.size() == y * n && cost.size() == y * n, "policyValue: tables are Y x nodes");
   const int substeps = fpkSubsteps(problem.stepDuration, problem.energyStep(), problem.pMax, problem.energyNoise);
   const double dtSub = problem.stepDuration / substeps;
   std::vector<double> u((y + 1) * n, 0.0);
@@ -214,7 +215,7 @@ std::vector<double> MfgSolver::propagate(const MfgProblem& problem, std::span<co
   problem.validate();
   const auto y = static_cast<std::size_t>(problem.subslots());
   const auto n = static_cast<std::size_t>(problem.nodes());
-  if (policy.size() != y * n || m0.size() != n) throw std::invalid_argument("propagate: sizes");
+  SWARMTRACK_CHECK(policy.size() == y * n && m0.size() == n, "propagate: sizes");
   const int substeps = fpkSubsteps(problem.stepDuration, problem.energyStep(), problem.pMax, problem.energyNoise);
   const double dtSub = problem.stepDuration / substeps;
   std::vector<double> m((y + 1) * n, 0.0);

@@ -4,12 +4,12 @@
 #include "swarmtrack/power/mfg_solver.hpp"
 
 #include "fixed_point.hpp"
+#include "swarmtrack/core/check.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 
 namespace swarmtrack {
 
@@ -51,29 +51,23 @@ void summarize(MfgSolution& solution) {
 
 void MfgProblem::validate() const {
   const std::size_t y = linkGain.size();
-  if (y == 0) throw std::invalid_argument("MfgProblem: no sub-slots");
-  if (meanGainUav.size() != y || meanGainJammer.size() != y) {
-    throw std::invalid_argument("MfgProblem: linkGain, meanGainUav, meanGainJammer must have one entry per sub-slot");
-  }
+  SWARMTRACK_CHECK(y > 0, "MfgProblem: no sub-slots");
+  SWARMTRACK_CHECK(meanGainUav.size() == y && meanGainJammer.size() == y,
+                   "MfgProblem: linkGain, meanGainUav, meanGainJammer must have one entry per sub-slot");
   for (std::size_t k = 0; k < y; ++k) {
-    if (!(linkGain[k] > 0.0) || !std::isfinite(linkGain[k])) {
-      throw std::invalid_argument("MfgProblem: representative link gain must be positive and finite");
-    }
-    if (!(meanGainUav[k] >= 0.0) || !(meanGainJammer[k] >= 0.0)) {
-      throw std::invalid_argument("MfgProblem: mean gains must be non-negative");
-    }
+    SWARMTRACK_CHECK(linkGain[k] > 0.0 && std::isfinite(linkGain[k]),
+                     "MfgProblem: representative link gain must be positive and finite");
+    SWARMTRACK_CHECK(meanGainUav[k] >= 0.0 && meanGainJammer[k] >= 0.0, "MfgProblem: mean gains must be non-negative");
   }
-  if (population < 0 || jammers < 0) throw std::invalid_argument("MfgProblem: negative population");
-  if (!(stepDuration > 0.0) || !(energyMax > 0.0) || energyIntervals < 2 || !(omega1 > 0.0)) {
-    throw std::invalid_argument("MfgProblem: need dt > 0, e0 > 0, Z >= 2, omega1 > 0");
-  }
+  SWARMTRACK_CHECK(population >= 0 && jammers >= 0, "MfgProblem: negative population");
+  SWARMTRACK_CHECK(stepDuration > 0.0 && energyMax > 0.0 && energyIntervals >= 2 && omega1 > 0.0,
+                   "MfgProblem: need dt > 0, e0 > 0, Z >= 2, omega1 > 0");
 }
 
 MfgSolver::MfgSolver(MfgSolverSettings settings) : settings_(settings) {
-  if (settings_.andersonMemory < 1 || settings_.andersonMemory > kMaxAndersonMemory) {
-    throw std::invalid_argument("MfgSolver: Anderson memory must be in [1, 20]");
-  }
-  if (settings_.maxIterations < 1) throw std::invalid_argument("MfgSolver: need at least one iteration");
+  SWARMTRACK_CHECK(settings_.andersonMemory >= 1 && settings_.andersonMemory <= kMaxAndersonMemory,
+                   "MfgSolver: Anderson memory must be in [1, 20]");
+  SWARMTRACK_CHECK(settings_.maxIterations >= 1, "MfgSolver: need at least one iteration");
   method_ = makeFixedPointMethod(settings_);
 }
 
@@ -108,10 +102,9 @@ void MfgSolver::prepare(const MfgProblem& problem, MfgSolution& out) const {
 void MfgSolver::evaluate(const MfgProblem& problem, std::span<const double> m0, std::span<const double> meanPowerIn,
                          MfgSolution& out) {
   problem.validate();
-  if (m0.size() != static_cast<std::size_t>(problem.nodes())) throw std::invalid_argument("MfgSolver: m0 size");
-  if (meanPowerIn.size() != static_cast<std::size_t>(problem.subslots())) {
-    throw std::invalid_argument("MfgSolver: one mean power per sub-slot needed");
-  }
+  SWARMTRACK_CHECK(m0.size() == static_cast<std::size_t>(problem.nodes()), "MfgSolver: m0 size");
+  SWARMTRACK_CHECK(meanPowerIn.size() == static_cast<std::size_t>(problem.subslots()),
+                   "MfgSolver: one mean power per sub-slot needed");
   substeps_ = fpkSubsteps(problem.stepDuration, problem.energyStep(), problem.pMax, problem.energyNoise);
   prepare(problem, out);
   bestResponse(problem, meanPowerIn, out);
@@ -143,7 +136,7 @@ MfgSolution MfgSolver::solve(const MfgProblem& problem, std::span<const double> 
                              std::span<const double> warmMeanPower) {
   problem.validate();
   const auto y = static_cast<std::size_t>(problem.subslots());
-  if (m0.size() != static_cast<std::size_t>(problem.nodes())) throw std::invalid_argument("MfgSolver: m0 size");
+  SWARMTRACK_CHECK(m0.size() == static_cast<std::size_t>(problem.nodes()), "MfgSolver: m0 size");
   substeps_ = fpkSubsteps(problem.stepDuration, problem.energyStep(), problem.pMax, problem.energyNoise);
 
   MfgSolution solution;

@@ -1,13 +1,14 @@
 #include "swarmtrack/power/reference_slots.hpp"
 
+#include "swarmtrack/core/check.hpp"
+
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 namespace swarmtrack {
 
 JammedCells makeJammedCells(int cells, int uavsPerCell, double radius, double ringRadius, double altitude) {
-  if (cells < 1 || uavsPerCell < 1 || !(radius > 0.0)) throw std::invalid_argument("makeJammedCells: bad sizes");
+  SWARMTRACK_CHECK(cells >= 1 && uavsPerCell >= 1 && radius > 0.0, "makeJammedCells: bad sizes");
   JammedCells world;
   world.uavs.resize(cells * uavsPerCell, 3);
   world.jammers.resize(cells, 3);

@@ -1,12 +1,12 @@
 #include "swarmtrack/power/slot_geometry.hpp"
 
-#include <stdexcept>
+#include "swarmtrack/core/check.hpp"
 
 namespace swarmtrack {
 
 SlotGeometry constantSlotGeometry(double linkGain, double meanGainUav, double meanGainJammer, int population,
                                   int jammers, int subslots, double stepDuration) {
-  if (subslots < 1) throw std::invalid_argument("constantSlotGeometry: need at least one sub-slot");
+  SWARMTRACK_CHECK(subslots >= 1, "constantSlotGeometry: need at least one sub-slot");
   SlotGeometry geometry;
   geometry.linkGain.assign(static_cast<std::size_t>(subslots), linkGain);
   geometry.meanGainUav.assign(static_cast<std::size_t>(subslots), meanGainUav);

@@ -1,6 +1,7 @@
 // uniform: every UAV at min(p_max, e0/T), the rate that spends one budget e0
 // in one slot T (SPEC §5; it equals p_max at the defaults, 1 J / 10 s = 0.1 W).
 #include "swarmtrack/channel/gain.hpp"
+#include "swarmtrack/core/check.hpp"
 #include "swarmtrack/power/power_policy.hpp"
 
 #include <algorithm>
@@ -22,7 +23,7 @@ class UniformPolicy final : public PowerPolicy {
   [[nodiscard]] std::string_view description() const override { return kDescription; }
 
   SlotReport planSlot(const SlotGeometry& geometry, const std::vector<double>& /*energies*/) override {
-    if (geometry.linkGain.empty()) throw std::invalid_argument("uniform: slot has no sub-slots");
+    SWARMTRACK_CHECK(!geometry.linkGain.empty(), "uniform: slot has no sub-slots");
     stepDuration_ = geometry.stepDuration;
     const double slotDuration = geometry.stepDuration * static_cast<double>(geometry.linkGain.size());
     level_ = std::min(pMax_, energyMax_ / slotDuration);

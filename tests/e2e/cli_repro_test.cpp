@@ -6,6 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <string>
+#include <utility>
+
 using swarmtrack::testing::readText;
 using swarmtrack::testing::runCli;
 using swarmtrack::testing::scratchDirectory;
@@ -52,4 +56,21 @@ TEST(CliRepro, Fig10_11QuickWritesTableFourAndHeadline) {
   }
   const std::string report = readText(dir / "f10" / "report.md");
   EXPECT_NE(report.find("Claims: steps dynamic < coop06 < fpc < uniform"), std::string::npos);
+}
+
+TEST(CliRepro, BadFlagsOfATargetAreBadInputAndWriteNothing) {
+  const auto dir = scratchDirectory("repro-bad-flags");
+  const std::string out = (dir / "o").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"repro table3 --runs 0 --no-plot --out '" + out + "'", "table3: --runs must be at least 1"},
+      {"repro table3 --runs 2 --plot-run 2 --no-plot --out '" + out + "'", "table3: --plot-run must be in [0, runs)"},
+      {"repro fig6-9 --paper-slot held --slot 1 --no-plot --out '" + out + "'", "--slot needs --paper-slot engine"},
+  };
+  for (const auto& [command, expected] : cases) {
+    const auto result = runCli(command, dir);
+    EXPECT_EQ(result.exitCode, 2) << command << "\n" << result.err;
+    EXPECT_NE(result.err.find("error: " + expected), std::string::npos) << command << "\n" << result.err;
+    EXPECT_EQ(result.err.find("internal error"), std::string::npos) << result.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "o")) << command;
+  }
 }

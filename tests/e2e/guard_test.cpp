@@ -51,6 +51,10 @@ TEST(RunGuarded, AnyOtherExceptionIsAnInternalError) {
   EXPECT_EQ(runGuarded([]() -> int { throw std::runtime_error("cannot rename a.tmp to a"); }, err), 1);
   EXPECT_EQ(err.str(), "swarmtrack: internal error: cannot rename a.tmp to a\n");
   err.str("");
+  // Bad input is a ConfigError; a std::invalid_argument is not taken for one.
+  EXPECT_EQ(runGuarded([]() -> int { throw std::invalid_argument("stoull"); }, err), 1);
+  EXPECT_EQ(err.str(), "swarmtrack: internal error: stoull\n");
+  err.str("");
   EXPECT_EQ(runGuarded([]() -> int { throw 42; }, err), 1);
   EXPECT_NE(err.str().find("internal error"), std::string::npos) << err.str();
 }

@@ -1,6 +1,7 @@
 // APF variants: the balance point of Fig. 13a, its escapes, the jitter rule.
 #include "planning_helpers.hpp"
 
+#include "swarmtrack/core/check.hpp"
 #include "swarmtrack/planning/forces.hpp"
 #include "swarmtrack/planning/trajectory_metrics.hpp"
 #include "swarmtrack/world/collisions.hpp"
@@ -231,7 +232,7 @@ TEST(Apf, RejectsStateOfAnotherSize) {
   PlanningInput input{&s.start, &s.goals, &s.jammers, &s.obstacles, {}, 0.5, 0.5};
   Points next;
   Rng rng(1);
-  EXPECT_THROW(planner->step(input, *state, next, rng), std::invalid_argument);
+  EXPECT_THROW(planner->step(input, *state, next, rng), InternalError);
 }
 
 TEST(Apf, StateAssignReusesItsStorage) {

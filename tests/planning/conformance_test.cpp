@@ -3,6 +3,7 @@
 #include "planning_helpers.hpp"
 
 #include "swarmtrack/core/check.hpp"
+#include "swarmtrack/core/config/archive.hpp"
 
 #include <gtest/gtest.h>
 
@@ -162,8 +163,9 @@ TEST(PlannerRegistry, AnUnknownNameIsRefusedByTheReaderAndABugPastIt) {
 
 #ifndef SWARMTRACK_HAVE_OMPL
 TEST(PlannerRegistry, SamplingPlannersNeedOmpl) {
+  // A scenario file may name them, so without OMPL that is the user's error.
   for (const char* name : {"rrt", "rrt_connect"}) {
-    EXPECT_THROW((void)makePlanner(testing::plannerConfig(name)), std::invalid_argument) << name;
+    EXPECT_THROW((void)makePlanner(testing::plannerConfig(name)), config::ConfigError) << name;
   }
 }
 #endif

@@ -1,6 +1,9 @@
 // Energy bookkeeping in execution (SPEC §5, P1k).
 #include "swarmtrack/power/energy.hpp"
 
+#include "swarmtrack/core/check.hpp"
+#include "swarmtrack/core/rng.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,8 +85,12 @@ TEST(Energy, ExecutionNoiseHasVarianceNuSquaredDt) {
 }
 
 TEST(Energy, RejectsBudgetsOutsideTheRange) {
-  EXPECT_THROW(EnergyBook(config::PowerConfig{}, {1.5}), std::invalid_argument);
-  EXPECT_THROW(EnergyBook(config::PowerConfig{}, {-0.1}), std::invalid_argument);
+  // The engine draws budgets in (0, e0]: one outside [0, e0] is a bug.
+  EXPECT_THROW(EnergyBook(config::PowerConfig{}, {1.5}), InternalError);
+  EXPECT_THROW(EnergyBook(config::PowerConfig{}, {-0.1}), InternalError);
+  EnergyBook book(config::PowerConfig{}, {0.5, 0.5});
+  Rng rng(1);
+  EXPECT_THROW(book.step(std::vector<double>(3, 0.1), 0.1, rng), InternalError);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ struct Matching {
 
 /// Minimum-cost assignment (Hungarian method with potentials, O(R^2 C)) of
 /// every row of an R x C cost matrix, R <= C, to a distinct column. Exact.
-/// Throws std::invalid_argument if R > C or a cost is not finite.
+/// Throws InternalError if R > C or a cost is not finite.
 Matching hungarian(const Eigen::MatrixXd& cost);
 
 /// The paper's literal rule: each row takes its cheapest column (ties: lower

@@ -18,7 +18,7 @@ double sumSquaredErrors(const Points& points, const std::vector<int>& labels, in
 std::vector<double> silhouetteSamples(const Points& points, const std::vector<int>& labels, int groups);
 
 /// Mean silhouette over all points (sklearn.metrics.silhouette_score).
-/// Throws std::invalid_argument unless 2 <= non-empty groups <= N - 1, as sklearn does.
+/// Throws InternalError unless 2 <= non-empty groups <= N - 1, as sklearn refuses.
 double silhouetteScore(const Points& points, const std::vector<int>& labels, int groups);
 
 }  // namespace swarmtrack

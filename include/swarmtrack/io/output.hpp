@@ -16,7 +16,7 @@ namespace swarmtrack::io {
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
 /// JSON text with 2-space indent and a final newline. Non-finite numbers are
-/// rejected (std::invalid_argument naming the key), so outputs never hold NaN.
+/// rejected (InternalError naming the key), so outputs never hold NaN.
 std::string toJsonText(const nlohmann::json& value);
 
 void writeJson(const std::filesystem::path& path, const nlohmann::json& value);

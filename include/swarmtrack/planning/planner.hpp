@@ -60,7 +60,7 @@ using PlannerRegistry = Registry<Planner, const config::PlanningConfig&>;
 const PlannerRegistry& plannerRegistry();
 
 /// The planner named by `planning.planner`, with its tunables. rrt and
-/// rrt_connect throw std::invalid_argument when built without OMPL.
+/// rrt_connect throw config::ConfigError when built without OMPL.
 std::unique_ptr<Planner> makePlanner(const config::PlanningConfig& config);
 
 }  // namespace swarmtrack

@@ -71,7 +71,7 @@ struct MfgProblem {
   [[nodiscard]] int subslots() const { return static_cast<int>(linkGain.size()); }
   [[nodiscard]] int nodes() const { return energyIntervals + 1; }
   [[nodiscard]] double energyStep() const { return energyMax / energyIntervals; }
-  /// Throws std::invalid_argument on inconsistent sizes or non-positive gains.
+  /// Throws InternalError on inconsistent sizes or non-positive gains.
   void validate() const;
 };
 

@@ -22,7 +22,7 @@ namespace swarmtrack {
 class CellList {
  public:
   /// Sorts `points` (N x 3, finite) into cells of side `cellSize` (> 0, m).
-  /// Throws std::invalid_argument on a non-positive cell size or a non-finite point.
+  /// Throws InternalError on a non-positive cell size or a non-finite point.
   void build(const Points& points, double cellSize);
 
   [[nodiscard]] double cellSize() const { return cellSize_; }

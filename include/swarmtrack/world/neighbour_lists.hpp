@@ -20,7 +20,7 @@ class NeighbourLists {
 
   /// Lists, for every point i of `points` (N x 3, finite), the points j != i
   /// with |p_i - p_j|^2 <= radius^2 (radius > 0, m), ascending in j. Storage
-  /// is reused between builds. Throws std::invalid_argument as CellList does.
+  /// is reused between builds. Throws InternalError as CellList does.
   void build(const Points& points, double radius);
 
   /// Forces the cell list (true) or the scan (false) whatever N; for tests
