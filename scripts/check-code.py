@@ -105,7 +105,6 @@ def functions(path):
         elif c == "}":
             kind = stack.pop() if stack else "scope"
             if kind == "body":
-                entry = found[-1] if found and len(found[-1]) == 3 else None
                 # the innermost open body is the last one without an end
                 for entry in reversed(found):
                     if len(entry) == 3:

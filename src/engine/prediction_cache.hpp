@@ -46,7 +46,6 @@ class PredictionCache {
   [[nodiscard]] const Points& predictedPositionsAfter(int y) const { return uavs_[index(y) + 1]; }
   /// The execution took move y from the prediction.
   void take() { ++followed_; }
-  [[nodiscard]] int followed() const { return followed_; }
   /// Stops following: the followed moves are replayed into `state` and
   /// `rng` (which stood at the slot start). A no-op when not following.
   void leave(PlannerState& state, Rng& rng);

@@ -3,6 +3,7 @@
 #include "swarmtrack/channel/gain.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
 #include "swarmtrack/engine/gain_adaptation.hpp"
+#include "swarmtrack/power/slot_geometry.hpp"
 #include "swarmtrack/world/collisions.hpp"
 
 #include <algorithm>
@@ -83,11 +84,8 @@ void SlotRunner::predictGeometry(int y, const Points& jammers, std::vector<SlotG
   for (int c = 0; c < c_.settings.channels; ++c) {
     const MeanFieldGains gains = exactMeanGains(c_.cache.positionsBefore(y), jammers, c_.cache.receivers(y), s_.channel,
                                                 params.perSubswarm ? c : -1, params);
-    auto& g = geometry[static_cast<std::size_t>(c)];
-    g.linkGain.push_back(gains.linkGain);
-    g.meanGainUav.push_back(gains.meanGainUav);
-    g.meanGainJammer.push_back(gains.meanGainJammer);
-    g.population = std::max(g.population, gains.population);
+    // N_c is the same in every sub-slot: the labels are fixed while predicting.
+    appendSubslot(geometry[static_cast<std::size_t>(c)], gains);
   }
 }
 
