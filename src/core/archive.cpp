@@ -104,30 +104,43 @@ void YamlReader::finish() const {
     std::string known;
     for (const auto& candidate : claimed_) known += (known.empty() ? "" : ", ") + candidate;
     message += "; known keys here: " + known;
-    throw ConfigError(context_.file + ":" + std::to_string(it->first.Mark().line + 1) + ": " + message);
+    throw ConfigError(context_.where(join(key.c_str()), it->first.Mark()) + ": " + message);
   }
 }
 
+const Source* ReadContext::sourceOf(const std::string& path) const {
+  for (std::string probe = path;;) {
+    auto found = sources.find(probe);
+    if (found != sources.end()) return &found->second;
+    if (probe.empty()) return nullptr;
+    const auto cut = probe.find_last_of(".[");
+    probe = cut == std::string::npos ? std::string() : probe.substr(0, cut);
+  }
+}
+
+std::string ReadContext::where(const std::string& path, const YAML::Mark& mark) const {
+  const Source* source = sourceOf(path);
+  const std::string name = source != nullptr ? source->name : file;
+  if (source != nullptr && !source->hasLines) return name;
+  return mark.line >= 0 ? name + ":" + std::to_string(mark.line + 1) : name;
+}
+
 ConfigError YamlReader::errorAtNode(const YAML::Node& node, const std::string& path, const std::string& reason) const {
-  const int line = node.Mark().line;
-  const std::string where = line >= 0 ? context_.file + ":" + std::to_string(line + 1) : context_.file;
-  return ConfigError(where + ": " + path + " = " + scalarText(node) + ": " + reason);
+  return ConfigError(context_.where(path, node.Mark()) + ": " + path + " = " + scalarText(node) + ": " + reason);
 }
 
 ConfigError YamlReader::errorAt(const std::string& path, const std::string& value, const std::string& reason) const {
-  std::string where = context_.file;
   // The field's own line, or else the nearest enclosing struct that was in the file.
   for (std::string probe = path;;) {
     auto found = context_.marks.find(probe);
     if (found != context_.marks.end() && found->second.line >= 0) {
-      where.append(":").append(std::to_string(found->second.line + 1));
-      break;
+      return ConfigError(context_.where(probe, found->second) + ": " + path + " = " + value + ": " + reason);
     }
     const auto cut = probe.find_last_of(".[");
     if (cut == std::string::npos) break;
     probe = probe.substr(0, cut);
   }
-  return ConfigError(where + ": " + path + " = " + value + ": " + reason);
+  return ConfigError(context_.where(path, YAML::Mark::null_mark()) + ": " + path + " = " + value + ": " + reason);
 }
 
 void YamlReader::choice(const char* key, std::string& value, std::span<const std::string_view> allowed,

@@ -10,6 +10,8 @@ Scenario::Scenario(config::ScenarioConfig cfg) : config(std::move(cfg)), obstacl
 
 namespace swarmtrack::config {
 
-ScenarioConfig loadScenario(const std::string& file) { return loadFile<ScenarioConfig>(file); }
+ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>& overrides) {
+  return loadFile<ScenarioConfig>(file, overrides);
+}
 
 }  // namespace swarmtrack::config

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 
 using namespace swarmtrack::config;
@@ -113,3 +116,120 @@ TEST(Config, SyntaxErrorNamesLine) {
 }
 
 TEST(Config, MissingFileIsAConfigError) { EXPECT_THROW((void)loadScenario("/nonexistent/path.yaml"), ConfigError); }
+
+// ---- Layers: `base:` files and `--set` overrides ----
+
+namespace {
+
+std::filesystem::path layersDirectory() {
+  const auto dir = std::filesystem::temp_directory_path() / ("swarmtrack-layers-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "sub");
+  return dir;
+}
+
+void writeFile(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string loadError(const std::string& file, const std::vector<Override>& overrides = {}) {
+  try {
+    (void)loadScenario(file, overrides);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Override set(const std::string& text) { return parseOverride(text, "--set"); }
+
+}  // namespace
+
+TEST(ConfigLayers, TheFourApproachFilesResolveAsTheirFullCopies) {
+  // tests/core/data/full/ keeps each approach as a complete file (as it was
+  // before it started from paper.yaml); both must give the same config.
+  for (const char* name : {"dynamic", "coop06", "fpc", "uniform"}) {
+    const ScenarioConfig layered = loadScenario(std::string(SWARMTRACK_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    const ScenarioConfig full = loadScenario(std::string(SWARMTRACK_TEST_DIR) + "/core/data/full/" + name + ".yaml");
+    EXPECT_EQ(layered, full) << name;
+    EXPECT_EQ(toYaml(layered), toYaml(full)) << name;
+    EXPECT_EQ(layered.name, name);
+  }
+}
+
+TEST(ConfigLayers, BaseIsRelativeToTheFileAndMergesMappingsKeyByKey) {
+  const auto dir = layersDirectory();
+  writeFile(dir / "sub" / "base.yaml",
+            "name: base\nworld:\n  uavs: 30\n  targets: 3\n  obstacles:\n    - {min: [0, 0, 0], max: [1, 1, 1]}\n"
+            "time:\n  slots: 4\n");
+  writeFile(dir / "sub" / "middle.yaml", "base: base.yaml\nworld:\n  targets: 2\n");
+  writeFile(dir / "top.yaml", "base: sub/middle.yaml\nname: top\nworld:\n  obstacles: []\n");
+  const ScenarioConfig c = loadScenario((dir / "top.yaml").string());
+  EXPECT_EQ(c.name, "top");
+  EXPECT_EQ(c.world.uavs, 30);             // from base.yaml
+  EXPECT_EQ(c.world.targets, 2);           // middle.yaml over base.yaml
+  EXPECT_TRUE(c.world.obstacles.empty());  // a list replaces, it does not merge
+  EXPECT_EQ(c.time.slots, 4);
+  EXPECT_EQ(c.time.subslots, ScenarioConfig{}.time.subslots);  // untouched: the default
+}
+
+TEST(ConfigLayers, ErrorsNameTheFileAndLineTheValueCameFrom) {
+  const auto dir = layersDirectory();
+  writeFile(dir / "sub" / "base.yaml", "world:\n  uavs: 30\n  targets: 3\n");
+  writeFile(dir / "top.yaml", "base: sub/base.yaml\nworld:\n  uavs: 2\n");
+  // targets (3) from base.yaml line 3 no longer fits uavs (2) from top.yaml.
+  EXPECT_NE(loadError((dir / "top.yaml").string()).find("sub/base.yaml:3: world.targets = 3: M must not exceed N = 2"),
+            std::string::npos)
+      << loadError((dir / "top.yaml").string());
+  writeFile(dir / "bad.yaml", "base: sub/base.yaml\n\nworld:\n  uvas: 2\n");
+  const std::string unknown = loadError((dir / "bad.yaml").string());
+  EXPECT_NE(unknown.find("bad.yaml:4: unknown key 'world.uvas' (did you mean 'uavs'?)"), std::string::npos) << unknown;
+}
+
+TEST(ConfigLayers, CyclesAndMissingBasesAreErrors) {
+  const auto dir = layersDirectory();
+  writeFile(dir / "a.yaml", "base: b.yaml\n");
+  writeFile(dir / "b.yaml", "name: b\nbase: a.yaml\n");
+  const std::string cycle = loadError((dir / "a.yaml").string());
+  EXPECT_NE(cycle.find("b.yaml:2: base = a.yaml: the bases form a cycle"), std::string::npos) << cycle;
+  writeFile(dir / "self.yaml", "base: self.yaml\n");
+  EXPECT_NE(loadError((dir / "self.yaml").string()).find("cycle"), std::string::npos);
+  writeFile(dir / "missing.yaml", "base: nowhere.yaml\n");
+  EXPECT_NE(loadError((dir / "missing.yaml").string()).find("missing.yaml:1: base = nowhere.yaml: cannot open"),
+            std::string::npos);
+  writeFile(dir / "list.yaml", "base: [a.yaml]\n");
+  EXPECT_NE(loadError((dir / "list.yaml").string()).find("expected a file name"), std::string::npos);
+}
+
+TEST(ConfigLayers, OverridesAreCheckedLikeTheFileAndNameTheFlag) {
+  const std::string paper = std::string(SWARMTRACK_SOURCE_DIR) + "/scenarios/paper.yaml";
+  const ScenarioConfig c = loadScenario(paper, {set("planning.k_att=2.5"), set("world.deployment={kind: uniform}"),
+                                                set("world.uavs=40"), set("world.uavs=50")});
+  EXPECT_DOUBLE_EQ(c.planning.k_att, 2.5);
+  EXPECT_EQ(c.world.deployment.kind, DeploymentKind::kUniform);
+  EXPECT_DOUBLE_EQ(c.world.deployment.sigma, 5.72);  // a mapping merges: the file's other keys stay
+  EXPECT_EQ(c.world.uavs, 50);                       // later overrides win
+  struct Case {
+    const char* flag;
+    const char* expected;
+  };
+  for (const Case& e : {Case{"planning.k_att=abc", "--set planning.k_att=abc: planning.k_att = abc: expected a number"},
+                        Case{"planning.k_at=2",
+                             "--set planning.k_at=2: unknown key 'planning.k_at' (did you mean "
+                             "'k_att'?)"},
+                        Case{"world.uavs=1", "--set world.uavs=1: world.uavs = 1: must be at least 2"},
+                        Case{"world.step_length=5", "--set world.step_length=5: world.step_length = 5: L / dt"},
+                        Case{"power.policy=jamfgg", "did you mean 'jamfg'?"},
+                        Case{"world.uavs=[1,", "--set world.uavs=[1,: world.uavs = [1,: YAML syntax error"}}) {
+    const std::string message = loadError(paper, {set(e.flag)});
+    EXPECT_NE(message.find(e.expected), std::string::npos) << e.flag << ": " << message;
+  }
+}
+
+TEST(ConfigLayers, MalformedOverridesAreRejectedBeforeReading) {
+  for (const char* text : {"world.uavs", "=3", "world..uavs=3", "world.uavs[0]=3", "base=paper.yaml"}) {
+    try {
+      (void)set(text);
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()).find("--set " + std::string(text)), 0u) << e.what();
+    }
+  }
+}

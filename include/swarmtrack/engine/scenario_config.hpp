@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace swarmtrack::config {
 
@@ -50,7 +51,8 @@ struct ScenarioConfig {
   bool operator==(const ScenarioConfig&) const = default;
 };
 
-/// Reads and validates a scenario file. Throws ConfigError.
-ScenarioConfig loadScenario(const std::string& file);
+/// Reads and validates a scenario file (with the files its `base:` names)
+/// and the overrides over it, in order. Throws ConfigError.
+ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>& overrides = {});
 
 }  // namespace swarmtrack::config

@@ -135,10 +135,25 @@ struct IsOptional : std::false_type {};
 template <class T>
 struct IsOptional<std::optional<T>> : std::true_type {};
 
-/// Shared state of one read: the file name and where each field was.
+/// Where a part of a document came from: a file, whose lines are cited, or a
+/// command-line flag, cited as the user wrote it.
+struct Source {
+  std::string name;
+  bool hasLines = true;
+};
+
+/// Shared state of one read: the file name, where each field was and, for a
+/// document layered from several files and flags, which part came from where
+/// (by field path; the longest enclosing path that has an entry decides, and
+/// `file` is the source of everything else).
 struct ReadContext {
   std::string file;
   std::map<std::string, YAML::Mark> marks;
+  std::map<std::string, Source> sources;
+
+  /// "FILE:LINE", "FILE" or the flag, for the field at `path` found at `mark`.
+  [[nodiscard]] std::string where(const std::string& path, const YAML::Mark& mark) const;
+  [[nodiscard]] const Source* sourceOf(const std::string& path) const;
 };
 
 class YamlReader {
@@ -304,18 +319,32 @@ class YamlWriter {
   YAML::Emitter& out_;
 };
 
-/// Reads a config struct from a YAML file. Throws ConfigError.
+/// One override of a document: `key` a dotted field path (`world.uavs`),
+/// `value` YAML text (`20`, `[0, 0, 40]`, `{kind: uniform}`), `flag` how the
+/// user wrote it (`--set world.uavs=20`), cited in errors instead of a line.
+struct Override {
+  std::string key;
+  std::string value;
+  std::string flag;
+};
+
+/// "key=value" given with `flag` (e.g. "--set"); ConfigError naming the flag
+/// when there is no '=' or the key is not a dotted path of names.
+Override parseOverride(const std::string& text, const std::string& flag);
+
+/// The document of `file` layered: the files its `base:` chain names (each
+/// relative to the folder of the file that names it) under it, `overrides`
+/// over it in order. A mapping merges key by key; any other value replaces.
+/// `context` learns which part came from where. Throws ConfigError (a file
+/// that cannot be read, a syntax error, a cycle of bases, a bad override).
+YAML::Node layeredDocument(const std::string& file, const std::vector<Override>& overrides, ReadContext& context);
+
+/// Reads a config struct from a YAML file (with its bases) and overrides.
+/// Throws ConfigError.
 template <class T>
-T loadFile(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(file + ": cannot open file");
-  } catch (const YAML::ParserException& error) {
-    throw ConfigError(file + ":" + std::to_string(error.mark.line + 1) + ": YAML syntax error: " + error.msg);
-  }
-  ReadContext context{file, {}};
+T loadFile(const std::string& file, const std::vector<Override>& overrides = {}) {
+  ReadContext context{file, {}, {}};
+  YAML::Node root = layeredDocument(file, overrides, context);
   T value{};
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   YamlReader::readStruct(root, "", context, value);
@@ -331,7 +360,7 @@ T loadString(const std::string& text, const std::string& name = "<string>") {
   } catch (const YAML::ParserException& error) {
     throw ConfigError(name + ":" + std::to_string(error.mark.line + 1) + ": YAML syntax error: " + error.msg);
   }
-  ReadContext context{name, {}};
+  ReadContext context{name, {}, {}};
   T value{};
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   YamlReader::readStruct(root, "", context, value);
