@@ -10,6 +10,8 @@ option(SWARMTRACK_WERROR "Treat warnings as errors" ON)
 option(SWARMTRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SWARMTRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWARMTRACK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# `mpirun -n K swarmtrack sweep ...` (docs/cluster.md). On when an MPI library is found.
+option(SWARMTRACK_WITH_MPI "Build the sweep's MPI backend (needs an MPI library, e.g. Debian's libopenmpi-dev)" ON)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
@@ -24,6 +26,12 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(ompl QUIET)
+if(SWARMTRACK_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "swarmtrack: no MPI found; `sweep` runs on threads and shards only")
+  endif()
+endif()
 
 add_library(swarmtrack_warnings INTERFACE)
 target_compile_options(swarmtrack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
@@ -75,10 +83,20 @@ target_compile_definitions(swarmtrack_experiments PUBLIC
   SWARMTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The CLI: one file per subcommand; `repro` builds its subcommands from the experiments' target list.
+# The MPI backend of `sweep` is one file, built only with MPI.
 file(GLOB SWARMTRACK_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
+list(REMOVE_ITEM SWARMTRACK_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/sweep_mpi.cpp)
 add_executable(swarmtrack ${SWARMTRACK_APP_SOURCES})
 target_include_directories(swarmtrack PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(swarmtrack PRIVATE swarmtrack_experiments swarmtrack_lib CLI11::CLI11 swarmtrack_warnings)
+if(SWARMTRACK_WITH_MPI AND MPI_CXX_FOUND)
+  target_sources(swarmtrack PRIVATE ${PROJECT_SOURCE_DIR}/apps/sweep_mpi.cpp)
+  target_link_libraries(swarmtrack PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(swarmtrack PRIVATE SWARMTRACK_HAVE_MPI=1)
+  set(SWARMTRACK_HAVE_MPI ON)
+else()
+  set(SWARMTRACK_HAVE_MPI OFF)
+endif()
 
 if(SWARMTRACK_BUILD_TESTS)
   enable_testing()

@@ -11,9 +11,9 @@ namespace swarmtrack::cli {
 
 namespace {
 
-int runOnce(const std::string& file, std::optional<std::uint64_t> seedOption, const std::string& out, bool quiet,
-            bool noTrajectories) {
-  Scenario scenario(config::loadScenario(file));
+int runOnce(const std::string& file, const std::vector<std::string>& sets, std::optional<std::uint64_t> seedOption,
+            const std::string& out, bool quiet, bool noTrajectories) {
+  Scenario scenario(config::loadScenario(file, parseOverrides(sets)));
   const std::uint64_t seed = seedOption.value_or(scenario.config.seed);
   const Engine engine(std::move(scenario));
   RunOptions options;
@@ -60,13 +60,15 @@ void addRunCommand(CLI::App& app, Invocation& invocation) {
   auto out = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
   auto noTrajectories = std::make_shared<bool>(false);
+  auto sets = std::make_shared<std::vector<std::string>>();
   command->add_option("file", *file, "scenario YAML file")->required();
+  addSetOption(command, *sets);
   command->add_option("--seed", *seed, "seed (default: the file's seed)");
   command->add_option("--out", *out, "output directory")->required();
   command->add_flag("--quiet", *quiet, "no progress line");
   command->add_flag("--no-trajectories", *noTrajectories, "do not record UAV trajectories");
-  command->callback([&invocation, file, seed, out, quiet, noTrajectories] {
-    invocation.run = [=] { return runOnce(*file, *seed, *out, *quiet, *noTrajectories); };
+  command->callback([&invocation, file, sets, seed, out, quiet, noTrajectories] {
+    invocation.run = [=] { return runOnce(*file, *sets, *seed, *out, *quiet, *noTrajectories); };
   });
 }
 

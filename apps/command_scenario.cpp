@@ -16,8 +16,9 @@ namespace swarmtrack::cli {
 
 namespace {
 
-int runScenario(const std::string& file, std::optional<std::uint64_t> seedOption, const std::string& out) {
-  const Scenario scenario(config::loadScenario(file));
+int runScenario(const std::string& file, const std::vector<std::string>& sets, std::optional<std::uint64_t> seedOption,
+                const std::string& out) {
+  const Scenario scenario(config::loadScenario(file, parseOverrides(sets)));
   const std::uint64_t seed = seedOption.value_or(scenario.config.seed);
   const WorldState state = makeInitialState(scenario, seed, 0);
 
@@ -74,11 +75,13 @@ void addScenarioCommand(CLI::App& app, Invocation& invocation) {
   auto file = std::make_shared<std::string>();
   auto seed = std::make_shared<std::optional<std::uint64_t>>();
   auto out = std::make_shared<std::string>();
+  auto sets = std::make_shared<std::vector<std::string>>();
   command->add_option("file", *file, "scenario YAML file")->required();
+  addSetOption(command, *sets);
   command->add_option("--seed", *seed, "seed (default: the file's seed)");
   command->add_option("--out", *out, "output directory")->required();
-  command->callback([&invocation, file, seed, out] {
-    invocation.run = [file, seed, out] { return runScenario(*file, *seed, *out); };
+  command->callback([&invocation, file, sets, seed, out] {
+    invocation.run = [file, sets, seed, out] { return runScenario(*file, *sets, *seed, *out); };
   });
 }
 

@@ -1,10 +1,14 @@
-// `swarmtrack sweep FILE... --seeds A..B --threads T --out DIR`.
+// `swarmtrack sweep FILE... --seeds A..B [--set k=v]... [--grid k=v1,v2]...
+//  [--threads T] [--shard I/K | under mpirun] --out DIR`.
 #include "commands.hpp"
+#include "sweep_backends.hpp"
+#include "sweep_progress.hpp"
 
 #include "swarmtrack/core/config/archive.hpp"
 #include "swarmtrack/engine/sweep.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <stdexcept>
 
@@ -28,56 +32,105 @@ std::vector<std::uint64_t> parseSeedRange(const std::string& text) {
   return seeds;
 }
 
+SweepPlan planFromArguments(const SweepArguments& arguments) {
+  std::vector<GridAxis> grid;
+  for (const auto& text : arguments.grids) grid.push_back(parseGridAxis(text));
+  return planSweep(arguments.files, parseOverrides(arguments.sets), grid, parseSeedRange(arguments.seeds));
+}
+
+int launchedProcessCount() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
+    if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
+  }
+  return 1;
+}
+
 namespace {
 
-int runSweepCommand(const std::vector<std::string>& files, const std::string& seedText, int threads,
-                    const std::string& out, bool quiet) {
-  const std::vector<std::uint64_t> seeds = parseSeedRange(seedText);
-  if (threads < 1) throw config::ConfigError("--threads = " + std::to_string(threads) + ": must be at least 1");
-  std::vector<config::ScenarioConfig> scenarios;
-  for (const auto& file : files) scenarios.push_back(config::loadScenario(file));
-  SweepOptions options;
-  options.threads = threads;
-  if (!quiet) {
-    options.progress = [](int done, int total, int resumed) {
-      std::fprintf(stderr, "\rsweep: %d/%d runs done (%d resumed)", done, total, resumed);
-      std::fflush(stderr);
-    };
+// "I/K" with 1 <= I <= K (I as $SLURM_ARRAY_TASK_ID of --array=1-K).
+std::pair<int, int> parseShard(const std::string& text) {
+  if (text.empty()) return {1, 1};
+  const config::ConfigError bad("--shard = " + text + ": expected I/K with 1 <= I <= K (e.g. 2/8)");
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) throw bad;
+  try {
+    std::size_t used = 0;
+    const int index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw bad;
+    const int count = std::stoi(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1 || index < 1 || index > count) throw bad;
+    return {index, count};
+  } catch (const std::logic_error&) {
+    throw bad;
   }
-  const SweepResult result = runSweep(scenarios, seeds, out, options);
-  if (!quiet) std::fprintf(stderr, "\n");
-  const auto aggregates = aggregateSweep(scenarios, result);
-  writeSweepAggregate(out, aggregates, result, seeds);
-  std::cout << "swarmtrack sweep: " << scenarios.size() << " scenario(s) x " << seeds.size() << " seed(s), "
-            << result.resumed << " resumed\n";
-  for (const auto& a : aggregates) {
-    std::printf(
-        "  %-16s steps %7.1f [%.1f, %.1f]  completed %.2f  switches/UAV %.2f  interference %.2f dBm  "
-        "SINR %.2f dB  outage %.3f\n",
-        a.scenario.c_str(), a.completionStep.mean, a.completionStep.low, a.completionStep.high, a.completed.mean,
-        a.averageSwitches.mean, a.meanInterferenceDbm.mean, a.meanSinrDb.mean, a.meanOutage.mean);
+}
+
+int runSweepHere(const SweepArguments& arguments, int index, int count) {
+  const SweepPlan plan = planFromArguments(arguments);
+  prepareSweepFolder(plan, arguments.out);
+  const SweepExecutor executor(plan, arguments.out, false);
+  const std::vector<std::size_t> runs = shardRuns(plan, index, count);
+  SweepProgress progress(runs.size(), 1, arguments.threads, arguments.quiet);
+  int resumed = 0;
+  runLocally(executor, runs, arguments.threads, [&](std::size_t, const RunReport& report) {
+    progress.record(0, report);
+    if (report.status == RunStatus::kResumed) ++resumed;
+  });
+  progress.finish();
+  if (count == 1) return reportSweep(plan, arguments.out, {arguments.out}, resumed);
+  std::cout << "swarmtrack sweep: shard " << index << "/" << count << ": " << runs.size() << " of " << plan.runCount()
+            << " runs done (" << resumed << " resumed, " << progress.failed()
+            << " failed); when every shard is done: swarmtrack merge " << arguments.out << "\n";
+  return progress.failed() == 0 ? kExitOk : kExitRunsFailed;
+}
+
+int runSweepCommand(const SweepArguments& arguments) {
+  if (arguments.threads < 1) {
+    throw config::ConfigError("--threads = " + std::to_string(arguments.threads) + ": must be at least 1");
   }
-  std::cout << "  wrote " << out << "/{aggregate.json, aggregate.md, runs.csv, <scenario>/seed-<S>/}\n";
-  return kExitOk;
+  if (arguments.slurmScript) {
+    std::cout << slurmScript(arguments);
+    return kExitOk;
+  }
+  const auto [index, count] = parseShard(arguments.shard);
+  if (launchedProcessCount() > 1) {
+#ifdef SWARMTRACK_HAVE_MPI
+    if (count > 1)
+      throw config::ConfigError("--shard = " + arguments.shard + ": under mpirun the ranks share the runs");
+    return runMpiSweep(arguments);
+#else
+    throw config::ConfigError("sweep: started as " + std::to_string(launchedProcessCount()) +
+                              " processes (mpirun?), but this build has no MPI (SWARMTRACK_WITH_MPI); run one "
+                              "process, or give each its own --shard I/K");
+#endif
+  }
+  return runSweepHere(arguments, index, count);
 }
 
 }  // namespace
 
 void addSweepCommand(CLI::App& app, Invocation& invocation) {
-  auto* command = app.add_subcommand("sweep", "Many seeded runs in parallel, with mean and 95 % intervals (resumable)");
-  auto files = std::make_shared<std::vector<std::string>>();
-  auto seeds = std::make_shared<std::string>("1..10");
-  auto threads = std::make_shared<int>(1);
-  auto out = std::make_shared<std::string>();
-  auto quiet = std::make_shared<bool>(false);
-  command->add_option("files", *files, "scenario YAML files")->required();
-  command->add_option("--seeds", *seeds, "seed range A..B (inclusive)");
-  command->add_option("--threads", *threads, "worker threads (results do not depend on it)");
-  command->add_option("--out", *out, "output directory")->required();
-  command->add_flag("--quiet", *quiet, "no progress line");
-  command->callback([&invocation, files, seeds, threads, out, quiet] {
-    invocation.run = [=] { return runSweepCommand(*files, *seeds, *threads, *out, *quiet); };
-  });
+  auto* command = app.add_subcommand(
+      "sweep", "Many seeded runs over a grid, with mean and 95 % intervals (resumable; threads, MPI or shards)");
+  auto arguments = std::make_shared<SweepArguments>();
+  command->add_option("files", arguments->files, "scenario YAML files")->required();
+  command->add_option("--seeds", arguments->seeds, "seed range A..B (inclusive)");
+  addSetOption(command, arguments->sets);
+  command
+      ->add_option("--grid", arguments->grids,
+                   "sweep a field over values: --grid planning.k_att=1,2,4 (repeatable: the cartesian product; "
+                   "each point is a folder named by its values)")
+      ->allow_extra_args(false);
+  command->add_option("--threads", arguments->threads, "worker threads per process (results do not depend on it)");
+  command->add_option("--out", arguments->out, "output directory")->required();
+  command->add_option("--shard", arguments->shard,
+                      "run only slice I of K of the run list (I = 1..K, e.g. $SLURM_ARRAY_TASK_ID/K); "
+                      "then `swarmtrack merge`");
+  command->add_flag("--slurm-script", arguments->slurmScript,
+                    "print an sbatch array script that runs this sweep in --slurm-tasks shards, and exit");
+  command->add_option("--slurm-tasks", arguments->slurmTasks, "array tasks of --slurm-script (default 10)");
+  command->add_flag("--quiet", arguments->quiet, "no progress line");
+  command->callback([&invocation, arguments] { invocation.run = [arguments] { return runSweepCommand(*arguments); }; });
 }
 
 }  // namespace swarmtrack::cli

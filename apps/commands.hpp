@@ -2,6 +2,8 @@
 // Subcommands of the swarmtrack CLI. Each lives in its own file and adds
 // itself to the app; its callback runs the command and sets the exit code.
 
+#include "swarmtrack/core/config/archive.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -12,10 +14,13 @@
 namespace swarmtrack::cli {
 
 /// Exit codes: 0 success, 1 failure (an internal error: see guard.hpp), 2 bad
-/// input (a config value, flag or output path: config::ConfigError).
+/// input (a config value, flag or output path: config::ConfigError), 3 a
+/// sweep or merge that finished but some of whose runs failed (each is named,
+/// with its error, in the aggregate; the other runs are complete).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitRunsFailed = 3;
 
 /// What a command's parse step leaves for main to run.
 struct Invocation {
@@ -27,6 +32,14 @@ void addScenarioCommand(CLI::App& app, Invocation& invocation);
 void addListCommand(CLI::App& app, Invocation& invocation);
 void addRunCommand(CLI::App& app, Invocation& invocation);
 void addSweepCommand(CLI::App& app, Invocation& invocation);
+/// `swarmtrack merge DIR...`: the aggregate of a sweep run in shards.
+void addMergeCommand(CLI::App& app, Invocation& invocation);
+
+/// Adds the repeatable `--set key=value` option, read into `texts`.
+void addSetOption(CLI::App* command, std::vector<std::string>& texts);
+/// The `--set` texts as overrides, checked for form (their keys and values
+/// are checked by the config reader, like the file's).
+std::vector<config::Override> parseOverrides(const std::vector<std::string>& texts);
 /// "A..B" (inclusive) or one seed; config::ConfigError naming the flag otherwise.
 std::vector<std::uint64_t> parseSeedRange(const std::string& text);
 /// `swarmtrack repro <target>`: every reproduction target of SPEC §7.

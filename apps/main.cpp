@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   cli::addListCommand(app, invocation);
   cli::addRunCommand(app, invocation);
   cli::addSweepCommand(app, invocation);
+  cli::addMergeCommand(app, invocation);
   cli::addReproCommand(app, invocation);
   try {
     app.parse(argc, argv);
