@@ -39,3 +39,22 @@ if(NOT SWARMTRACK_SANITIZE)
            COMMAND ${SWARMTRACK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-outputs.py $<TARGET_FILE:swarmtrack>)
   set_tests_properties(Outputs.ByteIdenticalToTheManifest PROPERTIES TIMEOUT 600)
 endif()
+
+# The sweep's MPI test runs mpirun (as root in CI: the tests set
+# OMPI_ALLOW_RUN_AS_ROOT); without MPI in the build it is skipped, and says so.
+if(SWARMTRACK_HAVE_MPI)
+  target_compile_definitions(test_e2e PRIVATE SWARMTRACK_TEST_MPIRUN="${MPIEXEC_EXECUTABLE}")
+endif()
+# A sweep killed by SIGKILL mid-run and rerun: every run once, no temporary
+# file. Release only: it sweeps paper-scale runs, slow without optimisation.
+if(NOT SWARMTRACK_SANITIZE)
+  add_test(NAME Sweep.KilledMidRunThenResumedHasEveryRunOnce
+           COMMAND ${SWARMTRACK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/kill_resume.py $<TARGET_FILE:swarmtrack>)
+  set_tests_properties(Sweep.KilledMidRunThenResumedHasEveryRunOnce PROPERTIES TIMEOUT 600)
+  if(SWARMTRACK_HAVE_MPI)
+    add_test(NAME Sweep.MpiWorkerKilledMidRunThenResumedHasEveryRunOnce
+             COMMAND ${SWARMTRACK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/kill_resume.py $<TARGET_FILE:swarmtrack>
+                     --mpirun ${MPIEXEC_EXECUTABLE})
+    set_tests_properties(Sweep.MpiWorkerKilledMidRunThenResumedHasEveryRunOnce PROPERTIES TIMEOUT 600)
+  endif()
+endif()
