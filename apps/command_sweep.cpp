@@ -42,7 +42,7 @@ int launchedProcessCount() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
     if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
   }
-  return 1;
+  return 0;
 }
 
 namespace {
@@ -93,17 +93,20 @@ int runSweepCommand(const SweepArguments& arguments) {
     return kExitOk;
   }
   const auto [index, count] = parseShard(arguments.shard);
-  if (launchedProcessCount() > 1) {
 #ifdef SWARMTRACK_HAVE_MPI
-    if (count > 1)
+  if (launchedProcessCount() > 0) {
+    if (count > 1) {
       throw config::ConfigError("--shard = " + arguments.shard + ": under mpirun the ranks share the runs");
+    }
     return runMpiSweep(arguments);
+  }
 #else
+  if (launchedProcessCount() > 1) {
     throw config::ConfigError("sweep: started as " + std::to_string(launchedProcessCount()) +
                               " processes (mpirun?), but this build has no MPI (SWARMTRACK_WITH_MPI); run one "
                               "process, or give each its own --shard I/K");
-#endif
   }
+#endif
   return runSweepHere(arguments, index, count);
 }
 

@@ -37,7 +37,8 @@ int reportSweep(const SweepPlan& plan, const std::filesystem::path& out,
 /// An sbatch array script that runs the sweep of `arguments` in shards.
 std::string slurmScript(const SweepArguments& arguments);
 
-/// The process count mpirun (or srun) started this process with; 1 without.
+/// The process count mpirun (or srun) started this process with; 0 when not
+/// started by one.
 int launchedProcessCount();
 
 #ifdef SWARMTRACK_HAVE_MPI
