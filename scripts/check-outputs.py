@@ -5,8 +5,14 @@ Runs `swarmtrack run` for seeds 1-5 of every scenarios/*.yaml and compares the
 SHA-256 of steps.csv, slots.csv, summary.json and trajectories.csv with the
 manifest tests/golden/outputs.sha256 (written by --update from a trusted build).
 
+With --legacy-planning every scenario runs with the planner as it was before
+the safety work (LEGACY_PLANNING below: no safety layer, hold: stay, the slide
+order and escape end of before), against tests/golden/legacy-planning.sha256,
+the outputs of that earlier build: the old behaviour stays reproducible.
+
   scripts/check-outputs.py build/release/swarmtrack            # compare, exit 1 on any difference
   scripts/check-outputs.py build/release/swarmtrack --update   # rewrite the manifest
+  scripts/check-outputs.py build/release/swarmtrack --legacy-planning
 """
 import argparse
 import hashlib
@@ -18,6 +24,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 MANIFEST = ROOT / "tests" / "golden" / "outputs.sha256"
+LEGACY_MANIFEST = ROOT / "tests" / "golden" / "legacy-planning.sha256"
+LEGACY_PLANNING = ("safety: none", "hold: stay", "slide_order: as_found", "escape_leave: steps")
 FILES = ("steps.csv", "slots.csv", "summary.json", "trajectories.csv")
 SEEDS = range(1, 6)
 
@@ -35,9 +43,26 @@ def run_one(cli, scenario, seed, out):
     return lines
 
 
-def compute(cli, jobs):
+def with_legacy_planning(scenario, folder):
+    """A copy of the scenario file whose planning section starts with LEGACY_PLANNING."""
+    lines = scenario.read_text().splitlines()
+    extra = [f"  {line}" for line in LEGACY_PLANNING]
+    if "planning:" in lines:
+        at = lines.index("planning:") + 1
+        lines[at:at] = extra
+    else:
+        lines += ["planning:"] + extra
+    copy = folder / scenario.name
+    copy.write_text("\n".join(lines) + "\n")
+    return copy
+
+
+def compute(cli, jobs, legacy):
     scenarios = sorted((ROOT / "scenarios").glob("*.yaml"))
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(jobs) as pool:
+        if legacy:
+            (pathlib.Path(tmp) / "legacy").mkdir()
+            scenarios = [with_legacy_planning(s, pathlib.Path(tmp) / "legacy") for s in scenarios]
         futures = [pool.submit(run_one, cli, s, seed, pathlib.Path(tmp)) for s in scenarios for seed in SEEDS]
         return [line for future in futures for line in future.result()]
 
@@ -46,9 +71,14 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("cli", help="the swarmtrack binary")
     parser.add_argument("--update", action="store_true", help="rewrite the manifest instead of comparing")
+    parser.add_argument("--legacy-planning", action="store_true",
+                        help="run with LEGACY_PLANNING against tests/golden/legacy-planning.sha256")
     parser.add_argument("--jobs", type=int, default=2)
     args = parser.parse_args()
-    lines = compute(args.cli, args.jobs)
+    global MANIFEST
+    if args.legacy_planning:
+        MANIFEST = LEGACY_MANIFEST
+    lines = compute(args.cli, args.jobs, args.legacy_planning)
     if args.update:
         MANIFEST.write_text("\n".join(lines) + "\n")
         print(f"check-outputs: wrote {len(lines)} digests to {MANIFEST.relative_to(ROOT)}")

@@ -44,6 +44,13 @@ EngineSettings EngineSettings::from(const Scenario& scenario) {
   s.planning.obstacles = &scenario.obstacles;
   s.planning.stepLength = cfg.world.step_length;
   s.planning.holdRadius = cfg.world.d_max;
+  s.planning.hold = cfg.planning.hold;
+  s.planning.stepDuration = s.stepDuration;
+  s.planning.maxSpeed = cfg.world.v_max;
+  s.planning.followRadius = cfg.planning.follow_radius * cfg.world.d_max;
+  if (cfg.planning.safety == config::Safety::kProject) {
+    s.safety = planning::SafetySettings{cfg.world.r_collide, cfg.planning.safety_clearance, cfg.world.step_length};
+  }
   s.initialGains = PlannerGains{cfg.planning.k_rep, cfg.planning.k_jam};
   return s;
 }
@@ -127,10 +134,11 @@ RunResult Engine::run(const RunOptions& options) const {
   const EngineSettings settings = EngineSettings::from(scenario_);
   RunStreams streams(options.seed, options.run);
   RunState state;
-  engine_detail::PredictionCache cache(*planner_, settings.subslots, options.reusePrediction);
+  engine_detail::PredictionCache cache(*planner_, settings.safety, settings.subslots, options.reusePrediction);
   RunResult result;
   result.summary.scenario = scenario_.config.name;
   result.summary.seed = options.seed;
+  result.safetyLayer = settings.safety.has_value();
   const RunContext context{settings, scenario_, *clusterer_, *planner_, options, streams, state, cache, result};
   engine_detail::startRun(context);
   for (int slot = 0; state.step < settings.maxSteps && !state.completed; ++slot) {

@@ -4,13 +4,26 @@
 
 namespace swarmtrack::engine_detail {
 
-PredictionCache::PredictionCache(const Planner& planner, int subslots, bool reuse)
+int planMove(const Planner& planner, const std::optional<planning::SafetySettings>& safety,
+             const PlanningInput& input, PlannerState& state, Rng& rng, Points& next,
+             planning::SafetyScratch& scratch) {
+  planner.step(input, state, next, rng);
+  if (!safety) return 0;
+  static const std::vector<Box> kNoObstacles;
+  const std::vector<Box>& boxes = input.obstacles != nullptr ? *input.obstacles : kNoObstacles;
+  return planning::applySafety(*input.uavs, next, boxes, *input.jammers, *safety, scratch).changed;
+}
+
+PredictionCache::PredictionCache(const Planner& planner, std::optional<planning::SafetySettings> safety,
+                                 int subslots, bool reuse)
     : planner_(planner),
+      safety_(safety),
       reuse_(reuse),
       uavs_(static_cast<std::size_t>(subslots) + 1),
       goals_(static_cast<std::size_t>(subslots)),
       jammers_(static_cast<std::size_t>(subslots)),
-      receivers_(static_cast<std::size_t>(subslots)) {}
+      receivers_(static_cast<std::size_t>(subslots)),
+      safetyChanges_(static_cast<std::size_t>(subslots), 0) {}
 
 void PredictionCache::start(const Points& uavs, const PlannerState& state, const Rng& rng, const PlanningInput& input) {
   uavs_[0] = uavs;
@@ -21,22 +34,29 @@ void PredictionCache::start(const Points& uavs, const PlannerState& state, const
   }
   stream_ = rng;  // a copy: the prediction must not move the run's stream
   input_ = input;
+  if (input.goalVelocities != nullptr) {
+    goalVelocities_ = *input.goalVelocities;
+    input_.goalVelocities = &goalVelocities_;
+  }
   following_ = reuse_;
   followed_ = 0;
 }
 
-void PredictionCache::move(int y, PlannerState& state, Rng& rng, Points& next) const {
+int PredictionCache::move(int y, PlannerState& state, Rng& rng, Points& next) {
   PlanningInput input = input_;
   input.uavs = &uavs_[index(y)];
   input.goals = &goals_[index(y)];
   input.jammers = &jammers_[index(y)];
-  planner_.step(input, state, next, rng);
+  return planMove(planner_, safety_, input, state, rng, next, safetyScratch_);
 }
 
-void PredictionCache::predictMove(int y) { move(y, *predicted_, stream_, uavs_[index(y) + 1]); }
+void PredictionCache::predictMove(int y) {
+  safetyChanges_[index(y)] = move(y, *predicted_, stream_, uavs_[index(y) + 1]);
+}
 
-bool PredictionCache::matches(int y, const Points& goals, const Points& jammers) const {
-  return following_ && goals == goals_[index(y)] && jammers == jammers_[index(y)];
+bool PredictionCache::matches(int y, const Points& goals, const Points& jammers, const Points& goalVelocities) const {
+  return following_ && goals == goals_[index(y)] && jammers == jammers_[index(y)] &&
+         (input_.goalVelocities == nullptr || goalVelocities == goalVelocities_);
 }
 
 void PredictionCache::leave(PlannerState& state, Rng& rng) {

@@ -15,21 +15,32 @@
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/planning/planner.hpp"
+#include "swarmtrack/planning/safety.hpp"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace swarmtrack::engine_detail {
+
+/// One move: the planner's step, then the safety layer when it is on. The
+/// prediction, its replay and the execution all move through it, so a
+/// predicted move is bitwise the one the execution would plan. Returns the
+/// moves the safety layer changed.
+int planMove(const Planner& planner, const std::optional<planning::SafetySettings>& safety,
+             const PlanningInput& input, PlannerState& state, Rng& rng, Points& next,
+             planning::SafetyScratch& scratch);
 
 class PredictionCache {
  public:
   /// Sized for `subslots` moves of `planner`. With `reuse` off the execution
   /// plans every move itself.
-  PredictionCache(const Planner& planner, int subslots, bool reuse);
+  PredictionCache(const Planner& planner, std::optional<planning::SafetySettings> safety, int subslots, bool reuse);
 
   // ---- filled by the prediction, sub-slot y = 0..Y-1 ----
   /// Starts a slot from the execution's positions, planner state and stream;
-  /// `input` holds the slot's obstacles, step length and gains.
+  /// `input` holds the slot's obstacles, step length, gains and goal
+  /// velocities (copied: targets keep their velocity within a prediction).
   void start(const Points& uavs, const PlannerState& state, const Rng& rng, const PlanningInput& input);
   [[nodiscard]] Points& positionsBefore(int y) { return uavs_[index(y)]; }
   [[nodiscard]] Points& goals(int y) { return goals_[index(y)]; }
@@ -41,9 +52,11 @@ class PredictionCache {
   // ---- read by the execution ----
   [[nodiscard]] bool following() const { return following_; }
   /// Move y's inputs are the predicted ones (positions match while following).
-  [[nodiscard]] bool matches(int y, const Points& goals, const Points& jammers) const;
+  [[nodiscard]] bool matches(int y, const Points& goals, const Points& jammers, const Points& goalVelocities) const;
   [[nodiscard]] const std::vector<Index>& predictedReceivers(int y) const { return receivers_[index(y)]; }
   [[nodiscard]] const Points& predictedPositionsAfter(int y) const { return uavs_[index(y) + 1]; }
+  /// Moves of move y that the safety layer changed.
+  [[nodiscard]] int predictedSafetyChanges(int y) const { return safetyChanges_[index(y)]; }
   /// The execution took move y from the prediction.
   void take() { ++followed_; }
   /// Stops following: the followed moves are replayed into `state` and
@@ -56,9 +69,10 @@ class PredictionCache {
 
  private:
   [[nodiscard]] static std::size_t index(int y) { return static_cast<std::size_t>(y); }
-  void move(int y, PlannerState& state, Rng& rng, Points& next) const;
+  int move(int y, PlannerState& state, Rng& rng, Points& next);
 
   const Planner& planner_;
+  std::optional<planning::SafetySettings> safety_;
   bool reuse_;
   bool following_ = false;
   int followed_ = 0;
@@ -66,10 +80,13 @@ class PredictionCache {
   std::vector<Points> goals_;                  // the goals of move y
   std::vector<Points> jammers_;                // the jammers at move y
   std::vector<std::vector<Index>> receivers_;  // nearest receivers before move y
-  PlanningInput input_;                        // the slot's obstacles, L, d_max and gains
+  std::vector<int> safetyChanges_;             // moves the safety layer changed in move y
+  Points goalVelocities_;                      // the slot's goal velocities
+  PlanningInput input_;                        // the slot's obstacles, L, d_max, gains, goal velocities
   std::unique_ptr<PlannerState> predicted_;    // the prediction's planner state
   Rng stream_{0};                              // the prediction's copy of the planner stream
   Points replayed_;                            // scratch: a replayed move's output
+  planning::SafetyScratch safetyScratch_;
 };
 
 }  // namespace swarmtrack::engine_detail

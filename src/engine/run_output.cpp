@@ -35,6 +35,7 @@ RunSummary summaryFromJson(const nlohmann::json& j) {
   s.collisionsUavUav = j.at("collisions_uav_uav").get<int>();
   s.collisionsUavObstacle = j.at("collisions_uav_obstacle").get<int>();
   s.collisionsUavJammer = j.at("collisions_uav_jammer").get<int>();
+  s.safetyChanges = j.value("safety_changes", 0);
   s.meanInterference = j.at("mean_interference_w").get<double>();
   s.meanInterferenceDbm = j.at("mean_interference_dbm").get<double>();
   s.meanJamming = j.at("mean_jamming_w").get<double>();
@@ -46,12 +47,16 @@ RunSummary summaryFromJson(const nlohmann::json& j) {
   return s;
 }
 
-void writeRun(const std::filesystem::path& directory, const RunResult& result) {
-  io::CsvTable steps({"step", "time_s", "mean_interference_w", "mean_interference_dbm", "mean_interference_uav_w",
-                  "mean_jamming_w", "mean_sinr_db", "mean_sinr_linear", "outage_fraction", "silent_fraction",
-                  "mean_power_w", "mean_energy_j", "k_rep", "k_jam", "mean_target_distance_m", "within_reach",
-                  "reassociated", "switches", "collisions_uav_uav", "collisions_uav_obstacle",
-                  "collisions_uav_jammer"});
+namespace {
+
+io::CsvTable stepsTable(const RunResult& result) {
+  std::vector<std::string> header{"step", "time_s", "mean_interference_w", "mean_interference_dbm",
+                                  "mean_interference_uav_w", "mean_jamming_w", "mean_sinr_db", "mean_sinr_linear",
+                                  "outage_fraction", "silent_fraction", "mean_power_w", "mean_energy_j", "k_rep",
+                                  "k_jam", "mean_target_distance_m", "within_reach", "reassociated", "switches",
+                                  "collisions_uav_uav", "collisions_uav_obstacle", "collisions_uav_jammer"};
+  if (result.safetyLayer) header.emplace_back("safety_changes");
+  io::CsvTable steps(header);
   for (const auto& r : result.steps) {
     std::vector<std::string> cells;
     for (double v : {static_cast<double>(r.step), r.time, r.channel.meanInterference, r.channel.meanInterferenceDbm,
@@ -63,10 +68,18 @@ void writeRun(const std::filesystem::path& directory, const RunResult& result) {
                      static_cast<double>(r.collisionsUavJammer)}) {
       cells.push_back(io::formatCell(v));
     }
+    if (result.safetyLayer) cells.push_back(io::formatCell(static_cast<double>(r.safetyChanges)));
     // SINR is a mean over transmitting links: a step where no link transmits has none (empty cells).
     if (r.channel.transmitting == 0) cells[6] = cells[7] = "";
     steps.rowText(cells);
   }
+  return steps;
+}
+
+}  // namespace
+
+void writeRun(const std::filesystem::path& directory, const RunResult& result) {
+  const io::CsvTable steps = stepsTable(result);
   io::CsvTable slots({"slot", "channel", "kappa", "iterations", "residual", "mass_error", "converged",
                   "mean_interference_uav_w", "mean_jamming_w", "k_rep_next", "k_jam_next"});
   for (const auto& r : result.slots) {
@@ -79,6 +92,7 @@ void writeRun(const std::filesystem::path& directory, const RunResult& result) {
     associations.row({static_cast<double>(e.step), static_cast<double>(e.switches), e.initial ? 1.0 : 0.0});
   }
   nlohmann::json summary = summaryToJson(result.summary);
+  if (result.safetyLayer) summary["safety_changes"] = result.summary.safetyChanges;
   nlohmann::json slotNotes = nlohmann::json::array();
   for (const auto& r : result.slots) {
     if (!r.power.note.empty()) slotNotes.push_back({{"slot", r.slot}, {"channel", r.channel}, {"note", r.power.note}});

@@ -7,6 +7,7 @@
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/engine/engine.hpp"
 #include "swarmtrack/planning/planner.hpp"
+#include "swarmtrack/planning/safety.hpp"
 #include "swarmtrack/power/energy.hpp"
 #include "swarmtrack/power/power_policy.hpp"
 #include "swarmtrack/world/cell_list.hpp"
@@ -32,7 +33,8 @@ struct EngineSettings {
   bool adaptGains = true;
   ChannelParams channel;
   int channels = 1;           ///< channels the plan uses (one power policy each)
-  PlanningInput planning;     ///< obstacles, L and d_max; positions and gains per call
+  PlanningInput planning;     ///< obstacles, L, d_max, the hold rule; positions and gains per call
+  std::optional<planning::SafetySettings> safety;  ///< planning.safety: project (none: no value)
   PlannerGains initialGains;  ///< k_rep(0), k_jam(0)
 
   static EngineSettings from(const Scenario& scenario);
@@ -58,6 +60,7 @@ struct RunState {
   std::vector<double> jamming;            ///< last measured I^J per link, W
   Points estimates;                       ///< each UAV's knowledge of its target's position
   Points truth;                           ///< each UAV's true target position this step
+  Points goalVelocities;                  ///< each UAV's target's velocity (hold: follow), m/s
   std::unique_ptr<PlannerState> planner;  ///< the planner variant's own state
   PlannerGains gains;
   LinkState links;
@@ -67,6 +70,7 @@ struct RunState {
   std::optional<ChannelModel> channelModel;
   CellList collisionCells;
   Points next;                          ///< scratch: the planner's output
+  planning::SafetyScratch safetyScratch;
   std::vector<unsigned char> received;  ///< scratch (stale_on_outage): received a packet this step
   int step = 0;
   int totalSwitches = 0;

@@ -64,8 +64,10 @@ std::vector<SlotGeometry> SlotRunner::predict() {
     g.stepDuration = set.stepDuration;
   }
   WorldState ahead = s_.world;
+  goalsOf(s_.association, s_.world.targetVelocities, s_.goalVelocities);
   PlanningInput input = set.planning;
   input.gains = s_.gains;
+  input.goalVelocities = &s_.goalVelocities;
   cache.start(s_.world.uavs, *s_.planner, c_.streams.planner, input);
   for (int y = 0; y < set.subslots; ++y) {
     ahead.advanceTargets(set.stepDuration);
@@ -168,6 +170,7 @@ double SlotRunner::transmitPower(int i, int y) const {
 // learns it by sensing it or by receiving a packet (SPEC §6, Information).
 void SlotRunner::refreshKnowledge() {
   goalsOf(s_.association, s_.world.targets, s_.truth);
+  goalsOf(s_.association, s_.world.targetVelocities, s_.goalVelocities);
   if (!c_.settings.staleInfo) {
     s_.estimates = s_.truth;
     return;
@@ -200,13 +203,14 @@ void SlotRunner::spendEnergy(StepRecord& record) {
 
 // The predicted move when its inputs are the predicted ones, else a live one.
 void SlotRunner::moveUavs(int y, StepRecord& record) {
-  if (c_.cache.matches(y, s_.estimates, s_.world.jammers)) {
+  if (c_.cache.matches(y, s_.estimates, s_.world.jammers, s_.goalVelocities)) {
     s_.world.uavs = c_.cache.predictedPositionsAfter(y);
+    record.safetyChanges = c_.cache.predictedSafetyChanges(y);
     c_.cache.take();
     ++c_.result.reusedMoves;
   } else {
     c_.cache.leave(*s_.planner, c_.streams.planner);
-    planLive(s_.estimates);
+    record.safetyChanges = planLive(s_.estimates);
   }
   const CollisionCounts collisions = countCollisions(s_.world.uavs, c_.scenario.obstacles, s_.world.jammers,
                                                      c_.settings.collisionRadius, s_.collisionCells);
@@ -215,14 +219,17 @@ void SlotRunner::moveUavs(int y, StepRecord& record) {
   record.collisionsUavJammer = collisions.uavJammer;
 }
 
-void SlotRunner::planLive(const Points& goals) {
+int SlotRunner::planLive(const Points& goals) {
   PlanningInput input = c_.settings.planning;
   input.uavs = &s_.world.uavs;
   input.goals = &goals;
   input.jammers = &s_.world.jammers;
   input.gains = s_.gains;
-  c_.planner.step(input, *s_.planner, s_.next, c_.streams.planner);
+  input.goalVelocities = &s_.goalVelocities;
+  const int changes =
+      planMove(c_.planner, c_.settings.safety, input, *s_.planner, c_.streams.planner, s_.next, s_.safetyScratch);
   s_.world.uavs = s_.next;
+  return changes;
 }
 
 void SlotRunner::reassociateIfNeeded(StepRecord& record) {
@@ -272,6 +279,7 @@ void SlotRunner::recordStep(const StepRecord& record, SlotTotals& totals) {
   summary.collisionsUavUav += record.collisionsUavUav;
   summary.collisionsUavObstacle += record.collisionsUavObstacle;
   summary.collisionsUavJammer += record.collisionsUavJammer;
+  summary.safetyChanges += record.safetyChanges;
   c_.result.steps.push_back(record);
   const int step = s_.step;
   if (step % c_.settings.trajectoryDecimation == 0 || s_.completed || step == c_.settings.maxSteps) {

@@ -58,7 +58,8 @@ class SlotRunner {
   void reassociateIfNeeded(StepRecord& record);
   void checkCompletion(StepRecord& record);
 
-  void planLive(const Points& goals);
+  /// Plans the move live; returns the moves the safety layer changed.
+  int planLive(const Points& goals);
   [[nodiscard]] double transmitPower(int i, int y) const;
   void recordStep(const StepRecord& record, SlotTotals& totals);
 

@@ -36,6 +36,7 @@ ApfState::ApfState(int uavCount, int window)
       recentHead_(static_cast<std::size_t>(uavCount), 0),
       balanceEvents_(static_cast<std::size_t>(uavCount), 0),
       escapeRemaining_(static_cast<std::size_t>(uavCount), 0),
+      escapeTaken_(static_cast<std::size_t>(uavCount), 0),
       escapeDirection_(Points::Zero(uavCount, 3)),
       window_(window) {
   for (auto& ring : recent_) ring.reserve(static_cast<std::size_t>(window));
@@ -57,6 +58,7 @@ void ApfState::assign(const PlannerState& other) {
   recentHead_ = source->recentHead_;
   balanceEvents_ = source->balanceEvents_;
   escapeRemaining_ = source->escapeRemaining_;
+  escapeTaken_ = source->escapeTaken_;
   escapeDirection_ = source->escapeDirection_;
   window_ = source->window_;
 }
@@ -68,9 +70,12 @@ ApfPlanner::ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& 
       progressByGoal_(config.balance_progress == config::BalanceProgress::kGoal),
       escape_(config.escape),
       slide_(config.escape_slide),
+      slideOrder_(config.slide_order),
       balanceEpsilon_(config.balance_epsilon),
       window_(config.balance_window),
       escapeSteps_(config.escape_steps),
+      leaveWhenClear_(config.escape_leave == config::EscapeLeave::kClear && config.escape == config::EscapeRule::kTangent),
+      escapeMaxSteps_(config.escape_max_steps),
       kExt_(config.k_ext) {
   params_.law = variant.law;
   params_.kAtt = config.k_att;
@@ -114,7 +119,7 @@ void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Po
     const Vec3 x = uavs.row(i).transpose();
     const Vec3 goal = goals.row(i).transpose();
     if ((goal - x).norm() <= input.holdRadius) {  // holds within d_max of its goal
-      next.row(i) = x.transpose();
+      next.row(i) = holdPosition(input, i, x, goal).transpose();
       state.previousDirection_.row(i).setZero();
       state.escapeRemaining_[slot] = 0;
       state.clearRecent(slot);
@@ -162,27 +167,22 @@ Vec3 ApfPlanner::balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, cons
   }
 
   int& remaining = state.escapeRemaining_[slot];
+  int& taken = state.escapeTaken_[slot];
   const Vec3 nGoal = field.nGoal;
+  // escape_leave: clear: an escape does not end while a building blocks the way on.
+  const auto blocked = [&] { return leaveWhenClear_ && taken < escapeMaxSteps_ && wayBlocked(x, field, input, params); };
   if (remaining > 0) {
     const Vec3 e = escape_ == config::EscapeRule::kPaper ? nGoal : Vec3(state.escapeDirection_.row(i).transpose());
-    if (!balance && force.dot(e) > 0.0) remaining = 0;  // the field itself now carries the UAV on
+    if (!balance && force.dot(e) > 0.0 && !blocked()) remaining = 0;  // the field itself now carries the UAV on
   }
-  if (remaining == 0 && balance) {
-    ++state.balanceEvents_[slot];
-    state.clearRecent(slot);
-    remaining = escapeSteps_;
-    if (escape_ == config::EscapeRule::kTangent) {
-      // Perpendicular to n_im, on the side the repulsion already pushes to;
-      // when the repulsion is collinear with n_im, a deterministic side.
-      const Vec3 repulsion = field.repulsion();
-      const Vec3 across = repulsion - repulsion.dot(nGoal) * nGoal;
-      const Vec3 e = across.norm() > 1e-6 * repulsion.norm() && across.norm() > 0.0 ? Vec3(across.normalized())
-                                                                                    : deterministicPerpendicular(nGoal);
-      state.escapeDirection_.row(i) = e.transpose();
-    }
-  }
+  if (remaining == 0 && balance) startEscape(i, field, state);
   if (remaining == 0) return force;
   --remaining;
+  ++taken;
+  if (remaining == 0 && blocked()) remaining = 1;
+  // A long escape fills the balance window with its own sideways steps; the
+  // field's progress is judged afresh once it ends.
+  if (remaining == 0 && leaveWhenClear_) state.clearRecent(slot);
 
   // F_ext (eq. 15): 1/2 k_ext times the product of the non-zero B sums.
   double product = 1.0;
@@ -197,42 +197,76 @@ Vec3 ApfPlanner::balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, cons
   return magnitude * e;
 }
 
+void ApfPlanner::startEscape(Index i, const Field& field, ApfState& state) const {
+  const auto slot = static_cast<std::size_t>(i);
+  ++state.balanceEvents_[slot];
+  state.clearRecent(slot);
+  state.escapeRemaining_[slot] = escapeSteps_;
+  state.escapeTaken_[slot] = 0;
+  if (escape_ != config::EscapeRule::kTangent) return;
+  // Perpendicular to n_im, on the side the repulsion already pushes to;
+  // when the repulsion is collinear with n_im, a deterministic side.
+  const Vec3 nGoal = field.nGoal;
+  const Vec3 repulsion = field.repulsion();
+  const Vec3 across = repulsion - repulsion.dot(nGoal) * nGoal;
+  const Vec3 e = across.norm() > 1e-6 * repulsion.norm() && across.norm() > 0.0 ? Vec3(across.normalized())
+                                                                                : deterministicPerpendicular(nGoal);
+  state.escapeDirection_.row(i) = e.transpose();
+}
+
+// A building lies on the way towards the goal within its influence distance
+// (plus a step): going on along n_im would stop at it again.
+bool ApfPlanner::wayBlocked(const Vec3& x, const Field& field, const PlanningInput& input,
+                            const FieldParams& params) const {
+  if (input.obstacles == nullptr) return false;
+  const Vec3 ahead = x + std::min(field.goalDistance, params.d0Obstacle + input.stepLength) * field.nGoal;
+  return std::any_of(input.obstacles->begin(), input.obstacles->end(),
+                     [&](const Box& box) { return box.intersectsSegment(x, ahead); });
+}
+
 Vec3 ApfPlanner::slide(Index i, const Vec3& x, const Vec3& direction, const Vec3& nGoal, const PlanningInput& input,
                        const FieldParams& params, const ApfState& state) const {
   // Remove the component of the escape direction that points into any source
   // within its influence distance (two passes: a later projection can undo an
-  // earlier one at a concave corner). When nothing is left, back away.
+  // earlier one at a concave corner). With obstacles last, a projection out of
+  // a UAV or a jammer can never turn the escape back into a wall. When
+  // nothing is left, back away.
   Vec3 e = direction;
   Vec3 backAway = Vec3::Zero();
-  const auto project = [&](const Vec3& away) {
+  const auto project = [&](const Vec3& away, int pass) {
     const double into = e.dot(away);
     if (into < 0.0) e -= into * away;
+    if (pass == 0) backAway += away;
   };
-  for (int pass = 0; pass < 2; ++pass) {
-    if (input.obstacles != nullptr) {
-      for (const Box& box : *input.obstacles) {
-        if (box.squaredDistance(x) > params.d0Obstacle * params.d0Obstacle) continue;
-        const Vec3 away = boxProximity(box, x, -nGoal).away;
-        project(away);
-        if (pass == 0) backAway += away;
-      }
+  const auto obstacles = [&](int pass) {
+    if (input.obstacles == nullptr) return;
+    for (const Box& box : *input.obstacles) {
+      if (box.squaredDistance(x) > params.d0Obstacle * params.d0Obstacle) continue;
+      project(boxProximity(box, x, -nGoal).away, pass);
     }
+  };
+  const auto jammersAndUavs = [&](int pass) {
     if (params.jammerTerms && input.jammers != nullptr) {
       for (Index m = 0; m < static_cast<Index>(input.jammers->rows()); ++m) {
         const Vec3 delta = x - input.jammers->row(m).transpose();
         const double d = delta.norm();
         if (d > params.d0Jammer || d == 0.0) continue;
-        project(delta / d);
-        if (pass == 0) backAway += delta / d;
+        project(delta / d, pass);
       }
     }
     if (input.uavs->rows() > 1) {
       state.neighbours_.forEachNeighbour(i, [&](Index, double dx, double dy, double dz, double d2) {
-        if (d2 == 0.0) return;
-        const Vec3 away = Vec3(dx, dy, dz) / std::sqrt(d2);
-        project(away);
-        if (pass == 0) backAway += away;
+        if (d2 > 0.0) project(Vec3(dx, dy, dz) / std::sqrt(d2), pass);
       });
+    }
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    if (slideOrder_ == config::SlideOrder::kAsFound) {
+      obstacles(pass);
+      jammersAndUavs(pass);
+    } else {
+      jammersAndUavs(pass);
+      obstacles(pass);
     }
   }
   if (e.norm() > 1e-6) return e.normalized();

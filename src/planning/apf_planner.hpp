@@ -32,6 +32,10 @@ class ApfPlanner final : public Planner {
   /// (the field's, or F_ext during an escape).
   Vec3 balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, const Field& field, const Vec3& force,
                         const PlanningInput& input, const FieldParams& params, ApfState& state) const;
+  /// Starts an escape at a balance point: counts it and fixes the tangent direction.
+  void startEscape(Index i, const Field& field, ApfState& state) const;
+  /// A building on the way towards the goal, within d0 + L.
+  bool wayBlocked(const Vec3& x, const Field& field, const PlanningInput& input, const FieldParams& params) const;
   /// The tangent escape direction with the component into nearby sources removed.
   Vec3 slide(Index i, const Vec3& x, const Vec3& direction, const Vec3& nGoal, const PlanningInput& input,
              const FieldParams& params, const ApfState& state) const;
@@ -43,9 +47,12 @@ class ApfPlanner final : public Planner {
   bool progressByGoal_;
   config::EscapeRule escape_;
   bool slide_;
+  config::SlideOrder slideOrder_;
   double balanceEpsilon_;
   int window_;
   int escapeSteps_;
+  bool leaveWhenClear_;  ///< escape_leave: clear (tangent escapes only)
+  int escapeMaxSteps_;
   double kExt_;
 };
 

@@ -68,7 +68,10 @@ void SamplingPlanner::step(const PlanningInput& input, PlannerState& plannerStat
     const Vec3 x = uavs.row(i).transpose();
     const Vec3 goal = input.goals->row(i).transpose();
     next.row(i) = x.transpose();
-    if ((goal - x).norm() <= input.holdRadius) continue;
+    if ((goal - x).norm() <= input.holdRadius) {
+      next.row(i) = holdPosition(input, i, x, goal).transpose();
+      continue;
+    }
     if (state.planStatus_[slot] == PlanStatus::kNone) {
       // One stream per (variant, UAV), derived without advancing `rng`: a
       // UAV's path does not depend on the order or number of the others, and

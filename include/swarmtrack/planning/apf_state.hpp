@@ -64,6 +64,7 @@ class ApfState final : public PlannerState {
   std::vector<int> recentHead_;            ///< per UAV: index of the ring's oldest entry once full
   std::vector<int> balanceEvents_;
   std::vector<int> escapeRemaining_;
+  std::vector<int> escapeTaken_;  ///< per UAV: steps of the current escape so far
   Points escapeDirection_;
   int window_ = 1;             ///< W: capacity of each ring
   NeighbourLists neighbours_;  ///< scratch: UAV neighbours within d0, kept to avoid re-allocation

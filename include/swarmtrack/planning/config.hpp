@@ -25,6 +25,25 @@ enum class BalanceProgress { kDisplacement, kGoal };
 inline constexpr std::array<Named<BalanceProgress>, 2> kBalanceProgressNames{
     {{"displacement", BalanceProgress::kDisplacement}, {"goal", BalanceProgress::kGoal}}};
 
+/// The order in which the escape's slide removes components into sources.
+enum class SlideOrder { kObstaclesLast, kAsFound };
+inline constexpr std::array<Named<SlideOrder>, 2> kSlideOrderNames{
+    {{"obstacles_last", SlideOrder::kObstaclesLast}, {"as_found", SlideOrder::kAsFound}}};
+
+/// When an escape may end: after escape_steps, or once the way to the goal is clear.
+enum class EscapeLeave { kClear, kSteps };
+inline constexpr std::array<Named<EscapeLeave>, 2> kEscapeLeaveNames{
+    {{"clear", EscapeLeave::kClear}, {"steps", EscapeLeave::kSteps}}};
+
+/// What a UAV within d_max of its goal does.
+enum class HoldRule { kFollow, kStay };
+inline constexpr std::array<Named<HoldRule>, 2> kHoldRuleNames{
+    {{"follow", HoldRule::kFollow}, {"stay", HoldRule::kStay}}};
+
+/// The safety layer after the planner: none, or moves projected onto the free space.
+enum class Safety { kProject, kNone };
+inline constexpr std::array<Named<Safety>, 2> kSafetyNames{{{"project", Safety::kProject}, {"none", Safety::kNone}}};
+
 struct PlanningConfig {
   std::string planner = "jssct";  ///< traditional | sct | jssct | rrt | rrt_connect
   double k_att = 5.0;             ///< attraction gain (eq. 8)
@@ -44,7 +63,14 @@ struct PlanningConfig {
   EscapeRule escape = EscapeRule::kTangent;  ///< tangent | paper (eq. 15 literally)
   int escape_steps = 10;                     ///< longest escape, steps (ends once the field carries on)
   bool escape_slide = true;                  ///< tangent escape slides along sources within d0
+  SlideOrder slide_order = SlideOrder::kObstaclesLast;  ///< obstacles_last | as_found (boxes, jammers, UAVs)
+  EscapeLeave escape_leave = EscapeLeave::kClear;  ///< clear: an escape lasts while a building blocks the way
+  int escape_max_steps = 400;                ///< escape_leave: clear: longest escape, steps
   double min_distance = 1e-3;                ///< distances to sources clamped to >= this, m
+  HoldRule hold = HoldRule::kFollow;         ///< within d_max: follow the target (capped) | stay (SPEC §4)
+  double follow_radius = 0.5;                ///< hold: follow also closes in to this fraction of d_max
+  Safety safety = Safety::kProject;          ///< project: no move enters a box or comes within r_collide
+  double safety_clearance = 0.01;            ///< the safety layer's margin to boxes and beyond r_collide, m
   RrtConfig rrt;
 
   template <class A>
@@ -67,7 +93,18 @@ struct PlanningConfig {
     a.choice("escape", escape, kEscapeRuleNames, "external force at a balance point");
     a.field("escape_steps", escape_steps, "maximum escape length, steps", atLeast(1));
     a.field("escape_slide", escape_slide, "tangent escape slides along sources instead of entering them");
+    a.choice("slide_order", slide_order, kSlideOrderNames,
+             "escape slide order: obstacles last (a wall is never re-entered) or as found");
+    a.choice("escape_leave", escape_leave, kEscapeLeaveNames,
+             "escape ends: clear = not before the way to the goal is free of buildings; steps = after escape_steps");
+    a.field("escape_max_steps", escape_max_steps, "escape_leave: clear: longest escape, steps", atLeast(1));
     a.field("min_distance", min_distance, "distance clamp near sources, m", positive());
+    a.choice("hold", hold, kHoldRuleNames,
+             "within d_max of the goal: follow its velocity (at most L and v_max per step) or stay");
+    a.field("follow_radius", follow_radius, "hold: follow closes in to this fraction of d_max", between(0.0, 1.0));
+    a.choice("safety", safety, kSafetyNames,
+             "safety layer: project moves out of buildings, jammers and other UAVs, or none");
+    a.field("safety_clearance", safety_clearance, "safety layer margin, m", positive());
     a.field("rrt", rrt, "");
   }
   bool operator==(const PlanningConfig&) const = default;

@@ -30,8 +30,19 @@ struct PlanningInput {
   const std::vector<Box>* obstacles = nullptr;
   PlannerGains gains;
   double stepLength = 0.5;   ///< L, m
-  double holdRadius = 10.0;  ///< a UAV within this of its goal holds position (d_max)
+  double holdRadius = 10.0;  ///< a UAV within this of its goal holds (d_max)
+  config::HoldRule hold = config::HoldRule::kStay;  ///< how it holds: stay, or follow its goal
+  const Points* goalVelocities = nullptr;  ///< N x 3, m/s: how each goal moves (hold: follow; none: stay)
+  double stepDuration = 0.1;               ///< dt, s
+  double maxSpeed = 20.0;                  ///< v_max, m/s
+  double followRadius = 5.0;               ///< hold: follow closes in to this distance of the goal, m
 };
+
+/// Where UAV i at x goes while it holds near `goal`: x (hold: stay); or
+/// (hold: follow) x plus the goal's displacement over one step, plus a move
+/// towards the goal while farther than followRadius, in all at most
+/// min(L, v_max dt), the goal's displacement first.
+Vec3 holdPosition(const PlanningInput& input, Index i, const Vec3& x, const Vec3& goal);
 
 /// Everything one planner variant remembers between steps. Each variant
 /// defines its own (ApfState, SamplingState) and accepts only that one.

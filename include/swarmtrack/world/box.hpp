@@ -3,6 +3,9 @@
 
 #include "swarmtrack/core/types.hpp"
 
+#include <algorithm>
+#include <utility>
+
 namespace swarmtrack {
 
 struct Box {
@@ -24,6 +27,25 @@ struct Box {
   /// True when p is strictly inside (not on the surface).
   [[nodiscard]] bool containsStrictly(const Vec3& p) const {
     return (p.array() > min.array()).all() && (p.array() < max.array()).all();
+  }
+  /// True when the segment [a, b] meets the closed box (slab test).
+  [[nodiscard]] bool intersectsSegment(const Vec3& a, const Vec3& b) const {
+    const Vec3 d = b - a;
+    double t0 = 0.0;
+    double t1 = 1.0;
+    for (int k = 0; k < 3; ++k) {
+      if (d[k] == 0.0) {
+        if (a[k] < min[k] || a[k] > max[k]) return false;
+        continue;
+      }
+      double ta = (min[k] - a[k]) / d[k];
+      double tb = (max[k] - a[k]) / d[k];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+      if (t0 > t1) return false;
+    }
+    return true;
   }
   [[nodiscard]] Vec3 center() const { return 0.5 * (min + max); }
   [[nodiscard]] Vec3 size() const { return max - min; }

@@ -1,0 +1,57 @@
+#pragma once
+// The safety layer (planning.safety: project). Whatever a planner proposes,
+// no move enters a building, and no UAV ends a step within r_collide of a
+// jammer or of another UAV's new position. The engine applies it after every
+// planner step, the slot's prediction dry run included, so prediction reuse
+// stays exact.
+//
+// Per UAV, in index order:
+//   1. boxes: the move stops where it would first come within `clearance` of
+//      a box and slides along that face, then edge (collide and slide): the
+//      end point is the one of largest progress along the move that the
+//      boxes allow;
+//   2. balls of radius r_collide + clearance around every jammer and every
+//      other UAV (a lower index: its new position; a higher one: its current
+//      position, which it may always keep): an end point inside one is pushed
+//      out radially and step 1 is repeated from the start;
+//   3. if that fails, the move is shortened (1/2, 1/4, 1/8, then none).
+// A UAV that stands inside a ball (a jammer moved into it) backs out by at
+// most the step length. Keeping its current position is always safe for a
+// UAV that stands clear, so every later UAV has a safe choice.
+
+#include "swarmtrack/core/types.hpp"
+#include "swarmtrack/world/box.hpp"
+#include "swarmtrack/world/cell_list.hpp"
+
+#include <vector>
+
+namespace swarmtrack::planning {
+
+struct SafetySettings {
+  double collisionRadius = 0.5;  ///< r_collide, m
+  double clearance = 0.01;       ///< kept from every box, and added to r_collide, m
+  double maxStep = 0.5;          ///< L: no move is made longer, m
+};
+
+/// What one call did.
+struct SafetyReport {
+  int changed = 0;     ///< moves the layer changed
+  int unresolved = 0;  ///< UAVs left inside a ball: no safe point within reach
+};
+
+/// Storage reused between calls.
+struct SafetyScratch {
+  CellList cells;        ///< the UAVs' current positions
+  CellList jammerCells;  ///< the jammers
+};
+
+/// The end point of the move from `from` (outside every box's clearance
+/// band) towards `to`: stopped `clearance` before the first box it would
+/// reach, sliding along the face, edge or corner it meets.
+Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance);
+
+/// Makes the proposed moves current -> next safe, rewriting `next` (N x 3).
+SafetyReport applySafety(const Points& current, Points& next, const std::vector<Box>& boxes, const Points& jammers,
+                         const SafetySettings& settings, SafetyScratch& scratch);
+
+}  // namespace swarmtrack::planning

@@ -1,0 +1,213 @@
+#include "swarmtrack/planning/safety.hpp"
+
+#include "swarmtrack/core/check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace swarmtrack::planning {
+
+namespace {
+
+/// The first time t in [0, 1) at which pos + t move enters the open box
+/// (lo, hi), and the axis of the face it crosses; axis -1: it does not.
+/// Starting inside: t = 0 and the axis of the nearest face, when the move
+/// points further in through that face (else it leaves: no hit).
+struct Entry {
+  double t = 1.0;
+  int axis = -1;
+};
+
+/// The face of the box (lo, hi) nearest to pos, which is inside it.
+struct Face {
+  int axis = 0;
+  bool low = true;  ///< the face at lo[axis]
+};
+
+Face nearestFace(const Vec3& pos, const Vec3& lo, const Vec3& hi) {
+  Face face;
+  double depth = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double low = pos[a] - lo[a];
+    const double high = hi[a] - pos[a];
+    if (std::min(low, high) < depth) {
+      depth = std::min(low, high);
+      face = Face{a, low <= high};
+    }
+  }
+  return face;
+}
+
+Entry startInside(const Vec3& pos, const Vec3& move, const Vec3& lo, const Vec3& hi) {
+  const Face face = nearestFace(pos, lo, hi);
+  const bool deeper = face.low ? move[face.axis] > 0.0 : move[face.axis] < 0.0;
+  return deeper ? Entry{0.0, face.axis} : Entry{};
+}
+
+Entry entryInto(const Vec3& pos, const Vec3& move, const Vec3& lo, const Vec3& hi) {
+  double t0 = -std::numeric_limits<double>::infinity();
+  double t1 = std::numeric_limits<double>::infinity();
+  int axis = -1;
+  for (int a = 0; a < 3; ++a) {
+    if (move[a] == 0.0) {
+      if (pos[a] <= lo[a] || pos[a] >= hi[a]) return {};
+      continue;
+    }
+    double ta = (lo[a] - pos[a]) / move[a];
+    double tb = (hi[a] - pos[a]) / move[a];
+    if (ta > tb) std::swap(ta, tb);
+    if (ta > t0) {
+      t0 = ta;
+      axis = a;
+    }
+    t1 = std::min(t1, tb);
+  }
+  if (t0 >= t1 || t1 <= 0.0 || t0 >= 1.0) return {};
+  if (t0 < 0.0) return startInside(pos, move, lo, hi);
+  return Entry{t0, axis};
+}
+
+/// Every jammer and every other UAV, as the centres of the balls a UAV must
+/// end outside of.
+struct Balls {
+  const Points& current;
+  const Points& next;
+  const Points& jammers;
+  const SafetySettings& settings;
+  const SafetyScratch& scratch;
+  Index self;
+
+  [[nodiscard]] double radius() const { return settings.collisionRadius + settings.clearance; }
+
+  /// The centre q is deepest inside (closer than r_collide + clearance / 2), if any.
+  [[nodiscard]] bool deepest(const Vec3& q, Vec3& centre) const {
+    const double limit = settings.collisionRadius + 0.5 * settings.clearance;
+    double best = limit * limit;
+    bool found = false;
+    const auto consider = [&](const Vec3& c) {
+      const double d2 = (q - c).squaredNorm();
+      if (d2 < best) {
+        best = d2;
+        centre = c;
+        found = true;
+      }
+    };
+    scratch.jammerCells.forEachNear(q, limit, [&](Index m, double, double, double, double) {
+      consider(jammers.row(m).transpose());
+    });
+    const double reach = limit + settings.maxStep;  // a UAV's new position is within L of its current one
+    scratch.cells.forEachNear(q, reach, [&](Index j, double, double, double, double) {
+      if (j == self) return;
+      consider(j < self ? Vec3(next.row(j).transpose()) : Vec3(current.row(j).transpose()));
+    });
+    return found;
+  }
+};
+
+/// Moves x towards `to`, at most the step length, sliding along boxes.
+Vec3 reach(const Vec3& x, const Vec3& to, const std::vector<Box>& boxes, const SafetySettings& settings) {
+  const Vec3 move = to - x;
+  const double length = move.norm();
+  const Vec3 capped = length > settings.maxStep ? Vec3(x + move * (settings.maxStep / length)) : to;
+  return slideAlongBoxes(x, capped, boxes, settings.clearance);
+}
+
+/// Pushes q out of the balls it is in (at most a few times), boxes first each time.
+Vec3 pushOut(const Vec3& x, Vec3 q, const Balls& balls, const std::vector<Box>& boxes) {
+  Vec3 centre;
+  for (int round = 0; round < 4 && balls.deepest(q, centre); ++round) {
+    Vec3 out = q - centre;
+    if (out.norm() < 1e-12) out = x - centre;
+    if (out.norm() < 1e-12) out = Vec3::UnitX();
+    q = reach(x, centre + out.normalized() * balls.radius(), boxes, balls.settings);
+  }
+  return q;
+}
+
+/// A UAV standing in a box (it started there) leaves through the nearest face.
+bool leaveBox(const Vec3& x, const std::vector<Box>& boxes, const SafetySettings& settings, Vec3& out) {
+  for (const Box& box : boxes) {
+    if (!box.contains(x)) continue;
+    const Face face = nearestFace(x, box.min, box.max);
+    const int a = face.axis;
+    out = x;
+    out[a] = face.low ? std::max(box.min[a] - settings.clearance, x[a] - settings.maxStep)
+                      : std::min(box.max[a] + settings.clearance, x[a] + settings.maxStep);
+    return true;
+  }
+  return false;
+}
+
+Vec3 safeEnd(const Vec3& x, const Vec3& proposed, const Balls& balls, const std::vector<Box>& boxes,
+             bool& unresolved) {
+  const SafetySettings& settings = balls.settings;
+  Vec3 q;
+  if (leaveBox(x, boxes, settings, q)) return q;
+  Vec3 centre;
+  q = pushOut(x, reach(x, proposed, boxes, settings), balls, boxes);
+  if (!balls.deepest(q, centre)) return q;
+  for (const double t : {0.5, 0.25, 0.125}) {  // shortened moves
+    q = reach(x, x + t * (proposed - x), boxes, settings);
+    if (!balls.deepest(q, centre)) return q;
+  }
+  if (!balls.deepest(x, centre)) return x;
+  // Standing inside a ball (a jammer moved into the UAV): back out.
+  q = pushOut(x, x, balls, boxes);
+  unresolved = balls.deepest(q, centre);
+  return q;
+}
+
+}  // namespace
+
+Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance) {
+  Vec3 pos = from;
+  Vec3 move = to - from;
+  const Vec3 band = Vec3::Constant(clearance);
+  for (int contact = 0; contact < 3 && move.squaredNorm() > 0.0; ++contact) {  // face, edge, corner
+    Entry first;
+    double face = 0.0;
+    const Vec3 sweptLo = pos.cwiseMin(pos + move);
+    const Vec3 sweptHi = pos.cwiseMax(pos + move);
+    for (const Box& box : boxes) {
+      const Vec3 lo = box.min - band;
+      const Vec3 hi = box.max + band;
+      if ((sweptHi.array() < lo.array()).any() || (sweptLo.array() > hi.array()).any()) continue;
+      const Entry e = entryInto(pos, move, lo, hi);
+      if (e.axis >= 0 && e.t < first.t) {
+        first = e;
+        face = move[e.axis] > 0.0 ? lo[e.axis] : hi[e.axis];
+      }
+    }
+    if (first.axis < 0) return pos + move;
+    Vec3 contactPoint = pos + first.t * move;
+    if (first.t > 0.0) contactPoint[first.axis] = face;  // on the band's face, not a rounding error inside
+    move *= 1.0 - first.t;
+    move[first.axis] = 0.0;  // slide: keep the part along the face
+    pos = contactPoint;
+  }
+  return pos;
+}
+
+SafetyReport applySafety(const Points& current, Points& next, const std::vector<Box>& boxes, const Points& jammers,
+                         const SafetySettings& settings, SafetyScratch& scratch) {
+  SWARMTRACK_CHECK(current.rows() == next.rows(), "safety: one proposed position per UAV required");
+  const double ball = settings.collisionRadius + settings.clearance;
+  scratch.cells.build(current, ball + settings.maxStep);
+  scratch.jammerCells.build(jammers, ball);
+  SafetyReport report;
+  for (Index i = 0; i < current.rows(); ++i) {
+    const Balls balls{current, next, jammers, settings, scratch, i};
+    const Vec3 x = current.row(i).transpose();
+    const Vec3 proposed = next.row(i).transpose();
+    bool unresolved = false;
+    const Vec3 q = safeEnd(x, proposed, balls, boxes, unresolved);
+    report.changed += q != proposed ? 1 : 0;
+    report.unresolved += unresolved ? 1 : 0;
+    next.row(i) = q.transpose();
+  }
+  return report;
+}
+
+}  // namespace swarmtrack::planning
