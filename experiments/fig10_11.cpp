@@ -125,18 +125,28 @@ namespace {
 
 std::string isOrNot(const Check& check) { return check.verdict == kHolds ? "is" : "is not"; }
 
+// Collision counts summed over the runs (UAV-steps, step-pairs): the safe
+// planner's guarantee is that they are 0.
+std::string summed(const MeanInterval& perRun, int runs) { return formatNumber(perRun.mean * runs, 0); }
+
 std::string table4(const Sweep& plan) {
-  report::Table table({"approach", "steps (paper)", "steps (ours)", "completed", "switches/UAV (paper)",
-                       "switches/UAV (ours)", "interference (dBm)", "SINR (dB)", "outage", "UAV-UAV collisions"});
+  report::Table table({"approach", "steps (paper)", "steps (ours)", "completed", "runs completed",
+                       "switches/UAV (paper)", "switches/UAV (ours)", "interference (dBm)", "SINR (dB)", "outage",
+                       "UAV-in-box steps", "UAV-jammer collisions", "UAV-UAV collisions"});
   for (std::size_t k = 0; k < plan.aggregates.size(); ++k) {
     const auto& a = plan.aggregates[k];
+    const std::string completedRuns = formatNumber(a.completed.mean * a.runs, 0) + " / " + std::to_string(a.runs);
     table.row({kApproaches[k], formatNumber(kPaperSteps[k], 0), formatInterval(a.completionStep, 0),
-               formatNumber(a.completed.mean, 2), formatNumber(kPaperSwitches[k], 2),
+               formatNumber(a.completed.mean, 2), completedRuns, formatNumber(kPaperSwitches[k], 2),
                formatInterval(a.averageSwitches, 2), formatInterval(a.meanInterferenceDbm, 2),
                formatInterval(a.meanSinrDb, 2), formatNumber(a.meanOutage.mean, 3),
-               formatNumber(a.collisionsUavUav.mean, 1)});
+               summed(a.collisionsUavObstacle, a.runs), summed(a.collisionsUavJammer, a.runs),
+               summed(a.collisionsUavUav, a.runs)});
   }
-  return table.text();
+  return table.text() +
+         "\nCollision columns are sums over the runs (UAV-steps inside a building, UAV-jammer and UAV-UAV "
+         "step-pairs closer than r_collide), with the planner's defaults: the safety layer, `hold: follow` and "
+         "the escape that lasts until the way is clear (docs/model.md §4).\n";
 }
 
 std::string planSection(const Sweep& plan, const PlanClaims& claims) {

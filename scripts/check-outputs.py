@@ -5,10 +5,11 @@ Runs `swarmtrack run` for seeds 1-5 of every scenarios/*.yaml and compares the
 SHA-256 of steps.csv, slots.csv, summary.json and trajectories.csv with the
 manifest tests/golden/outputs.sha256 (written by --update from a trusted build).
 
-With --legacy-planning every scenario runs with the planner as it was before
-the safety work (LEGACY_PLANNING below: no safety layer, hold: stay, the slide
-order and escape end of before), against tests/golden/legacy-planning.sha256,
-the outputs of that earlier build: the old behaviour stays reproducible.
+With --legacy-planning every scenario runs with `--set planning.X` for each
+of LEGACY_PLANNING (no safety layer, hold: stay, the escape's slide order and
+end as SPEC §4 has them) against tests/golden/legacy-planning.sha256, the
+outputs of the build before those became the defaults: the paper-literal
+planner stays reproducible byte for byte.
 
   scripts/check-outputs.py build/release/swarmtrack            # compare, exit 1 on any difference
   scripts/check-outputs.py build/release/swarmtrack --update   # rewrite the manifest
@@ -25,14 +26,16 @@ from concurrent.futures import ThreadPoolExecutor
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 MANIFEST = ROOT / "tests" / "golden" / "outputs.sha256"
 LEGACY_MANIFEST = ROOT / "tests" / "golden" / "legacy-planning.sha256"
-LEGACY_PLANNING = ("safety: none", "hold: stay", "slide_order: as_found", "escape_leave: steps")
+LEGACY_PLANNING = ("safety=none", "hold=stay", "slide_order=as_found", "escape_leave=steps")
 FILES = ("steps.csv", "slots.csv", "summary.json", "trajectories.csv")
 SEEDS = range(1, 6)
 
 
-def run_one(cli, scenario, seed, out):
+def run_one(cli, scenario, seed, out, legacy):
     folder = out / f"{scenario.stem}-seed-{seed}"
     command = [cli, "run", str(scenario), "--seed", str(seed), "--out", str(folder), "--quiet"]
+    if legacy:
+        command += [arg for line in LEGACY_PLANNING for arg in ("--set", f"planning.{line}")]
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
         sys.exit(f"check-outputs: {' '.join(command)} exited {done.returncode}:\n{done.stderr}")
@@ -43,27 +46,10 @@ def run_one(cli, scenario, seed, out):
     return lines
 
 
-def with_legacy_planning(scenario, folder):
-    """A copy of the scenario file whose planning section starts with LEGACY_PLANNING."""
-    lines = scenario.read_text().splitlines()
-    extra = [f"  {line}" for line in LEGACY_PLANNING]
-    if "planning:" in lines:
-        at = lines.index("planning:") + 1
-        lines[at:at] = extra
-    else:
-        lines += ["planning:"] + extra
-    copy = folder / scenario.name
-    copy.write_text("\n".join(lines) + "\n")
-    return copy
-
-
 def compute(cli, jobs, legacy):
     scenarios = sorted((ROOT / "scenarios").glob("*.yaml"))
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(jobs) as pool:
-        if legacy:
-            (pathlib.Path(tmp) / "legacy").mkdir()
-            scenarios = [with_legacy_planning(s, pathlib.Path(tmp) / "legacy") for s in scenarios]
-        futures = [pool.submit(run_one, cli, s, seed, pathlib.Path(tmp)) for s in scenarios for seed in SEEDS]
+        futures = [pool.submit(run_one, cli, s, seed, pathlib.Path(tmp), legacy) for s in scenarios for seed in SEEDS]
         return [line for future in futures for line in future.result()]
 
 

@@ -38,6 +38,12 @@ if(NOT SWARMTRACK_SANITIZE)
   add_test(NAME Outputs.ByteIdenticalToTheManifest
            COMMAND ${SWARMTRACK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-outputs.py $<TARGET_FILE:swarmtrack>)
   set_tests_properties(Outputs.ByteIdenticalToTheManifest PROPERTIES TIMEOUT 600)
+  # The paper-literal planner (no safety layer, hold: stay, ...) reproduces
+  # the outputs of the build before the safety defaults, byte for byte.
+  add_test(NAME Outputs.PaperLiteralPlanningByteIdentical
+           COMMAND ${SWARMTRACK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-outputs.py $<TARGET_FILE:swarmtrack>
+                   --legacy-planning)
+  set_tests_properties(Outputs.PaperLiteralPlanningByteIdentical PROPERTIES TIMEOUT 600)
 endif()
 
 # The sweep's MPI test runs mpirun (as root in CI: the tests set

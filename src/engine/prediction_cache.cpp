@@ -4,9 +4,8 @@
 
 namespace swarmtrack::engine_detail {
 
-int planMove(const Planner& planner, const std::optional<planning::SafetySettings>& safety,
-             const PlanningInput& input, PlannerState& state, Rng& rng, Points& next,
-             planning::SafetyScratch& scratch) {
+int planMove(const Planner& planner, const std::optional<planning::SafetySettings>& safety, const PlanningInput& input,
+             PlannerState& state, Rng& rng, Points& next, planning::SafetyScratch& scratch) {
   planner.step(input, state, next, rng);
   if (!safety) return 0;
   static const std::vector<Box> kNoObstacles;
@@ -14,8 +13,8 @@ int planMove(const Planner& planner, const std::optional<planning::SafetySetting
   return planning::applySafety(*input.uavs, next, boxes, *input.jammers, *safety, scratch).changed;
 }
 
-PredictionCache::PredictionCache(const Planner& planner, std::optional<planning::SafetySettings> safety,
-                                 int subslots, bool reuse)
+PredictionCache::PredictionCache(const Planner& planner, std::optional<planning::SafetySettings> safety, int subslots,
+                                 bool reuse)
     : planner_(planner),
       safety_(safety),
       reuse_(reuse),

@@ -27,9 +27,8 @@ namespace swarmtrack::engine_detail {
 /// prediction, its replay and the execution all move through it, so a
 /// predicted move is bitwise the one the execution would plan. Returns the
 /// moves the safety layer changed.
-int planMove(const Planner& planner, const std::optional<planning::SafetySettings>& safety,
-             const PlanningInput& input, PlannerState& state, Rng& rng, Points& next,
-             planning::SafetyScratch& scratch);
+int planMove(const Planner& planner, const std::optional<planning::SafetySettings>& safety, const PlanningInput& input,
+             PlannerState& state, Rng& rng, Points& next, planning::SafetyScratch& scratch);
 
 class PredictionCache {
  public:

@@ -32,10 +32,10 @@ struct EngineSettings {
   int trajectoryDecimation = 1;
   bool adaptGains = true;
   ChannelParams channel;
-  int channels = 1;           ///< channels the plan uses (one power policy each)
-  PlanningInput planning;     ///< obstacles, L, d_max, the hold rule; positions and gains per call
+  int channels = 1;                                ///< channels the plan uses (one power policy each)
+  PlanningInput planning;                          ///< obstacles, L, d_max, the hold rule; positions and gains per call
   std::optional<planning::SafetySettings> safety;  ///< planning.safety: project (none: no value)
-  PlannerGains initialGains;  ///< k_rep(0), k_jam(0)
+  PlannerGains initialGains;                       ///< k_rep(0), k_jam(0)
 
   static EngineSettings from(const Scenario& scenario);
 };
@@ -69,7 +69,7 @@ struct RunState {
   std::vector<unsigned char> planned;                  ///< per channel: solved this slot (else silent)
   std::optional<ChannelModel> channelModel;
   CellList collisionCells;
-  Points next;                          ///< scratch: the planner's output
+  Points next;  ///< scratch: the planner's output
   planning::SafetyScratch safetyScratch;
   std::vector<unsigned char> received;  ///< scratch (stale_on_outage): received a packet this step
   int step = 0;

@@ -74,7 +74,8 @@ ApfPlanner::ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& 
       balanceEpsilon_(config.balance_epsilon),
       window_(config.balance_window),
       escapeSteps_(config.escape_steps),
-      leaveWhenClear_(config.escape_leave == config::EscapeLeave::kClear && config.escape == config::EscapeRule::kTangent),
+      leaveWhenClear_(config.escape_leave == config::EscapeLeave::kClear &&
+                      config.escape == config::EscapeRule::kTangent),
       escapeMaxSteps_(config.escape_max_steps),
       kExt_(config.k_ext) {
   params_.law = variant.law;
@@ -170,7 +171,9 @@ Vec3 ApfPlanner::balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, cons
   int& taken = state.escapeTaken_[slot];
   const Vec3 nGoal = field.nGoal;
   // escape_leave: clear: an escape does not end while a building blocks the way on.
-  const auto blocked = [&] { return leaveWhenClear_ && taken < escapeMaxSteps_ && wayBlocked(x, field, input, params); };
+  const auto blocked = [&] {
+    return leaveWhenClear_ && taken < escapeMaxSteps_ && wayBlocked(x, field, input, params);
+  };
   if (remaining > 0) {
     const Vec3 e = escape_ == config::EscapeRule::kPaper ? nGoal : Vec3(state.escapeDirection_.row(i).transpose());
     if (!balance && force.dot(e) > 0.0 && !blocked()) remaining = 0;  // the field itself now carries the UAV on

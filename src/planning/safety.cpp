@@ -64,7 +64,8 @@ Entry entryInto(const Vec3& pos, const Vec3& move, const Vec3& lo, const Vec3& h
     }
     t1 = std::min(t1, tb);
   }
-  if (t0 >= t1 || t1 <= 0.0 || t0 >= 1.0) return {};
+  // An entry at the very end (t0 ~ 1) only touches the band's face: rounding, no entry.
+  if (t0 >= t1 || t1 <= 0.0 || t0 >= 1.0 - 1e-9) return {};
   if (t0 < 0.0) return startInside(pos, move, lo, hi);
   return Entry{t0, axis};
 }
@@ -94,9 +95,8 @@ struct Balls {
         found = true;
       }
     };
-    scratch.jammerCells.forEachNear(q, limit, [&](Index m, double, double, double, double) {
-      consider(jammers.row(m).transpose());
-    });
+    scratch.jammerCells.forEachNear(
+        q, limit, [&](Index m, double, double, double, double) { consider(jammers.row(m).transpose()); });
     const double reach = limit + settings.maxStep;  // a UAV's new position is within L of its current one
     scratch.cells.forEachNear(q, reach, [&](Index j, double, double, double, double) {
       if (j == self) return;
@@ -140,8 +140,7 @@ bool leaveBox(const Vec3& x, const std::vector<Box>& boxes, const SafetySettings
   return false;
 }
 
-Vec3 safeEnd(const Vec3& x, const Vec3& proposed, const Balls& balls, const std::vector<Box>& boxes,
-             bool& unresolved) {
+Vec3 safeEnd(const Vec3& x, const Vec3& proposed, const Balls& balls, const std::vector<Box>& boxes, bool& unresolved) {
   const SafetySettings& settings = balls.settings;
   Vec3 q;
   if (leaveBox(x, boxes, settings, q)) return q;
@@ -161,26 +160,60 @@ Vec3 safeEnd(const Vec3& x, const Vec3& proposed, const Balls& balls, const std:
 
 }  // namespace
 
-Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance) {
+namespace {
+
+/// The first box the segment from -> to enters (with the clearance band), if any.
+const Box* firstHit(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance, Entry& entry) {
+  const Vec3 band = Vec3::Constant(clearance);
+  const Vec3 sweptLo = from.cwiseMin(to);
+  const Vec3 sweptHi = from.cwiseMax(to);
+  const Box* hit = nullptr;
+  entry = Entry{};
+  for (const Box& box : boxes) {
+    const Vec3 lo = box.min - band;
+    const Vec3 hi = box.max + band;
+    if ((sweptHi.array() < lo.array()).any() || (sweptLo.array() > hi.array()).any()) continue;
+    const Entry e = entryInto(from, to - from, lo, hi);
+    if (e.axis >= 0 && e.t < entry.t) {
+      entry = e;
+      hit = &box;
+    }
+  }
+  return hit;
+}
+
+/// The point nearest to `to` in one of the box's outer half-spaces that
+/// `from` lies in (so the straight move there cannot enter this box); false
+/// when `from` is in none (it stands within the clearance band).
+bool nearestOutside(const Vec3& from, const Vec3& to, const Box& box, double clearance, Vec3& out) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double lo = box.min[a] - clearance;
+    const double hi = box.max[a] + clearance;
+    if (from[a] <= lo && to[a] - lo < best) {
+      best = to[a] - lo;
+      out = to;
+      out[a] = lo;
+    }
+    if (from[a] >= hi && hi - to[a] < best) {
+      best = hi - to[a];
+      out = to;
+      out[a] = hi;
+    }
+  }
+  return std::isfinite(best);
+}
+
+/// Collide and slide: stops at the first band face, keeps the motion along
+/// it (face, edge, corner). Safe from any start, but not always the nearest point.
+Vec3 slideFrom(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance) {
   Vec3 pos = from;
   Vec3 move = to - from;
-  const Vec3 band = Vec3::Constant(clearance);
-  for (int contact = 0; contact < 3 && move.squaredNorm() > 0.0; ++contact) {  // face, edge, corner
+  for (int contact = 0; contact < 3 && move.squaredNorm() > 0.0; ++contact) {
     Entry first;
-    double face = 0.0;
-    const Vec3 sweptLo = pos.cwiseMin(pos + move);
-    const Vec3 sweptHi = pos.cwiseMax(pos + move);
-    for (const Box& box : boxes) {
-      const Vec3 lo = box.min - band;
-      const Vec3 hi = box.max + band;
-      if ((sweptHi.array() < lo.array()).any() || (sweptLo.array() > hi.array()).any()) continue;
-      const Entry e = entryInto(pos, move, lo, hi);
-      if (e.axis >= 0 && e.t < first.t) {
-        first = e;
-        face = move[e.axis] > 0.0 ? lo[e.axis] : hi[e.axis];
-      }
-    }
-    if (first.axis < 0) return pos + move;
+    const Box* hit = firstHit(pos, pos + move, boxes, clearance, first);
+    if (hit == nullptr) return contact == 0 ? to : Vec3(pos + move);  // untouched: exactly the proposal
+    const double face = move[first.axis] > 0.0 ? hit->min[first.axis] - clearance : hit->max[first.axis] + clearance;
     Vec3 contactPoint = pos + first.t * move;
     if (first.t > 0.0) contactPoint[first.axis] = face;  // on the band's face, not a rounding error inside
     move *= 1.0 - first.t;
@@ -188,6 +221,22 @@ Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const std::vector<Box>& b
     pos = contactPoint;
   }
   return pos;
+}
+
+}  // namespace
+
+Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance) {
+  // The nearest free point that a straight move reaches: each box entered
+  // moves the end onto the nearest of its faces that `from` is outside of.
+  Vec3 end = to;
+  for (int round = 0; round < 4; ++round) {
+    Entry entry;
+    const Box* hit = firstHit(from, end, boxes, clearance, entry);
+    if (hit == nullptr) return end;
+    const Vec3 entered = end;
+    if (!nearestOutside(from, entered, *hit, clearance, end)) break;
+  }
+  return slideFrom(from, to, boxes, clearance);
 }
 
 SafetyReport applySafety(const Points& current, Points& next, const std::vector<Box>& boxes, const Points& jammers,

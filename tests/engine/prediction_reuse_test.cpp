@@ -45,6 +45,9 @@ void expectSameRun(const RunResult& a, const RunResult& b) {
     EXPECT_EQ(x.reassociated, y.reassociated);
     EXPECT_EQ(x.switches, y.switches);
     EXPECT_EQ(x.collisionsUavUav, y.collisionsUavUav);
+    EXPECT_EQ(x.collisionsUavObstacle, y.collisionsUavObstacle);
+    EXPECT_EQ(x.collisionsUavJammer, y.collisionsUavJammer);
+    EXPECT_EQ(x.safetyChanges, y.safetyChanges);
     if (::testing::Test::HasFailure()) return;  // one diverging step is enough to report
   }
   ASSERT_EQ(a.slots.size(), b.slots.size());
@@ -124,4 +127,19 @@ TEST(PredictionReuse, PerSubswarmChannelsAndSampledPlannerAreBitwiseTheSame) {
   scenario.planning.planner = "rrt_connect";  // draws from the planner stream
   scenario.time.max_steps = 300;
   expectSameRun(runWith(scenario, true), runWith(scenario, false));
+}
+
+TEST(PredictionReuse, SafetyLayerAtWallsAndJammersIsBitwiseTheSame) {
+  // The safety layer changes moves in the prediction's dry run exactly as in
+  // the execution: walls across the way and the follow rule next to jammers.
+  auto scenario = data("small.yaml");
+  scenario.world.obstacles.push_back({Vec3(20.0, -20.0, 0.0), Vec3(22.0, 25.0, 80.0)});
+  scenario.world.obstacles.push_back({Vec3(-22.0, -20.0, 0.0), Vec3(-20.0, 25.0, 80.0)});
+  ASSERT_EQ(scenario.planning.safety, config::Safety::kProject);
+  const RunResult reused = runWith(scenario, true);
+  const RunResult live = runWith(scenario, false);
+  EXPECT_GT(reused.summary.safetyChanges, 0);  // the layer acted
+  EXPECT_GT(reused.reusedMoves, static_cast<int>(reused.steps.size()) / 2);
+  EXPECT_EQ(reused.summary.safetyChanges, live.summary.safetyChanges);
+  expectSameRun(reused, live);
 }

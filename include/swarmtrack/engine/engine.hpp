@@ -71,7 +71,7 @@ struct RunSummary {
   int collisionsUavUav = 0;      ///< summed over steps
   int collisionsUavObstacle = 0;
   int collisionsUavJammer = 0;
-  int safetyChanges = 0;  ///< moves the safety layer changed, summed over steps
+  int safetyChanges = 0;             ///< moves the safety layer changed, summed over steps
   double meanInterference = 0.0;     ///< run mean of the per-step mean interference, W
   double meanInterferenceDbm = 0.0;  ///< dBm of that
   double meanJamming = 0.0;          ///< run mean of the per-step mean jamming I^J, W
@@ -98,7 +98,7 @@ struct RunResult {
   std::vector<AssociationEvent> associations;
   std::vector<TrajectorySample> trajectories;  ///< every `trajectory_decimation` steps (and the last)
   std::vector<TrajectorySample> targetTrack;   ///< targets, same decimation (uav = target index)
-  int reusedMoves = 0;  ///< steps whose move came from the slot's prediction (diagnostic, not written)
+  int reusedMoves = 0;       ///< steps whose move came from the slot's prediction (diagnostic, not written)
   bool safetyLayer = false;  ///< planning.safety: project (outputs then carry safety_changes)
 };
 

@@ -59,18 +59,18 @@ struct PlanningConfig {
   double balance_epsilon = 1e-3;  ///< balance point when |F_tot| <= this * |F_att|
   int balance_window = 10;        ///< ... or no net progress over this many moving steps
   BalanceProgress balance_progress =
-      BalanceProgress::kDisplacement;        ///< displacement (SPEC) | goal: see docs/model.md §4
-  EscapeRule escape = EscapeRule::kTangent;  ///< tangent | paper (eq. 15 literally)
-  int escape_steps = 10;                     ///< longest escape, steps (ends once the field carries on)
-  bool escape_slide = true;                  ///< tangent escape slides along sources within d0
+      BalanceProgress::kDisplacement;                   ///< displacement (SPEC) | goal: see docs/model.md §4
+  EscapeRule escape = EscapeRule::kTangent;             ///< tangent | paper (eq. 15 literally)
+  int escape_steps = 10;                                ///< longest escape, steps (ends once the field carries on)
+  bool escape_slide = true;                             ///< tangent escape slides along sources within d0
   SlideOrder slide_order = SlideOrder::kObstaclesLast;  ///< obstacles_last | as_found (boxes, jammers, UAVs)
-  EscapeLeave escape_leave = EscapeLeave::kClear;  ///< clear: an escape lasts while a building blocks the way
-  int escape_max_steps = 400;                ///< escape_leave: clear: longest escape, steps
-  double min_distance = 1e-3;                ///< distances to sources clamped to >= this, m
-  HoldRule hold = HoldRule::kFollow;         ///< within d_max: follow the target (capped) | stay (SPEC §4)
-  double follow_radius = 0.5;                ///< hold: follow also closes in to this fraction of d_max
-  Safety safety = Safety::kProject;          ///< project: no move enters a box or comes within r_collide
-  double safety_clearance = 0.01;            ///< the safety layer's margin to boxes and beyond r_collide, m
+  EscapeLeave escape_leave = EscapeLeave::kClear;       ///< clear: an escape lasts while a building blocks the way
+  int escape_max_steps = 400;                           ///< escape_leave: clear: longest escape, steps
+  double min_distance = 1e-3;                           ///< distances to sources clamped to >= this, m
+  HoldRule hold = HoldRule::kFollow;                    ///< within d_max: follow the target (capped) | stay (SPEC §4)
+  double follow_radius = 0.5;                           ///< hold: follow also closes in to this fraction of d_max
+  Safety safety = Safety::kProject;                     ///< project: no move enters a box or comes within r_collide
+  double safety_clearance = 0.01;                       ///< the safety layer's margin to boxes and beyond r_collide, m
   RrtConfig rrt;
 
   template <class A>

@@ -29,13 +29,13 @@ struct PlanningInput {
   const Points* jammers = nullptr;  ///< M x 3 jammer positions
   const std::vector<Box>* obstacles = nullptr;
   PlannerGains gains;
-  double stepLength = 0.5;   ///< L, m
-  double holdRadius = 10.0;  ///< a UAV within this of its goal holds (d_max)
+  double stepLength = 0.5;                          ///< L, m
+  double holdRadius = 10.0;                         ///< a UAV within this of its goal holds (d_max)
   config::HoldRule hold = config::HoldRule::kStay;  ///< how it holds: stay, or follow its goal
-  const Points* goalVelocities = nullptr;  ///< N x 3, m/s: how each goal moves (hold: follow; none: stay)
-  double stepDuration = 0.1;               ///< dt, s
-  double maxSpeed = 20.0;                  ///< v_max, m/s
-  double followRadius = 5.0;               ///< hold: follow closes in to this distance of the goal, m
+  const Points* goalVelocities = nullptr;           ///< N x 3, m/s: how each goal moves (hold: follow; none: stay)
+  double stepDuration = 0.1;                        ///< dt, s
+  double maxSpeed = 20.0;                           ///< v_max, m/s
+  double followRadius = 5.0;                        ///< hold: follow closes in to this distance of the goal, m
 };
 
 /// Where UAV i at x goes while it holds near `goal`: x (hold: stay); or
