@@ -23,6 +23,12 @@ ChannelParams ChannelParams::fromConfig(const config::ChannelConfig& channel) {
   params.pMax = channel.p_max;
   params.jammerPower = channel.jammer_power;
   params.perSubswarm = channel.plan == config::ChannelPlan::kPerSubswarm;
+  params.interference = channel.interference;
+  params.treeAbove = channel.tree_above;
+  params.nearCells = channel.near_cells;
+  params.theta = channel.theta;
+  params.leafSize = channel.leaf_size;
+  params.momentMatched = channel.far_fading == config::FarFading::kMomentMatched;
   return params;
 }
 
@@ -234,6 +240,16 @@ void ChannelModel::evaluateWithReceivers(const Points& uavs, const Points& jamme
     links.resize(n);
     links.receiver = std::move(receivers);
   }
+  if (params_.useTree(n)) {
+    groupLinksByReceiver(links.receiver);
+    if (!tree_) tree_.emplace(params_);
+    // The tree path's own streams: one value of the step's fading stream seeds them.
+    const std::uint64_t stepSeed = params_.fading ? rng() : 0;
+    tree_->evaluate(uavs, jammers, power, params_.jammerPower, channel, {linksStart_, linksByReceiver_}, params_.fading,
+                    stepSeed, links);
+    return;
+  }
+  links.tree = false;
   gather(uavs, power, channel);
 
   const auto m = static_cast<std::size_t>(jammers.rows());
@@ -348,6 +364,8 @@ SwarmMetrics summarize(const LinkState& links, double sinrThreshold) {
   int withReceiver = 0;
   int silent = 0;
   int outage = 0;
+  double sumNear = 0.0;
+  double sumFar = 0.0;
   double sumInterference = 0.0;
   double sumUav = 0.0;
   double sumJam = 0.0;
@@ -362,6 +380,10 @@ SwarmMetrics summarize(const LinkState& links, double sinrThreshold) {
     }
     ++withReceiver;
     sumUav += links.interferenceUav[i];
+    if (links.tree) {
+      sumNear += links.interferenceNear[i];
+      sumFar += links.interferenceFar[i];
+    }
     sumJam += links.jamming[i];
     sumInterference += links.interferenceUav[i] + links.jamming[i];
     if (isSilent || links.sinr[i] < sinrThreshold) ++outage;
@@ -375,7 +397,10 @@ SwarmMetrics summarize(const LinkState& links, double sinrThreshold) {
     metrics.meanInterference = sumInterference / withReceiver;
     metrics.meanInterferenceUav = sumUav / withReceiver;
     metrics.meanJamming = sumJam / withReceiver;
+    metrics.meanInterferenceNear = sumNear / withReceiver;
+    metrics.meanInterferenceFar = sumFar / withReceiver;
   }
+  metrics.tree = links.tree;
   metrics.meanInterferenceDbm = wattsToDbm(metrics.meanInterference);
   if (metrics.transmitting > 0) {
     metrics.meanSinrDb = sumSinrDb / metrics.transmitting;

@@ -55,6 +55,27 @@ bool selected(std::span<const int> channel, std::size_t i, int channelId) {
 // |estimate - exact| / exact, or 0 when there is nothing to compare with.
 double relativeError(double estimate, double exact) { return exact > 0.0 ? std::abs(estimate - exact) / exact : 0.0; }
 
+// N_c of the gains: channelId's population, or the largest channel's (channelId < 0).
+int populationOf(const std::vector<int>& population, int channelId) {
+  if (channelId >= 0) {
+    return channelId < static_cast<int>(population.size()) ? population[static_cast<std::size_t>(channelId)] : 0;
+  }
+  return population.empty() ? 0 : *std::max_element(population.begin(), population.end());
+}
+
+// The link means, the median own gain and kappa (SPEC §5) from the sums over links.
+void finishGains(double sumUav, double sumJam, std::vector<double> ownGains, const ChannelParams& params,
+                 MeanFieldGains& result) {
+  result.links = static_cast<int>(ownGains.size());
+  if (result.links == 0) return;
+  result.meanGainUav = sumUav / result.links;
+  result.meanGainJammer = sumJam / result.links;
+  result.linkGain = median(std::move(ownGains));
+  result.kappa = result.linkGain > 0.0
+                     ? params.sinrThreshold * std::max(0, result.population - 2) * result.meanGainUav / result.linkGain
+                     : 0.0;
+}
+
 }  // namespace
 
 MeanFieldGains exactMeanGains(const Points& uavs, const Points& jammers, std::span<const Index> receiver,
@@ -64,12 +85,7 @@ MeanFieldGains exactMeanGains(const Points& uavs, const Points& jammers, std::sp
   const std::vector<int> population = populations(channel);
   const auto m = static_cast<double>(jammers.rows());
   MeanFieldGains result;
-  if (channelId >= 0) {
-    result.population =
-        channelId < static_cast<int>(population.size()) ? population[static_cast<std::size_t>(channelId)] : 0;
-  } else {
-    result.population = population.empty() ? 0 : *std::max_element(population.begin(), population.end());
-  }
+  result.population = populationOf(population, channelId);
 
   std::vector<double> ownGains;
   double sumUav = 0.0;
@@ -105,15 +121,67 @@ MeanFieldGains exactMeanGains(const Points& uavs, const Points& jammers, std::sp
     }
     ownGains.push_back(params.nakagamiOmega * own);
   }
-  result.links = static_cast<int>(ownGains.size());
-  if (result.links == 0) return result;
-  result.meanGainUav = sumUav / result.links;
-  result.meanGainJammer = sumJam / result.links;
-  result.linkGain = median(ownGains);
-  result.kappa = result.linkGain > 0.0
-                     ? params.sinrThreshold * std::max(0, result.population - 2) * result.meanGainUav / result.linkGain
-                     : 0.0;
+  finishGains(sumUav, sumJam, std::move(ownGains), params, result);
   return result;
+}
+
+MeanFieldGains treeMeanGains(const Points& uavs, const Points& jammers, std::span<const Index> receiver,
+                             std::span<const int> channel, int channelId, const ChannelParams& params,
+                             MeanGainScratch& scratch) {
+  const auto n = static_cast<std::size_t>(uavs.rows());
+  SWARMTRACK_CHECK(receiver.size() == n && channel.size() == n, "treeMeanGains: size mismatch");
+  const std::vector<int> population = populations(channel);
+  MeanFieldGains result;
+  result.population = populationOf(population, channelId);
+  // The selected links grouped by receiver, ascending transmitter within each;
+  // beyond kMeanGainLinks links every stride-th one (index order) is averaged.
+  std::size_t links = 0;
+  for (std::size_t i = 0; i < n; ++i) links += selected(channel, i, channelId) && receiver[i] != kNoIndex ? 1 : 0;
+  const std::size_t stride = (links + kMeanGainLinks - 1) / kMeanGainLinks;
+  std::size_t seen = 0;
+  scratch.sampled.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!selected(channel, i, channelId) || receiver[i] == kNoIndex) continue;
+    scratch.sampled[i] = seen++ % std::max<std::size_t>(stride, 1) == 0 ? 1 : 0;
+  }
+  scratch.start.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (scratch.sampled[i] != 0) ++scratch.start[receiver[i] + 1];
+  }
+  for (std::size_t j = 0; j < n; ++j) scratch.start[j + 1] += scratch.start[j];
+  scratch.byReceiver.resize(static_cast<std::size_t>(scratch.start[n]));
+  std::vector<int> cursor(scratch.start.begin(), scratch.start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (scratch.sampled[i] != 0)
+      scratch.byReceiver[static_cast<std::size_t>(cursor[receiver[i]]++)] = static_cast<Index>(i);
+  }
+  if (scratch.links.size() != n) scratch.links.resize(n);
+  std::copy(receiver.begin(), receiver.end(), scratch.links.receiver.begin());
+  scratch.unitPower.assign(n, 1.0);
+  scratch.tree.evaluate(uavs, jammers, scratch.unitPower, 1.0, channel, {scratch.start, scratch.byReceiver}, false, 0,
+                        scratch.links);
+  const auto m = static_cast<double>(jammers.rows());
+  double sumUav = 0.0;
+  double sumJam = 0.0;
+  scratch.ownGains.clear();
+  for (std::size_t i = 0; i < n; ++i) {  // in index order, as exactMeanGains sums
+    if (scratch.sampled[i] == 0) continue;
+    const int nc = population[static_cast<std::size_t>(channel[i])];
+    if (nc > 2) sumUav += scratch.links.interferenceUav[i] / (nc - 2);
+    if (m > 0) sumJam += scratch.links.jamming[i] / m;
+    scratch.ownGains.push_back(scratch.links.meanGain[i]);
+  }
+  finishGains(sumUav, sumJam, scratch.ownGains, params, result);
+  return result;
+}
+
+MeanFieldGains meanGains(const Points& uavs, const Points& jammers, std::span<const Index> receiver,
+                         std::span<const int> channel, int channelId, const ChannelParams& params,
+                         MeanGainScratch& scratch) {
+  if (params.useTree(static_cast<std::size_t>(uavs.rows()))) {
+    return treeMeanGains(uavs, jammers, receiver, channel, channelId, params, scratch);
+  }
+  return exactMeanGains(uavs, jammers, receiver, channel, channelId, params);
 }
 
 MeanGainEstimate estimateMeanGains(const Points& uavs, const Points& jammers, std::span<const Index> receiver,

@@ -6,10 +6,12 @@
 // and every jammer (jamming I^J; jammers jam all channels).
 
 #include "swarmtrack/channel/gain.hpp"
+#include "swarmtrack/channel/tree_channel.hpp"
 #include "swarmtrack/core/distributions.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/core/types.hpp"
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -26,6 +28,10 @@ struct LinkState {
   std::vector<double> interferenceUav;  ///< I^U at i' excluding i, W
   std::vector<double> jamming;          ///< I^J at i', W
   std::vector<double> sinr;             ///< linear SINR (0 when silent or without receiver)
+  // The interference tree's split of I^U (filled only when `tree`).
+  std::vector<double> interferenceNear;  ///< I^U summed source by source, W
+  std::vector<double> interferenceFar;   ///< I^U from far cells, W
+  bool tree = false;                     ///< I^U came from the interference tree
 
   [[nodiscard]] std::size_t size() const { return receiver.size(); }
   void resize(std::size_t n);
@@ -33,15 +39,18 @@ struct LinkState {
 
 /// Swarm metrics of one step (SPEC §2).
 struct SwarmMetrics {
-  double meanInterference = 0.0;     ///< mean over links of I^U + I^J, W
-  double meanInterferenceDbm = 0.0;  ///< the same in dBm
-  double meanInterferenceUav = 0.0;  ///< mean I^U, W
-  double meanJamming = 0.0;          ///< mean I^J, W
-  double meanSinrDb = 0.0;           ///< mean over transmitting links of SINR in dB
-  double meanSinrLinear = 0.0;       ///< mean over transmitting links of linear SINR
-  double silentFraction = 0.0;       ///< UAVs with p = 0
-  double outageFraction = 0.0;       ///< SINR < gamma_th (silent and receiver-less links count)
-  int transmitting = 0;              ///< links with p > 0 and a receiver
+  double meanInterference = 0.0;      ///< mean over links of I^U + I^J, W
+  double meanInterferenceDbm = 0.0;   ///< the same in dBm
+  double meanInterferenceUav = 0.0;   ///< mean I^U, W
+  double meanJamming = 0.0;           ///< mean I^J, W
+  double meanSinrDb = 0.0;            ///< mean over transmitting links of SINR in dB
+  double meanSinrLinear = 0.0;        ///< mean over transmitting links of linear SINR
+  double silentFraction = 0.0;        ///< UAVs with p = 0
+  double outageFraction = 0.0;        ///< SINR < gamma_th (silent and receiver-less links count)
+  int transmitting = 0;               ///< links with p > 0 and a receiver
+  bool tree = false;                  ///< I^U from the interference tree (near and far below are set)
+  double meanInterferenceNear = 0.0;  ///< tree: mean near-field I^U, W
+  double meanInterferenceFar = 0.0;   ///< tree: mean far-field I^U, W
 };
 
 /// Channel label of each UAV under the configured plan: all 0 when shared,
@@ -89,6 +98,7 @@ class ChannelModel {
   void completeLinks(std::span<const double> power, LinkState& links) const;
 
   ChannelParams params_;
+  std::optional<TreeChannel> tree_;  // channel.interference: tree (or auto above tree_above)
   GammaSampler fadingSampler_;
   std::vector<ChannelMembers> channels_;
   std::vector<int> slotInChannel_;  // position of UAV i in its channel's arrays

@@ -10,16 +10,28 @@ namespace swarmtrack {
 
 /// Channel constants taken from the config once (no string compares in loops).
 struct ChannelParams {
-  double alpha = 4.0;                         ///< path loss exponent
-  double dRef = 1.0;                          ///< clamp distance, m
-  bool fading = true;                         ///< Nakagami-m fading on
-  double nakagamiM = 2.0;                     ///< shape m
-  double nakagamiOmega = 1.0;                 ///< spread Omega = E[h]
-  double noise = 1e-8;                        ///< sigma^2, W
-  double sinrThreshold = 1.9952623149688795;  ///< gamma_th, linear
-  double pMax = 0.1;                          ///< W
-  double jammerPower = 0.4;                   ///< W
-  bool perSubswarm = false;                   ///< channel plan
+  double alpha = 4.0;                                                ///< path loss exponent
+  double dRef = 1.0;                                                 ///< clamp distance, m
+  bool fading = true;                                                ///< Nakagami-m fading on
+  double nakagamiM = 2.0;                                            ///< shape m
+  double nakagamiOmega = 1.0;                                        ///< spread Omega = E[h]
+  double noise = 1e-8;                                               ///< sigma^2, W
+  double sinrThreshold = 1.9952623149688795;                         ///< gamma_th, linear
+  double pMax = 0.1;                                                 ///< W
+  double jammerPower = 0.4;                                          ///< W
+  bool perSubswarm = false;                                          ///< channel plan
+  config::Interference interference = config::Interference::kExact;  ///< exact | tree | auto
+  int treeAbove = 5000;                                              ///< auto: tree from this many UAVs on
+  int nearCells = 2;                                                 ///< tree: leaf widths summed exactly
+  double theta = 0.5;                                                ///< tree: opening criterion
+  int leafSize = 8;                                                  ///< tree: sources per leaf
+  bool momentMatched = true;                                         ///< tree: far_fading moment_matched (else mean)
+
+  /// Whether a channel with `uavs` UAVs sums I^U with the tree.
+  [[nodiscard]] bool useTree(std::size_t uavs) const {
+    return interference == config::Interference::kTree ||
+           (interference == config::Interference::kAuto && uavs >= static_cast<std::size_t>(treeAbove));
+  }
 
   static ChannelParams fromConfig(const config::ChannelConfig& channel);
 };

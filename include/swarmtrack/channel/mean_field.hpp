@@ -25,13 +25,42 @@ struct MeanFieldGains {
 MeanFieldGains exactMeanGains(const Points& uavs, const Points& jammers, std::span<const Index> receiver,
                               std::span<const int> channel, int channelId, const ChannelParams& params);
 
+/// treeMeanGains averages at most about this many links (evenly spaced in index order).
+inline constexpr std::size_t kMeanGainLinks = 4096;
+
+/// Scratch of treeMeanGains, kept between calls.
+struct MeanGainScratch {
+  explicit MeanGainScratch(const ChannelParams& params) : tree(params) {}
+  TreeChannel tree;
+  LinkState links;
+  std::vector<double> unitPower;
+  std::vector<unsigned char> sampled;
+  std::vector<int> start;
+  std::vector<Index> byReceiver;
+  std::vector<double> ownGains;
+};
+
+/// exactMeanGains with the receivers' sums from the interference tree (no
+/// fading: Omega times the path gains), O(N log N) instead of O(N^2). Beyond
+/// kMeanGainLinks links, the means and the median are over every k-th link
+/// (k = ceil(links / kMeanGainLinks)): a statistical estimate of the link
+/// averages, deterministic.
+MeanFieldGains treeMeanGains(const Points& uavs, const Points& jammers, std::span<const Index> receiver,
+                             std::span<const int> channel, int channelId, const ChannelParams& params,
+                             MeanGainScratch& scratch);
+
+/// treeMeanGains when the channel sums with the tree (params.useTree(N)), else exactMeanGains.
+MeanFieldGains meanGains(const Points& uavs, const Points& jammers, std::span<const Index> receiver,
+                         std::span<const int> channel, int channelId, const ChannelParams& params,
+                         MeanGainScratch& scratch);
+
 /// Result of the Proposition 1 two-probe estimator.
 struct MeanGainEstimate {
-  double meanGainUav = 0.0;     ///< estimated g-bar^U
-  double meanGainJammer = 0.0;  ///< estimated g-bar^J
+  double meanGainUav = 0.0;          ///< estimated g-bar^U
+  double meanGainJammer = 0.0;       ///< estimated g-bar^J
   double relativeErrorUav = 0.0;     ///< |estimate - exact| / exact
   double relativeErrorJammer = 0.0;  ///< |estimate - exact| / exact (0 when exact is 0)
-  int probes = 0;               ///< probe pairs averaged
+  int probes = 0;                    ///< probe pairs averaged
 };
 
 /// Proposition 1 (eqs. 38-41): at each receiver, two probes with UAV powers

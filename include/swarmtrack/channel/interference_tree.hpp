@@ -1,0 +1,129 @@
+#pragma once
+// The interference tree: eq. (1)'s sums over transmitters in O(N log N)
+// (docs/model.md, "Interference tree").
+//
+// An octree over weighted sources (UAV transmitters or jammers) in Morton
+// order. Each node keeps its cube, Sum w, the w-weighted centroid and Sum w^2.
+// A receiver sums exactly, source by source, every leaf within `nearCells`
+// leaf widths of its own leaf; beyond, a node is one term at its centroid
+// when (cube side) / (distance between the receiver's leaf cube and the
+// node's cube) < theta, else it is opened (an unopened leaf is summed
+// exactly). The path gain is monotone in distance, so an accepted node's
+// error is at most Sum w (g(d_min) - g(d_max)) over its cube: interactions()
+// reports that bound.
+
+#include "swarmtrack/core/types.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace swarmtrack {
+
+/// The tree's tunables (config: channel.near_cells, theta, leaf_size).
+struct TreeParams {
+  int nearCells = 2;
+  double theta = 0.5;
+  int leafSize = 8;
+};
+
+/// A contiguous run of sources in the tree's (Morton) order.
+struct SourceRange {
+  int begin = 0;
+  int end = 0;
+};
+
+/// An axis-aligned cube.
+struct Cube {
+  double x = 0.0, y = 0.0, z = 0.0;  ///< lower corner, m
+  double side = 0.0;                 ///< m
+};
+
+class SourceTree {
+ public:
+  /// Builds over count sources. Weights may be zero. Reuses its storage.
+  void build(const double* x, const double* y, const double* z, const double* w, std::size_t count, int leafSize);
+
+  [[nodiscard]] std::size_t size() const { return x_.size(); }
+  [[nodiscard]] std::size_t nodeCount() const { return begin_.size(); }
+  /// Source coordinates and weights in tree order (structure of arrays).
+  [[nodiscard]] const double* x() const { return x_.data(); }
+  [[nodiscard]] const double* y() const { return y_.data(); }
+  [[nodiscard]] const double* z() const { return z_.data(); }
+  [[nodiscard]] const double* w() const { return w_.data(); }
+  /// Tree position -> source index, and back.
+  [[nodiscard]] int sourceAt(int position) const { return order_[static_cast<std::size_t>(position)]; }
+  [[nodiscard]] int positionOf(int source) const { return positionOf_[static_cast<std::size_t>(source)]; }
+  /// The leaf holding tree position p.
+  [[nodiscard]] int leafAt(int position) const { return leafOf_[static_cast<std::size_t>(position)]; }
+  [[nodiscard]] std::span<const int> leaves() const { return leaves_; }
+
+  [[nodiscard]] SourceRange range(int node) const {
+    return {begin_[static_cast<std::size_t>(node)], end_[static_cast<std::size_t>(node)]};
+  }
+  [[nodiscard]] Cube cube(int node) const;
+  [[nodiscard]] bool isLeaf(int node) const { return firstChild_[static_cast<std::size_t>(node)] < 0; }
+  [[nodiscard]] double sumW(int node) const { return sumW_[static_cast<std::size_t>(node)]; }
+  [[nodiscard]] double sumW2(int node) const { return sumW2_[static_cast<std::size_t>(node)]; }
+  [[nodiscard]] double centroidX(int node) const { return cx_[static_cast<std::size_t>(node)]; }
+  [[nodiscard]] double centroidY(int node) const { return cy_[static_cast<std::size_t>(node)]; }
+  [[nodiscard]] double centroidZ(int node) const { return cz_[static_cast<std::size_t>(node)]; }
+  /// Second moment Sum w (x - c)(x - c)^T about the centroid: xx, xy, xz, yy, yz, zz.
+  [[nodiscard]] const double* moment(int node) const { return &moment_[6 * static_cast<std::size_t>(node)]; }
+  [[nodiscard]] int firstChild(int node) const { return firstChild_[static_cast<std::size_t>(node)]; }
+  [[nodiscard]] int childCount(int node) const { return childCount_[static_cast<std::size_t>(node)]; }
+
+ private:
+  void sortByMorton(const double* x, const double* y, const double* z, const double* w, std::size_t count);
+  void buildNodes(int leafSize);
+  void aggregate();
+  void secondMoments();
+
+  double originX_ = 0.0, originY_ = 0.0, originZ_ = 0.0, side_ = 0.0;
+  std::vector<std::uint64_t> code_;
+  std::vector<std::uint64_t> keyed_;  // scratch for the sort: (code, source) packed
+  std::vector<int> order_, positionOf_, leafOf_, leaves_;
+  std::vector<double> x_, y_, z_, w_;
+  // Nodes, structure of arrays; a node's children are contiguous.
+  std::vector<int> begin_, end_, firstChild_, childCount_, level_;
+  std::vector<double> lowX_, lowY_, lowZ_;
+  std::vector<double> sumW_, sumW2_, cx_, cy_, cz_;
+  std::vector<double> moment_;  // 6 per node
+};
+
+/// A far node's term w g at distance vector (dx, dy, dz) from the receiver,
+/// with its quadrupole correction (1/2) Sum_ab H_ab M_ab, H the Hessian of
+/// r^-alpha: the monopole's first-order error vanishes at the w-weighted
+/// centroid, this removes the second.
+inline double farTerm(double w, const double* m, double dx, double dy, double dz, double alpha, double dRef) {
+  const double r2 = std::fmax(dx * dx + dy * dy + dz * dz, dRef * dRef);
+  const double g = alpha == 4.0 ? 1.0 / (r2 * r2) : std::pow(r2, -0.5 * alpha);
+  const double quad =
+      m[0] * dx * dx + m[3] * dy * dy + m[5] * dz * dz + 2.0 * (m[1] * dx * dy + m[2] * dx * dz + m[4] * dy * dz);
+  const double trace = m[0] + m[3] + m[5];
+  return w * g + 0.5 * alpha * g / r2 * ((alpha + 2.0) * quad / r2 - trace);
+}
+
+/// What a receiver leaf interacts with in a source tree.
+struct Interactions {
+  std::vector<SourceRange> near;  ///< summed source by source
+  std::vector<int> far;           ///< nodes taken at their centroid
+  std::vector<int> stack;         ///< scratch of the traversal
+  void clear() {
+    near.clear();
+    far.clear();
+  }
+};
+
+/// The interaction lists of receivers inside `receivers` (a leaf cube of the
+/// receivers' tree) with `sources`.
+void interactions(const Cube& receivers, const SourceTree& sources, const TreeParams& params, Interactions& out);
+
+/// Bound on |far sum - exact far sum| at a receiver at (x, y, z) for unit
+/// fading: Sum over far nodes of Sum w (g(d_min) - g(d_max)) over the node's cube.
+double farErrorBound(const SourceTree& sources, std::span<const int> far, double x, double y, double z, double alpha,
+                     double dRef);
+
+}  // namespace swarmtrack

@@ -1,0 +1,255 @@
+#include "swarmtrack/channel/interference_tree.hpp"
+
+#include "swarmtrack/channel/gain.hpp"
+#include "swarmtrack/core/check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace swarmtrack {
+
+namespace {
+
+constexpr int kLevels = 21;  // 21 bits per axis: a 63-bit Morton code
+constexpr std::uint64_t kCells = std::uint64_t{1} << kLevels;
+
+// Spreads the low 21 bits of v to every third bit.
+std::uint64_t spread(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+std::uint64_t quantize(double value, double origin, double scale) {
+  const double cell = std::floor((value - origin) * scale);
+  if (!(cell > 0.0)) return 0;
+  return std::min(static_cast<std::uint64_t>(cell), kCells - 1);
+}
+
+// Gap between intervals [a, a + sa] and [b, b + sb] (0 when they overlap).
+double gap(double a, double sa, double b, double sb) { return std::max({0.0, b - (a + sa), a - (b + sb)}); }
+
+// Stable LSD radix sort of `order` by `code` (8-bit digits, constant digits skipped):
+// equal codes keep their input order, so the result does not depend on anything but the codes.
+void radixSort(const std::vector<std::uint64_t>& code, std::vector<int>& order, std::vector<int>& scratch) {
+  const std::size_t n = order.size();
+  scratch.resize(n);
+  std::uint64_t varying = 0;
+  for (std::size_t k = 1; k < n; ++k) varying |= code[0] ^ code[k];
+  for (int shift = 0; shift < 64; shift += 8) {
+    if (((varying >> shift) & 0xff) == 0) continue;
+    std::array<std::size_t, 257> count{};
+    for (int i : order) ++count[((code[static_cast<std::size_t>(i)] >> shift) & 0xff) + 1];
+    for (std::size_t d = 0; d < 256; ++d) count[d + 1] += count[d];
+    for (int i : order) scratch[count[(code[static_cast<std::size_t>(i)] >> shift) & 0xff]++] = i;
+    order.swap(scratch);
+  }
+}
+
+}  // namespace
+
+void SourceTree::sortByMorton(const double* x, const double* y, const double* z, const double* w, std::size_t count) {
+  double lo[3] = {x[0], y[0], z[0]};
+  double hi[3] = {x[0], y[0], z[0]};
+  for (std::size_t i = 0; i < count; ++i) {
+    SWARMTRACK_CHECK(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i]),
+                     "SourceTree: a source is not at a finite position");
+    lo[0] = std::min(lo[0], x[i]), hi[0] = std::max(hi[0], x[i]);
+    lo[1] = std::min(lo[1], y[i]), hi[1] = std::max(hi[1], y[i]);
+    lo[2] = std::min(lo[2], z[i]), hi[2] = std::max(hi[2], z[i]);
+  }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  side_ = std::max(extent * (1.0 + 1e-9), 1e-9);
+  originX_ = lo[0], originY_ = lo[1], originZ_ = lo[2];
+  const double scale = static_cast<double>(kCells) / side_;
+  code_.resize(count);
+  order_.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    code_[i] = spread(quantize(x[i], originX_, scale)) << 2 | spread(quantize(y[i], originY_, scale)) << 1 |
+               spread(quantize(z[i], originZ_, scale));
+    order_[i] = static_cast<int>(i);
+  }
+  radixSort(code_, order_, leafOf_);
+  x_.resize(count), y_.resize(count), z_.resize(count), w_.resize(count), positionOf_.resize(count);
+  std::vector<std::uint64_t>& sorted = keyed_;
+  sorted.resize(count);
+  for (std::size_t p = 0; p < count; ++p) {
+    const auto i = static_cast<std::size_t>(order_[p]);
+    x_[p] = x[i], y_[p] = y[i], z_[p] = z[i], w_[p] = w[i];
+    sorted[p] = code_[i];
+    positionOf_[i] = static_cast<int>(p);
+  }
+  code_.swap(sorted);
+}
+
+void SourceTree::build(const double* x, const double* y, const double* z, const double* w, std::size_t count,
+                       int leafSize) {
+  SWARMTRACK_CHECK(leafSize >= 1, "SourceTree: leaf size must be positive");
+  SWARMTRACK_CHECK(count < static_cast<std::size_t>(std::numeric_limits<int>::max()), "SourceTree: too many sources");
+  for (auto* v : {&begin_, &end_, &firstChild_, &childCount_, &level_}) v->clear();
+  for (auto* v : {&lowX_, &lowY_, &lowZ_, &sumW_, &sumW2_, &cx_, &cy_, &cz_}) v->clear();
+  leaves_.clear();
+  x_.clear(), y_.clear(), z_.clear(), w_.clear();
+  if (count == 0) return;
+  sortByMorton(x, y, z, w, count);
+  buildNodes(leafSize);
+  aggregate();
+}
+
+// Breadth first: a node's children are appended together, in octant order.
+void SourceTree::buildNodes(int leafSize) {
+  const auto n = static_cast<int>(x_.size());
+  begin_.push_back(0), end_.push_back(n), level_.push_back(0);
+  lowX_.push_back(originX_), lowY_.push_back(originY_), lowZ_.push_back(originZ_);
+  leafOf_.resize(x_.size());
+  for (std::size_t q = 0; q < begin_.size(); ++q) {
+    const int b = begin_[q];
+    const int e = end_[q];
+    const int level = level_[q];
+    if (e - b <= leafSize || level == kLevels) {
+      firstChild_.push_back(-1), childCount_.push_back(0);
+      leaves_.push_back(static_cast<int>(q));
+      for (int p = b; p < e; ++p) leafOf_[static_cast<std::size_t>(p)] = static_cast<int>(q);
+      continue;
+    }
+    const int shift = 3 * (kLevels - 1 - level);
+    const double half = side_ / static_cast<double>(std::uint64_t{2} << level);
+    firstChild_.push_back(static_cast<int>(begin_.size()));
+    int children = 0;
+    for (int p = b; p < e;) {
+      const auto digit = static_cast<int>((code_[static_cast<std::size_t>(p)] >> shift) & 7);
+      int stop = p + 1;
+      while (stop < e && static_cast<int>((code_[static_cast<std::size_t>(stop)] >> shift) & 7) == digit) ++stop;
+      begin_.push_back(p), end_.push_back(stop), level_.push_back(level + 1);
+      lowX_.push_back(lowX_[q] + ((digit >> 2) & 1) * half);
+      lowY_.push_back(lowY_[q] + ((digit >> 1) & 1) * half);
+      lowZ_.push_back(lowZ_[q] + (digit & 1) * half);
+      ++children;
+      p = stop;
+    }
+    childCount_.push_back(children);
+  }
+}
+
+// Children after parents: one backward pass sums leaves, then parents from their children.
+void SourceTree::aggregate() {
+  const std::size_t nodes = begin_.size();
+  sumW_.assign(nodes, 0.0), sumW2_.assign(nodes, 0.0), cx_.assign(nodes, 0.0), cy_.assign(nodes, 0.0),
+      cz_.assign(nodes, 0.0);
+  for (std::size_t q = nodes; q-- > 0;) {
+    double s = 0.0, s2 = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
+    if (firstChild_[q] < 0) {
+      for (int p = begin_[q]; p < end_[q]; ++p) {
+        const auto k = static_cast<std::size_t>(p);
+        s += w_[k], s2 += w_[k] * w_[k], sx += w_[k] * x_[k], sy += w_[k] * y_[k], sz += w_[k] * z_[k];
+      }
+    } else {
+      for (int c = firstChild_[q]; c < firstChild_[q] + childCount_[q]; ++c) {
+        const auto k = static_cast<std::size_t>(c);
+        s += sumW_[k], s2 += sumW2_[k], sx += cx_[k], sy += cy_[k], sz += cz_[k];  // children hold sums here
+      }
+    }
+    sumW_[q] = s, sumW2_[q] = s2, cx_[q] = sx, cy_[q] = sy, cz_[q] = sz;
+  }
+  // Sums to centroids; a node without weight sits at its cube's centre (it adds nothing).
+  for (std::size_t q = 0; q < nodes; ++q) {
+    const double half = 0.5 * side_ / static_cast<double>(std::uint64_t{1} << level_[q]);
+    const bool weighted = sumW_[q] > 0.0;
+    cx_[q] = weighted ? cx_[q] / sumW_[q] : lowX_[q] + half;
+    cy_[q] = weighted ? cy_[q] / sumW_[q] : lowY_[q] + half;
+    cz_[q] = weighted ? cz_[q] / sumW_[q] : lowZ_[q] + half;
+  }
+  secondMoments();
+}
+
+// Leaves from their sources; parents from their children shifted to the
+// parent's centroid (parallel axis), children first.
+void SourceTree::secondMoments() {
+  const std::size_t nodes = begin_.size();
+  moment_.assign(6 * nodes, 0.0);
+  auto add = [](double* m, double w, double dx, double dy, double dz) {
+    m[0] += w * dx * dx, m[1] += w * dx * dy, m[2] += w * dx * dz;
+    m[3] += w * dy * dy, m[4] += w * dy * dz, m[5] += w * dz * dz;
+  };
+  for (std::size_t q = nodes; q-- > 0;) {
+    double* m = &moment_[6 * q];
+    if (firstChild_[q] < 0) {
+      for (int p = begin_[q]; p < end_[q]; ++p) {
+        const auto k = static_cast<std::size_t>(p);
+        add(m, w_[k], x_[k] - cx_[q], y_[k] - cy_[q], z_[k] - cz_[q]);
+      }
+      continue;
+    }
+    for (int c = firstChild_[q]; c < firstChild_[q] + childCount_[q]; ++c) {
+      const auto k = static_cast<std::size_t>(c);
+      for (int a = 0; a < 6; ++a) m[a] += moment_[6 * k + static_cast<std::size_t>(a)];
+      add(m, sumW_[k], cx_[k] - cx_[q], cy_[k] - cy_[q], cz_[k] - cz_[q]);
+    }
+  }
+}
+
+Cube SourceTree::cube(int node) const {
+  const auto q = static_cast<std::size_t>(node);
+  return {lowX_[q], lowY_[q], lowZ_[q], side_ / static_cast<double>(std::uint64_t{1} << level_[q])};
+}
+
+void interactions(const Cube& receivers, const SourceTree& sources, const TreeParams& params, Interactions& out) {
+  out.clear();
+  if (sources.size() == 0) return;
+  const double reach = params.nearCells * receivers.side;
+  const Cube nearRegion{receivers.x - reach, receivers.y - reach, receivers.z - reach, receivers.side + 2.0 * reach};
+  out.stack.assign(1, 0);
+  while (!out.stack.empty()) {
+    const int node = out.stack.back();
+    out.stack.pop_back();
+    const Cube c = sources.cube(node);
+    const double gx = gap(nearRegion.x, nearRegion.side, c.x, c.side);
+    const double gy = gap(nearRegion.y, nearRegion.side, c.y, c.side);
+    const double gz = gap(nearRegion.z, nearRegion.side, c.z, c.side);
+    bool open = gx == 0.0 && gy == 0.0 && gz == 0.0;  // touches the near region
+    if (!open) {
+      const double dx = gap(receivers.x, receivers.side, c.x, c.side);
+      const double dy = gap(receivers.y, receivers.side, c.y, c.side);
+      const double dz = gap(receivers.z, receivers.side, c.z, c.side);
+      if (c.side * c.side < params.theta * params.theta * (dx * dx + dy * dy + dz * dz)) {
+        out.far.push_back(node);
+        continue;
+      }
+      open = true;
+    }
+    if (sources.isLeaf(node)) {
+      const SourceRange r = sources.range(node);
+      if (!out.near.empty() && out.near.back().end == r.begin) {
+        out.near.back().end = r.end;  // adjacent in tree order: one run
+      } else {
+        out.near.push_back(r);
+      }
+      continue;
+    }
+    // Children pushed last-first, so they are visited in octant (tree) order.
+    for (int k = sources.childCount(node); k-- > 0;) out.stack.push_back(sources.firstChild(node) + k);
+  }
+}
+
+double farErrorBound(const SourceTree& sources, std::span<const int> far, double x, double y, double z, double alpha,
+                     double dRef) {
+  double bound = 0.0;
+  for (int node : far) {
+    const Cube c = sources.cube(node);
+    const double dx = gap(x, 0.0, c.x, c.side), dy = gap(y, 0.0, c.y, c.side), dz = gap(z, 0.0, c.z, c.side);
+    const double fx = std::max(std::abs(x - c.x), std::abs(x - c.x - c.side));
+    const double fy = std::max(std::abs(y - c.y), std::abs(y - c.y - c.side));
+    const double fz = std::max(std::abs(z - c.z), std::abs(z - c.z - c.side));
+    bound += sources.sumW(node) * (pathGainFromSquared(dx * dx + dy * dy + dz * dz, alpha, dRef) -
+                                   pathGainFromSquared(fx * fx + fy * fy + fz * fz, alpha, dRef));
+  }
+  return bound;
+}
+
+}  // namespace swarmtrack

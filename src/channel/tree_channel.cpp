@@ -1,0 +1,258 @@
+#include "swarmtrack/channel/tree_channel.hpp"
+
+#include "swarmtrack/channel/channel.hpp"
+#include "swarmtrack/core/check.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmtrack {
+
+struct TreeChannel::Receiver {
+  double x = 0.0, y = 0.0, z = 0.0;
+  int position = 0;      // the receiver's own position in its channel's tree
+  double nearSum = 0.0;  // near field, every source but the receiver, with its fading, W
+  double farMean = 0.0;  // Sum p g over the far nodes (no fading, no Omega)
+  double farSum = 0.0;   // the far field with its fading, W
+  double jamming = 0.0;  // I^J, W
+};
+
+namespace {
+
+// Sum of the far nodes' terms (farTerm: monopole and quadrupole) and
+// Sum W2 g^2, the second moment's geometric factor. Fixed order: the same
+// numbers whatever the thread count.
+void farMoments(const SourceTree& tree, const std::vector<int>& far, double rx, double ry, double rz, double alpha,
+                double dRef, double& s1, double& s2) {
+  double a = 0.0;
+  double b = 0.0;
+  for (int node : far) {
+    const double dx = tree.centroidX(node) - rx, dy = tree.centroidY(node) - ry, dz = tree.centroidZ(node) - rz;
+    a += farTerm(tree.sumW(node), tree.moment(node), dx, dy, dz, alpha, dRef);
+    const double g = pathGainFromSquared(dx * dx + dy * dy + dz * dz, alpha, dRef);
+    b += tree.sumW2(node) * g * g;
+  }
+  s1 = std::max(a, 0.0);
+  s2 = b;
+}
+
+std::size_t totalLength(const std::vector<SourceRange>& ranges) {
+  std::size_t n = 0;
+  for (const SourceRange& r : ranges) n += static_cast<std::size_t>(r.end - r.begin);
+  return n;
+}
+
+// Sum over the ranges of w h g at (rx, ry, rz), skipping tree position `skip`
+// (-1: none); h from `draws` laid out range after range (null: h = 1).
+double sumRanges(const SourceTree& t, const std::vector<SourceRange>& ranges, const double* draws, int skip, double rx,
+                 double ry, double rz, const ChannelParams& p) {
+  double total = 0.0;
+  std::size_t offset = 0;
+  auto part = [&](int b, int e, std::size_t at) {
+    const auto k = static_cast<std::size_t>(b);
+    total += sumReceivedPower(t.x() + k, t.y() + k, t.z() + k, t.w() + k, draws == nullptr ? nullptr : draws + at,
+                              static_cast<std::size_t>(e - b), rx, ry, rz, p.alpha, p.dRef);
+  };
+  for (const SourceRange& r : ranges) {
+    if (skip >= r.begin && skip < r.end) {
+      part(r.begin, skip, offset);
+      part(skip + 1, r.end, offset + static_cast<std::size_t>(skip + 1 - r.begin));
+    } else {
+      part(r.begin, r.end, offset);
+    }
+    offset += static_cast<std::size_t>(r.end - r.begin);
+  }
+  return total;
+}
+
+// The faded far field: its mean Omega s1, or one Gamma with mean Omega s1 and
+// variance Omega^2 s2 / m (the sum of independent Gamma(m, Omega/m) h_k w_k).
+double fadedFar(double s1, double s2, bool fading, const ChannelParams& p, Rng& rng) {
+  const double mean = p.nakagamiOmega * s1;
+  if (!fading || !p.momentMatched || !(s1 > 0.0) || !(s2 > 0.0)) return mean;
+  const double second = p.nakagamiOmega * p.nakagamiOmega * s2;
+  return GammaSampler(p.nakagamiM * mean * mean / second, second / (p.nakagamiM * mean))(rng);
+}
+
+// Where tree position `position` sits in the ranges' draw layout, or -1.
+long offsetIn(const std::vector<SourceRange>& ranges, int position) {
+  long offset = 0;
+  for (const SourceRange& r : ranges) {
+    if (position >= r.begin && position < r.end) return offset + (position - r.begin);
+    offset += r.end - r.begin;
+  }
+  return -1;
+}
+
+}  // namespace
+
+TreeChannel::TreeChannel(const ChannelParams& params)
+    : params_(params),
+      tree_{params.nearCells, params.theta, params.leafSize},
+      jammerTree_{params.nearCells, params.theta, params.leafSize},
+      fadingSampler_(params.nakagamiM, params.nakagamiOmega / params.nakagamiM) {}
+
+void TreeChannel::gather(const Points& uavs, std::span<const double> power, std::span<const int> channel) {
+  const auto n = static_cast<std::size_t>(uavs.rows());
+  const int count = n == 0 ? 0 : *std::max_element(channel.begin(), channel.end()) + 1;
+  channels_.resize(static_cast<std::size_t>(count));
+  for (auto& c : channels_) {
+    c.members.clear(), c.x.clear(), c.y.clear(), c.z.clear(), c.power.clear();
+  }
+  slotInChannel_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& c = channels_[static_cast<std::size_t>(channel[i])];
+    slotInChannel_[i] = static_cast<int>(c.members.size());
+    c.members.push_back(static_cast<Index>(i));
+    const auto row = static_cast<Eigen::Index>(i);
+    c.x.push_back(uavs(row, 0)), c.y.push_back(uavs(row, 1)), c.z.push_back(uavs(row, 2));
+    c.power.push_back(power[i]);
+  }
+  for (auto& c : channels_)
+    c.tree.build(c.x.data(), c.y.data(), c.z.data(), c.power.data(), c.x.size(), tree_.leafSize);
+}
+
+void TreeChannel::buildJammers(const Points& jammers, double jammerPower) {
+  const auto m = static_cast<std::size_t>(jammers.rows());
+  jammerWeight_.assign(m, jammerPower);
+  jammers_.build(jammers.col(0).data(), jammers.col(1).data(), jammers.col(2).data(), jammerWeight_.data(), m,
+                 jammerTree_.leafSize);
+}
+
+void TreeChannel::evaluate(const Points& uavs, const Points& jammers, std::span<const double> power, double jammerPower,
+                           std::span<const int> channel, const LinksByReceiver& grouped, bool fading,
+                           std::uint64_t stepSeed, LinkState& links) {
+  const auto n = static_cast<std::size_t>(uavs.rows());
+  SWARMTRACK_CHECK(power.size() == n && channel.size() == n && links.receiver.size() == n,
+                   "TreeChannel: one power, channel label and receiver per UAV needed");
+  scratch_.resize(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
+  gather(uavs, power, channel);
+  buildJammers(jammers, jammerPower);
+  links.interferenceNear.assign(n, 0.0);
+  links.interferenceFar.assign(n, 0.0);
+  links.tree = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    links.power[i] = power[i];
+    if (links.receiver[i] != kNoIndex) continue;
+    links.distance[i] = links.meanGain[i] = links.gain[i] = 0.0;
+    links.signal[i] = links.interferenceUav[i] = links.jamming[i] = links.sinr[i] = 0.0;
+  }
+  for (const ChannelSources& c : channels_) {
+    const auto leaves = static_cast<long>(c.tree.leaves().size());
+#pragma omp parallel for schedule(dynamic, 4)
+    for (long k = 0; k < leaves; ++k) {
+      Scratch& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+      evaluateLeaf(c, c.tree.leaves()[static_cast<std::size_t>(k)], grouped, uavs, fading, stepSeed, s, links);
+    }
+  }
+}
+
+void TreeChannel::prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) const {
+  const Cube box = c.tree.cube(leaf);
+  interactions(box, c.tree, tree_, s.uav);
+  s.jam.clear();
+  if (jammers_.size() <= kExactJammers) {
+    if (jammers_.size() > 0) s.jam.near.push_back({0, static_cast<int>(jammers_.size())});
+  } else {
+    interactions(box, jammers_, jammerTree_, s.jam);
+  }
+}
+
+void TreeChannel::evaluateLeaf(const ChannelSources& c, int leaf, const LinksByReceiver& grouped, const Points& uavs,
+                               bool fading, std::uint64_t stepSeed, Scratch& s, LinkState& links) const {
+  bool any = false;
+  const SourceRange range = c.tree.range(leaf);
+  for (int p = range.begin; p < range.end && !any; ++p) {
+    const auto j = static_cast<std::size_t>(c.members[static_cast<std::size_t>(c.tree.sourceAt(p))]);
+    any = grouped.start[j] != grouped.start[j + 1];
+  }
+  if (!any) return;
+  prepareLeaf(c, leaf, s);
+  const Rng base(stepSeed);
+  for (int p = range.begin; p < range.end; ++p) {
+    const Index j = c.members[static_cast<std::size_t>(c.tree.sourceAt(p))];
+    const auto tj = static_cast<std::size_t>(j);
+    if (grouped.start[tj] == grouped.start[tj + 1]) continue;
+    Rng rng = base.derive(tj);  // the receiver's own stream
+    Receiver r;
+    r.x = uavs(j, 0), r.y = uavs(j, 1), r.z = uavs(j, 2), r.position = p;
+    sumReceiver(c, p, fading, rng, s, r);
+    sumJamming(r.x, r.y, r.z, fading, rng, s, r);
+    for (int k = grouped.start[tj]; k < grouped.start[tj + 1]; ++k) {
+      completeLink(c, grouped.byReceiver[static_cast<std::size_t>(k)], uavs, j, fading, rng, s, r, links);
+    }
+  }
+}
+
+void TreeChannel::sumReceiver(const ChannelSources& c, int position, bool fading, Rng& rng, Scratch& s,
+                              Receiver& r) const {
+  const double* draws = nullptr;
+  if (fading) {
+    s.draws.resize(totalLength(s.uav.near));
+    fadingSampler_.fillBulk(rng, s.draws);
+    draws = s.draws.data();
+  }
+  r.nearSum = sumRanges(c.tree, s.uav.near, draws, position, r.x, r.y, r.z, params_);
+  if (!fading) r.nearSum *= params_.nakagamiOmega;
+  double s2 = 0.0;
+  farMoments(c.tree, s.uav.far, r.x, r.y, r.z, params_.alpha, params_.dRef, r.farMean, s2);
+  r.farSum = fadedFar(r.farMean, s2, fading, params_, rng);
+}
+
+void TreeChannel::sumJamming(double rx, double ry, double rz, bool fading, Rng& rng, Scratch& s, Receiver& r) const {
+  const double* draws = nullptr;
+  if (fading) {
+    s.jamDraws.resize(totalLength(s.jam.near));
+    fadingSampler_.fillBulk(rng, s.jamDraws);
+    draws = s.jamDraws.data();
+  }
+  double jam = sumRanges(jammers_, s.jam.near, draws, -1, rx, ry, rz, params_);
+  if (!fading) jam *= params_.nakagamiOmega;
+  double s1 = 0.0;
+  double s2 = 0.0;
+  farMoments(jammers_, s.jam.far, rx, ry, rz, params_.alpha, params_.dRef, s1, s2);
+  r.jamming = jam + fadedFar(s1, s2, fading, params_, rng);
+}
+
+// Link i -> j: its own gain, and I^U without its own term. A transmitter in
+// the near field reuses its draw there; one inside a far node (an isolated
+// pair) gets a draw of its own and its share of that node's term is removed.
+void TreeChannel::completeLink(const ChannelSources& c, Index i, const Points& uavs, Index j, bool fading, Rng& rng,
+                               const Scratch& s, const Receiver& r, LinkState& links) const {
+  const auto ti = static_cast<std::size_t>(i);
+  const int position = c.tree.positionOf(slotInChannel_[ti]);
+  const double d2 = (uavs.row(i) - uavs.row(j)).squaredNorm();
+  const double g = pathGainFromSquared(d2, params_.alpha, params_.dRef);
+  const long offset = offsetIn(s.uav.near, position);
+  double row = params_.nakagamiOmega;  // h with Omega: the exact path's row value
+  double nearPart = r.nearSum;
+  double farPart = r.farSum;
+  if (offset >= 0) {
+    if (fading) row = s.draws[static_cast<std::size_t>(offset)];
+    nearPart = std::max(0.0, nearPart - c.power[static_cast<std::size_t>(slotInChannel_[ti])] * g * row);
+  } else {
+    if (fading) row = fadingSampler_(rng);
+    for (int node : s.uav.far) {
+      const SourceRange nr = c.tree.range(node);
+      if (position < nr.begin || position >= nr.end || !(r.farMean > 0.0)) continue;
+      const double dx = c.tree.centroidX(node) - r.x, dy = c.tree.centroidY(node) - r.y,
+                   dz = c.tree.centroidZ(node) - r.z;
+      const double share = c.power[static_cast<std::size_t>(slotInChannel_[ti])] *
+                           pathGainFromSquared(dx * dx + dy * dy + dz * dz, params_.alpha, params_.dRef);
+      farPart = std::max(0.0, farPart - share * r.farSum / r.farMean);
+    }
+  }
+  links.distance[ti] = std::sqrt(d2);
+  links.meanGain[ti] = params_.nakagamiOmega * g;
+  links.gain[ti] = g * row;
+  links.signal[ti] = links.power[ti] * links.gain[ti];
+  links.interferenceNear[ti] = nearPart;
+  links.interferenceFar[ti] = farPart;
+  links.interferenceUav[ti] = nearPart + farPart;
+  links.jamming[ti] = r.jamming;
+  links.sinr[ti] = links.signal[ti] / (links.interferenceUav[ti] + links.jamming[ti] + params_.noise);
+}
+
+}  // namespace swarmtrack

@@ -1,0 +1,265 @@
+// The interference tree against the exact all-pairs sum (channel.interference: tree).
+#include "swarmtrack/channel/interference_tree.hpp"
+#include "swarmtrack/channel/channel.hpp"
+#include "swarmtrack/channel/mean_field.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace swarmtrack;
+
+namespace {
+
+struct Swarm {
+  Points uavs;
+  Points jammers;
+  std::vector<double> power;
+  std::vector<int> channel;
+};
+
+Swarm randomSwarm(int n, int jammers, std::uint64_t seed) {
+  Rng rng(seed);
+  Swarm s;
+  s.uavs.resize(n, 3);
+  for (int i = 0; i < n; ++i) s.uavs.row(i) << rng.uniform(0, 800), rng.uniform(0, 800), rng.uniform(30, 60);
+  s.jammers.resize(jammers, 3);
+  for (int k = 0; k < jammers; ++k) s.jammers.row(k) << rng.uniform(0, 800), rng.uniform(0, 800), 33.0;
+  s.power.resize(static_cast<std::size_t>(n));
+  for (double& p : s.power) p = rng.uniform(0.0, 0.1);
+  s.channel.assign(static_cast<std::size_t>(n), 0);
+  return s;
+}
+
+// Groups of 20 around launch points, sigma 5.72 m (the paper's density).
+Swarm clusteredSwarm(int groups, int jammers, std::uint64_t seed) {
+  Swarm s = randomSwarm(groups * 20, jammers, seed);
+  Rng rng(seed + 100);
+  const double square = 121.1 * std::sqrt(groups / 5.0);
+  for (int g = 0; g < groups; ++g) {
+    const double cx = rng.uniform(0, square), cy = rng.uniform(0, square);
+    for (int k = 0; k < 20; ++k)
+      s.uavs.row(g * 20 + k) << cx + 5.72 * rng.normal(), cy + 5.72 * rng.normal(), 40.0 + 5.72 * rng.normal();
+  }
+  return s;
+}
+
+ChannelParams params(config::Interference mode, bool fading) {
+  ChannelParams p;
+  p.fading = fading;
+  p.interference = mode;
+  return p;
+}
+
+LinkState evaluate(const Swarm& s, const ChannelParams& p, std::uint64_t seed = 1) {
+  ChannelModel model(p);
+  Rng rng(seed);
+  LinkState links;
+  model.evaluate(s.uavs, s.jammers, s.power, s.channel, rng, links);
+  return links;
+}
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+// Without fading: every link's I^U within the tree's own error bound of the
+// exact sum, and the default theta's errors within the goals.
+void expectTreeMatchesExact(const Swarm& s) {
+  const LinkState exact = evaluate(s, params(config::Interference::kExact, false));
+  const ChannelParams treeParams = params(config::Interference::kTree, false);
+  ChannelModel model(treeParams);
+  Rng rng(1);
+  LinkState tree;
+  model.evaluate(s.uavs, s.jammers, s.power, s.channel, rng, tree);
+  ASSERT_TRUE(tree.tree);
+  // The bound per receiver from its leaf's far list (Omega = 1).
+  TreeChannel probe(treeParams);
+  std::vector<int> start(s.power.size() + 1, 0);
+  std::vector<Index> by;
+  LinkState scratch = tree;
+  probe.evaluate(s.uavs, s.jammers, s.power, 0.4, s.channel, {start, by}, false, 0, scratch);  // no links: builds only
+  const SourceTree& t = probe.uavTree(0);
+  std::vector<double> relative;
+  Interactions lists;
+  for (std::size_t i = 0; i < s.power.size(); ++i) {
+    const Index j = exact.receiver[i];
+    ASSERT_EQ(j, tree.receiver[i]);
+    EXPECT_DOUBLE_EQ(tree.signal[i], exact.signal[i]);
+    // Exact up to kExactJammers jammers, then a tree of their own.
+    const double jamTolerance = s.jammers.rows() <= 64 ? 1e-12 : 2e-3;
+    EXPECT_NEAR(tree.jamming[i], exact.jamming[i], jamTolerance * exact.jamming[i]);
+    interactions(t.cube(t.leafAt(t.positionOf(j))), t, TreeParams{}, lists);
+    const double bound = farErrorBound(t, lists.far, s.uavs(j, 0), s.uavs(j, 1), s.uavs(j, 2), 4.0, 1.0);
+    const double error = std::abs(tree.interferenceUav[i] - exact.interferenceUav[i]);
+    EXPECT_LE(error, bound + 1e-9 * exact.interferenceUav[i]) << "link " << i;
+    EXPECT_NEAR(tree.interferenceNear[i] + tree.interferenceFar[i], tree.interferenceUav[i],
+                1e-15 * tree.interferenceUav[i]);
+    relative.push_back(error / exact.interferenceUav[i]);
+  }
+  EXPECT_LE(quantile(relative, 0.5), 1e-3);
+  EXPECT_LE(quantile(relative, 0.99), 1e-2);
+}
+
+}  // namespace
+
+TEST(InterferenceTree, AggregatesAreSumsOverTheirSources) {
+  const Swarm s = randomSwarm(2000, 0, 5);
+  SourceTree t;
+  t.build(s.uavs.col(0).data(), s.uavs.col(1).data(), s.uavs.col(2).data(), s.power.data(), 2000, 8);
+  double total = 0.0;
+  for (double p : s.power) total += p;
+  EXPECT_NEAR(t.sumW(0), total, 1e-12 * total);
+  for (int leaf : t.leaves()) {
+    const SourceRange r = t.range(leaf);
+    EXPECT_LE(r.end - r.begin, 8);
+    const Cube c = t.cube(leaf);
+    for (int p = r.begin; p < r.end; ++p) {
+      EXPECT_EQ(t.leafAt(p), leaf);
+      EXPECT_EQ(t.positionOf(t.sourceAt(p)), p);
+      EXPECT_GE(t.x()[p], c.x - 1e-9);
+      EXPECT_LE(t.x()[p], c.x + c.side + 1e-9);
+    }
+  }
+}
+
+TEST(InterferenceTree, ListsCoverEverySourceOnce) {
+  const Swarm s = clusteredSwarm(40, 0, 7);
+  SourceTree t;
+  t.build(s.uavs.col(0).data(), s.uavs.col(1).data(), s.uavs.col(2).data(), s.power.data(), s.power.size(), 8);
+  Interactions lists;
+  for (int leaf : t.leaves()) {
+    interactions(t.cube(leaf), t, TreeParams{}, lists);
+    std::vector<int> seen(s.power.size(), 0);
+    for (const SourceRange& r : lists.near) {
+      for (int p = r.begin; p < r.end; ++p) ++seen[static_cast<std::size_t>(p)];
+    }
+    for (int node : lists.far) {
+      for (int p = t.range(node).begin; p < t.range(node).end; ++p) ++seen[static_cast<std::size_t>(p)];
+    }
+    for (int count : seen) ASSERT_EQ(count, 1);
+  }
+}
+
+TEST(InterferenceTree, NoFadingRandomSwarmWithinBoundOfExact) { expectTreeMatchesExact(randomSwarm(3000, 5, 11)); }
+
+TEST(InterferenceTree, NoFadingClusteredSwarmWithinBoundOfExact) {
+  expectTreeMatchesExact(clusteredSwarm(150, 150, 12));  // 150 jammers: the jammer tree
+}
+
+TEST(InterferenceTree, MeanGainsMatchExact) {
+  const Swarm s = clusteredSwarm(100, 100, 13);
+  const ChannelParams p = params(config::Interference::kTree, false);
+  std::vector<Index> receiver;
+  findReceivers(s.uavs, s.channel, receiver);
+  const MeanFieldGains exact = exactMeanGains(s.uavs, s.jammers, receiver, s.channel, -1, p);
+  MeanGainScratch scratch(p);
+  const MeanFieldGains tree = treeMeanGains(s.uavs, s.jammers, receiver, s.channel, -1, p, scratch);
+  EXPECT_NEAR(tree.meanGainUav, exact.meanGainUav, 1e-3 * exact.meanGainUav);
+  EXPECT_NEAR(tree.meanGainJammer, exact.meanGainJammer, 1e-3 * exact.meanGainJammer);
+  EXPECT_DOUBLE_EQ(tree.linkGain, exact.linkGain);
+  EXPECT_EQ(tree.links, exact.links);
+  EXPECT_EQ(tree.population, exact.population);
+}
+
+// moment_matched: over many steps, the far field at a receiver has the mean
+// and variance of the faded sum of its far sources (Nakagami m = 2).
+TEST(InterferenceTree, MomentMatchedFarFieldHasTheFadedSumsTwoMoments) {
+  const Swarm s = randomSwarm(600, 0, 21);
+  ChannelParams p = params(config::Interference::kTree, true);
+  p.nearCells = 0;
+  const Index j = 17;
+  ChannelModel model(p);
+  LinkState links;
+  Rng rng(3);
+  model.evaluate(s.uavs, s.jammers, s.power, s.channel, rng, links);
+  const Index i =
+      static_cast<Index>(std::find(links.receiver.begin(), links.receiver.end(), j) - links.receiver.begin());
+  ASSERT_LT(i, 600);
+  // The far sources of j's leaf: exact moments of Sum p g h, h ~ Gamma(m, Omega/m).
+  TreeChannel probe(p);
+  std::vector<int> start(601, 0);
+  std::vector<Index> by;
+  LinkState scratch = links;
+  probe.evaluate(s.uavs, s.jammers, s.power, 0.4, s.channel, {start, by}, false, 0, scratch);
+  const SourceTree& t = probe.uavTree(0);
+  Interactions lists;
+  interactions(t.cube(t.leafAt(t.positionOf(j))), t, TreeParams{0, 0.5, 8}, lists);
+  // The tree's far sum has mean Sum_c farTerm_c (one term per node at its
+  // centroid with its quadrupole) and variance Sum_c W2_c g_c^2 / m; the
+  // exact far sources' mean is within the opening criterion's error of it.
+  double mean = 0.0;
+  double variance = 0.0;
+  double sourceMean = 0.0;
+  for (int node : lists.far) {
+    const double dx = t.centroidX(node) - s.uavs(j, 0), dy = t.centroidY(node) - s.uavs(j, 1),
+                 dz = t.centroidZ(node) - s.uavs(j, 2);
+    const double g = pathGainFromSquared(dx * dx + dy * dy + dz * dz, 4.0, 1.0);
+    mean += farTerm(t.sumW(node), t.moment(node), dx, dy, dz, 4.0, 1.0);
+    variance += t.sumW2(node) * g * g / 2.0;  // Var h = Omega^2 / m, m = 2
+    for (int q = t.range(node).begin; q < t.range(node).end; ++q) {
+      const double ex = t.x()[q] - s.uavs(j, 0), ey = t.y()[q] - s.uavs(j, 1), ez = t.z()[q] - s.uavs(j, 2);
+      sourceMean += t.w()[q] * pathGainFromSquared(ex * ex + ey * ey + ez * ez, 4.0, 1.0);
+    }
+  }
+  EXPECT_NEAR(mean, sourceMean, 0.01 * sourceMean);
+  ASSERT_GT(lists.far.size(), 10U);
+  const int draws = 2500;
+  double sum = 0.0;
+  double sum2 = 0.0;
+  for (int k = 0; k < draws; ++k) {
+    model.evaluateWithReceivers(s.uavs, s.jammers, s.power, s.channel, rng, links);
+    sum += links.interferenceFar[static_cast<std::size_t>(i)];
+    sum2 += links.interferenceFar[static_cast<std::size_t>(i)] * links.interferenceFar[static_cast<std::size_t>(i)];
+  }
+  const double sampleMean = sum / draws;
+  const double sampleVariance = sum2 / draws - sampleMean * sampleMean;
+  EXPECT_NEAR(sampleMean, mean, 5.0 * std::sqrt(variance / draws));
+  EXPECT_NEAR(sampleVariance / variance, 1.0, 0.15);
+}
+
+TEST(InterferenceTree, MeanFarFadingIsTheMean) {
+  const Swarm s = randomSwarm(600, 0, 22);
+  ChannelParams p = params(config::Interference::kTree, true);
+  p.momentMatched = false;
+  const LinkState faded = evaluate(s, p, 4);
+  const LinkState plain = evaluate(s, params(config::Interference::kTree, false));
+  for (std::size_t i = 0; i < s.power.size(); ++i) {
+    EXPECT_NEAR(faded.interferenceFar[i], plain.interferenceFar[i], 1e-12 * plain.interferenceFar[i] + 1e-30);
+  }
+}
+
+TEST(InterferenceTree, OneAndTwoThreadsGiveTheSameBits) {
+  const Swarm s = clusteredSwarm(200, 200, 31);
+  const ChannelParams p = params(config::Interference::kTree, true);
+  omp_set_num_threads(1);
+  const LinkState one = evaluate(s, p, 9);
+  omp_set_num_threads(2);
+  const LinkState two = evaluate(s, p, 9);
+  for (const auto member : {&LinkState::interferenceUav, &LinkState::interferenceNear, &LinkState::interferenceFar,
+                            &LinkState::jamming, &LinkState::gain, &LinkState::sinr}) {
+    const std::vector<double>& a = one.*member;
+    const std::vector<double>& b = two.*member;
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  }
+}
+
+TEST(InterferenceTree, AutoIsExactBelowTheThreshold) {
+  ChannelParams p;
+  p.interference = config::Interference::kAuto;
+  EXPECT_FALSE(p.useTree(100));
+  EXPECT_FALSE(p.useTree(4999));
+  EXPECT_TRUE(p.useTree(5000));
+  const Swarm s = randomSwarm(100, 5, 3);
+  ChannelParams exact;
+  EXPECT_FALSE(evaluate(s, p).tree);
+  const LinkState a = evaluate(s, p);
+  const LinkState b = evaluate(s, exact);
+  EXPECT_EQ(std::memcmp(a.interferenceUav.data(), b.interferenceUav.data(), 100 * sizeof(double)), 0);
+}
