@@ -4,7 +4,17 @@
 
 namespace swarmtrack {
 
-Scenario::Scenario(config::ScenarioConfig cfg) : config(std::move(cfg)), obstacles(obstacleBoxes(config.world)) {}
+namespace {
+
+config::ScenarioConfig scaled(config::ScenarioConfig cfg) {
+  cfg.world = scaledWorld(std::move(cfg.world));
+  return cfg;
+}
+
+}  // namespace
+
+Scenario::Scenario(config::ScenarioConfig cfg)
+    : config(scaled(std::move(cfg))), obstacles(obstacleBoxes(config.world)) {}
 
 }  // namespace swarmtrack
 

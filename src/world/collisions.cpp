@@ -46,6 +46,9 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) int countClosePairs
   return total;
 }
 
+// Above this many jammers the UAV-jammer test uses a cell list (same counts).
+constexpr Index kJammerScanLimit = 64;
+
 }  // namespace
 
 CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obstacles, const Points& jammers,
@@ -74,6 +77,10 @@ CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obst
     });
   }
 
+  // Many jammers (large swarms): a cell list of their own instead of every UAV-jammer pair.
+  const bool jammerCells = jammers.rows() > kJammerScanLimit;
+  CellList jammerList;
+  if (jammerCells) jammerList.build(jammers, rCollide);
   for (Index i = 0; i < n; ++i) {
     const Vec3 p = uavs.row(i).transpose();
     int hits = 0;
@@ -83,10 +90,16 @@ CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obst
         ++hits;
       }
     }
-    for (Index m = 0; m < static_cast<Index>(jammers.rows()); ++m) {
-      if ((jammers.row(m).transpose() - p).squaredNorm() < r2) {
-        ++counts.uavJammer;
-        ++hits;
+    if (jammerCells) {
+      jammerList.forEachNear(p, rCollide, [&](Index, double, double, double, double d2) {
+        if (d2 < r2) ++hits, ++counts.uavJammer;
+      });
+    } else {
+      for (Index m = 0; m < static_cast<Index>(jammers.rows()); ++m) {
+        if ((jammers.row(m).transpose() - p).squaredNorm() < r2) {
+          ++counts.uavJammer;
+          ++hits;
+        }
       }
     }
     if (perUav != nullptr) (*perUav)[static_cast<std::size_t>(i)] += hits;

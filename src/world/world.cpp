@@ -2,6 +2,7 @@
 
 #include "swarmtrack/core/streams.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -12,6 +13,19 @@ std::vector<Box> obstacleBoxes(const config::WorldConfig& world) {
   boxes.reserve(world.obstacles.size());
   for (const auto& box : world.obstacles) boxes.push_back(Box{box.min, box.max});
   return boxes;
+}
+
+config::WorldConfig scaledWorld(config::WorldConfig world) {
+  if (world.scale.per_group <= 0) return world;
+  const int groups =
+      std::max(1, static_cast<int>(std::lround(static_cast<double>(world.uavs) / world.scale.per_group)));
+  const double factor = std::sqrt(static_cast<double>(groups) / world.scale.base_groups);
+  world.deployment.groups = groups;
+  world.targets = groups;
+  world.deployment.launch_square *= factor;
+  world.target.ring_radius *= factor;
+  world.scale.per_group = 0;  // applied
+  return world;
 }
 
 void WorldState::advanceTargets(double dt) {

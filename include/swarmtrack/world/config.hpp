@@ -118,6 +118,21 @@ struct JammerConfig {
   bool operator==(const JammerConfig&) const = default;
 };
 
+/// The paper's density at any N (scaledWorld): `per_group` UAVs per launch
+/// group, one target and one jammer per group, and the launch square and
+/// target ring scaled by sqrt(groups / base_groups). Off when per_group = 0.
+struct ScaleConfig {
+  int per_group = 0;    ///< UAVs per launch group (the paper: 20); 0 = the fields as written
+  int base_groups = 5;  ///< the group count the written launch_square and ring_radius are for
+
+  template <class A>
+  void visit(A& a) {
+    a.field("per_group", per_group, "UAVs per group: groups = targets = round(N / per_group); 0 = off", atLeast(0));
+    a.field("base_groups", base_groups, "groups the written launch_square and ring_radius are for", atLeast(1));
+  }
+  bool operator==(const ScaleConfig&) const = default;
+};
+
 struct WorldConfig {
   int uavs = 100;            ///< N
   int targets = 5;           ///< M (also the number of jammers)
@@ -129,6 +144,7 @@ struct WorldConfig {
   TargetsConfig target;
   JammerConfig jammer;
   std::vector<BoxConfig> obstacles;  ///< K boxes
+  ScaleConfig scale;                 ///< density kept from N alone (scaledWorld)
 
   template <class A>
   void visit(A& a) {
@@ -142,9 +158,11 @@ struct WorldConfig {
     a.field("target", target, "");
     a.field("jammer", jammer, "");
     a.field("obstacles", obstacles, "axis-aligned boxes (min, max); a point obstacle has min == max");
+    a.field("scale", scale, "");
   }
   void validate(const Scope& scope) const {
-    if (targets > uavs) scope.fail("targets", std::to_string(targets), "M must not exceed N = " + std::to_string(uavs));
+    if (targets > uavs && scale.per_group == 0)
+      scope.fail("targets", std::to_string(targets), "M must not exceed N = " + std::to_string(uavs));
     if (!target.list.empty() && static_cast<int>(target.list.size()) != targets) {
       scope.fail("target.list", std::to_string(target.list.size()) + " entries",
                  "must list exactly M = " + std::to_string(targets) + " targets");

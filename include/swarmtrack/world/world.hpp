@@ -14,6 +14,11 @@ namespace swarmtrack {
 /// The obstacles of the world config, as boxes.
 std::vector<Box> obstacleBoxes(const config::WorldConfig& world);
 
+/// The world with `scale` applied (config::ScaleConfig): groups = targets =
+/// max(1, round(N / per_group)), launch square and ring times
+/// sqrt(groups / base_groups). Unchanged when per_group = 0.
+config::WorldConfig scaledWorld(config::WorldConfig world);
+
 /// Everything that moves. Targets fly at constant velocity; jammer m sits at
 /// target m plus its fixed offset.
 struct WorldState {
