@@ -2,6 +2,8 @@
 // for the quantile rule, the tie rules and the search structures.
 #include "swarmtrack/association/ceta.hpp"
 
+#include "swarmtrack/association/sparse_matching.hpp"
+
 #include "swarmtrack/core/check.hpp"
 
 #include <algorithm>
@@ -321,10 +323,24 @@ Clustering CetaClusterer::cluster(const Points& uavs, int groups, Rng& rng, Dens
   result.centres.resize(groups, 3);
   for (int m = 0; m < groups; ++m) result.centres.row(m) = uavs.row(centreUavs[static_cast<std::size_t>(m)]);
   // Every other UAV joins its nearest centre (ties: the centre with the larger eta).
+  if (groups > kDenseMatchLimit) {
+    result.labels = nearestRows(uavs, result.centres);  // O(N log M) instead of O(N M)
+  } else {
+    result.labels = nearestCentreScan(uavs, result.centres);
+  }
+  // A centre UAV belongs to its own group even if another centre coincides with it.
+  for (int m = 0; m < groups; ++m) result.labels[static_cast<std::size_t>(centreUavs[static_cast<std::size_t>(m)])] = m;
+  return result;
+}
+
+std::vector<int> nearestCentreScan(const Points& uavs, const Points& centres) {
+  const Eigen::Index n = uavs.rows();
+  const auto groups = static_cast<int>(centres.rows());
+  Clustering result;
   result.labels.assign(static_cast<std::size_t>(n), 0);
-  const double* cx = result.centres.col(0).data();
-  const double* cy = result.centres.col(1).data();
-  const double* cz = result.centres.col(2).data();
+  const double* cx = centres.col(0).data();
+  const double* cy = centres.col(1).data();
+  const double* cz = centres.col(2).data();
   for (Eigen::Index i = 0; i < n; ++i) {
     double best = std::numeric_limits<double>::infinity();
     int label = 0;
@@ -340,9 +356,7 @@ Clustering CetaClusterer::cluster(const Points& uavs, int groups, Rng& rng, Dens
     }
     result.labels[static_cast<std::size_t>(i)] = label;
   }
-  // A centre UAV belongs to its own group even if another centre coincides with it.
-  for (int m = 0; m < groups; ++m) result.labels[static_cast<std::size_t>(centreUavs[static_cast<std::size_t>(m)])] = m;
-  return result;
+  return result.labels;
 }
 
 namespace association_variants {

@@ -2,6 +2,7 @@
 #include "swarmtrack/association/matching.hpp"
 
 #include "swarmtrack/association/clusterer.hpp"
+#include "swarmtrack/association/sparse_matching.hpp"
 #include "swarmtrack/core/check.hpp"
 
 #include <cmath>
@@ -138,8 +139,12 @@ Association associate(const Clusterer& clusterer, const config::AssociationConfi
   Association result;
   result.subswarm = std::move(clustering.labels);
   result.centroids = centroidsOf(uavs, result.subswarm, groups);
-  const Eigen::MatrixXd cost = matchingCost(uavs, result.subswarm, groups, targets);
-  result.targetOfSubswarm = (nearest ? nearestColumns(cost) : hungarian(cost)).columnOfRow;
+  if (!nearest && groups > kDenseMatchLimit) {
+    result.targetOfSubswarm = sparseMatching(result.centroids, targets);
+  } else {
+    const Eigen::MatrixXd cost = matchingCost(uavs, result.subswarm, groups, targets);
+    result.targetOfSubswarm = (nearest ? nearestColumns(cost) : hungarian(cost)).columnOfRow;
+  }
   result.targetOfUav.resize(result.subswarm.size());
   for (std::size_t i = 0; i < result.subswarm.size(); ++i) {
     result.targetOfUav[i] = result.targetOfSubswarm[static_cast<std::size_t>(result.subswarm[i])];
@@ -153,6 +158,9 @@ bool reassociationNeeded(const Association& current, const config::AssociationCo
   if (config.every_step) return true;
   const auto groups = static_cast<int>(current.targetOfSubswarm.size());
   SWARMTRACK_CHECK(targets.rows() == groups, "reassociationNeeded: one target per sub-swarm expected");
+  if (!nearest && groups > kDenseMatchLimit) {
+    return sparseImprovable(centroidsOf(uavs, current.subswarm, groups), targets, current.targetOfSubswarm);
+  }
   const Eigen::MatrixXd cost = matchingCost(uavs, current.subswarm, groups, targets);
   // Ties are not a reason to re-associate: require a gain above round-off.
   constexpr double kRelativeTolerance = 1e-9;

@@ -41,6 +41,9 @@ double cutoffDistance(const Points& points, double quantile, int exactLimit, int
 /// rho, delta and eta for the given d_c (eqs. 2-4).
 DensityPeaks densityPeaks(const Points& points, double dc, TieRule ties, PeakSearch search = PeakSearch::kAutomatic);
 
+/// Each UAV's nearest centre row, first minimum (the larger eta) on a tie: the all-pairs scan.
+std::vector<int> nearestCentreScan(const Points& uavs, const Points& centres);
+
 /// The M centre UAVs: largest eta first, ties to the lower index.
 std::vector<int> selectCentres(const std::vector<double>& eta, int groups);
 
