@@ -36,7 +36,8 @@ def run_one(cli, scenario, seed, out):
 
 
 def compute(cli, jobs):
-    scenarios = sorted((ROOT / "scenarios").glob("*.yaml"))
+    # The large-N benchmark scenarios (`repro scale`) take minutes per run: not in the manifest.
+    scenarios = sorted(s for s in (ROOT / "scenarios").glob("*.yaml") if not s.stem.startswith("large-"))
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(jobs) as pool:
         futures = [pool.submit(run_one, cli, s, seed, pathlib.Path(tmp)) for s in scenarios for seed in SEEDS]
         return [line for future in futures for line in future.result()]

@@ -8,6 +8,7 @@
 #include "slot_runner.hpp"
 
 #include "swarmtrack/core/streams.hpp"
+#include "swarmtrack/engine/memory.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -38,6 +39,7 @@ EngineSettings EngineSettings::from(const Scenario& scenario) {
   s.staleInfo = cfg.engine.info == config::TargetInfo::kStaleOnOutage;
   s.senseRadiusSquared = cfg.engine.sense_radius * cfg.engine.sense_radius;
   s.trajectoryDecimation = cfg.engine.trajectory_decimation;
+  s.trajectoryUavStride = cfg.engine.trajectory_uav_stride;
   s.adaptGains = cfg.engine.adapt_gains;
   s.channel = ChannelParams::fromConfig(cfg.channel);
   s.channels = channelCount(s.channel, cfg.world.targets);
@@ -124,6 +126,7 @@ void summarize(const RunState& s, int maxSteps, int uavs, RunResult& result) {
 
 RunResult Engine::run(const RunOptions& options) const {
   const auto wallStart = std::chrono::steady_clock::now();
+  checkRunMemory(scenario_.config);  // before the run allocates anything
   const EngineSettings settings = EngineSettings::from(scenario_);
   RunStreams streams(options.seed, options.run);
   RunState state;
@@ -132,7 +135,10 @@ RunResult Engine::run(const RunOptions& options) const {
   result.summary.scenario = scenario_.config.name;
   result.summary.seed = options.seed;
   const RunContext context{settings, scenario_, *clusterer_, *planner_, options, streams, state, cache, result};
-  engine_detail::startRun(context);
+  {
+    engine_detail::ScopedSeconds timer(result.phases.start);
+    engine_detail::startRun(context);
+  }
   for (int slot = 0; state.step < settings.maxSteps && !state.completed; ++slot) {
     engine_detail::SlotRunner(context, slot).run();
   }

@@ -1,5 +1,7 @@
 #include "swarmtrack/engine/run_output.hpp"
 
+#include <algorithm>
+
 namespace swarmtrack {
 
 nlohmann::json summaryToJson(const RunSummary& s) {
@@ -46,29 +48,81 @@ RunSummary summaryFromJson(const nlohmann::json& j) {
   return s;
 }
 
-void writeRun(const std::filesystem::path& directory, const RunResult& result) {
-  io::CsvTable steps({"step", "time_s", "mean_interference_w", "mean_interference_dbm", "mean_interference_uav_w",
-                  "mean_jamming_w", "mean_sinr_db", "mean_sinr_linear", "outage_fraction", "silent_fraction",
-                  "mean_power_w", "mean_energy_j", "k_rep", "k_jam", "mean_target_distance_m", "within_reach",
-                  "reassociated", "switches", "collisions_uav_uav", "collisions_uav_obstacle",
-                  "collisions_uav_jammer"});
+namespace {
+
+// A run whose I^U came from the interference tree: steps.csv adds its near and far field.
+bool usedTree(const RunResult& result) {
+  return std::any_of(result.steps.begin(), result.steps.end(), [](const StepRecord& r) { return r.channel.tree; });
+}
+
+// steps.csv: one row per step.
+io::CsvTable stepsTable(const RunResult& result) {
+  std::vector<std::string> columns{"step",
+                                   "time_s",
+                                   "mean_interference_w",
+                                   "mean_interference_dbm",
+                                   "mean_interference_uav_w",
+                                   "mean_jamming_w",
+                                   "mean_sinr_db",
+                                   "mean_sinr_linear",
+                                   "outage_fraction",
+                                   "silent_fraction",
+                                   "mean_power_w",
+                                   "mean_energy_j",
+                                   "k_rep",
+                                   "k_jam",
+                                   "mean_target_distance_m",
+                                   "within_reach",
+                                   "reassociated",
+                                   "switches",
+                                   "collisions_uav_uav",
+                                   "collisions_uav_obstacle",
+                                   "collisions_uav_jammer"};
+  const bool tree = usedTree(result);
+  if (tree) columns.insert(columns.end(), {"mean_interference_near_w", "mean_interference_far_w"});
+  io::CsvTable steps(columns);
   for (const auto& r : result.steps) {
     std::vector<std::string> cells;
-    for (double v : {static_cast<double>(r.step), r.time, r.channel.meanInterference, r.channel.meanInterferenceDbm,
-                     r.channel.meanInterferenceUav, r.channel.meanJamming, r.channel.meanSinrDb,
-                     r.channel.meanSinrLinear, r.channel.outageFraction, r.channel.silentFraction, r.meanPower,
-                     r.meanEnergy, r.kRep, r.kJam, r.meanTargetDistance, r.withinReach,
-                     static_cast<double>(r.reassociated), static_cast<double>(r.switches),
-                     static_cast<double>(r.collisionsUavUav), static_cast<double>(r.collisionsUavObstacle),
+    for (double v : {static_cast<double>(r.step),
+                     r.time,
+                     r.channel.meanInterference,
+                     r.channel.meanInterferenceDbm,
+                     r.channel.meanInterferenceUav,
+                     r.channel.meanJamming,
+                     r.channel.meanSinrDb,
+                     r.channel.meanSinrLinear,
+                     r.channel.outageFraction,
+                     r.channel.silentFraction,
+                     r.meanPower,
+                     r.meanEnergy,
+                     r.kRep,
+                     r.kJam,
+                     r.meanTargetDistance,
+                     r.withinReach,
+                     static_cast<double>(r.reassociated),
+                     static_cast<double>(r.switches),
+                     static_cast<double>(r.collisionsUavUav),
+                     static_cast<double>(r.collisionsUavObstacle),
                      static_cast<double>(r.collisionsUavJammer)}) {
       cells.push_back(io::formatCell(v));
     }
     // SINR is a mean over transmitting links: a step where no link transmits has none (empty cells).
     if (r.channel.transmitting == 0) cells[6] = cells[7] = "";
+    if (tree) {
+      cells.push_back(io::formatCell(r.channel.meanInterferenceNear));
+      cells.push_back(io::formatCell(r.channel.meanInterferenceFar));
+    }
     steps.rowText(cells);
   }
+  return steps;
+}
+
+}  // namespace
+
+void writeRun(const std::filesystem::path& directory, const RunResult& result) {
+  const io::CsvTable steps = stepsTable(result);
   io::CsvTable slots({"slot", "channel", "kappa", "iterations", "residual", "mass_error", "converged",
-                  "mean_interference_uav_w", "mean_jamming_w", "k_rep_next", "k_jam_next"});
+                      "mean_interference_uav_w", "mean_jamming_w", "k_rep_next", "k_jam_next"});
   for (const auto& r : result.slots) {
     slots.row({static_cast<double>(r.slot), static_cast<double>(r.channel), r.power.kappa,
                static_cast<double>(r.power.iterations), r.power.residual, r.power.massError,
@@ -97,8 +151,8 @@ void writeRun(const std::filesystem::path& directory, const RunResult& result) {
     trajectories.write(directory / "trajectories.csv");
     io::CsvTable targets({"step", "target", "x", "y", "z"});
     for (const auto& t : result.targetTrack) {
-      targets.row({static_cast<double>(t.step), static_cast<double>(t.uav), t.position.x(), t.position.y(),
-                   t.position.z()});
+      targets.row(
+          {static_cast<double>(t.step), static_cast<double>(t.uav), t.position.x(), t.position.y(), t.position.z()});
     }
     targets.write(directory / "targets.csv");
   }

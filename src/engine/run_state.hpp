@@ -4,6 +4,7 @@
 
 #include "swarmtrack/association/clusterer.hpp"
 #include "swarmtrack/channel/channel.hpp"
+#include "swarmtrack/channel/mean_field.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/engine/engine.hpp"
 #include "swarmtrack/planning/planner.hpp"
@@ -12,6 +13,7 @@
 #include "swarmtrack/world/cell_list.hpp"
 #include "swarmtrack/world/world.hpp"
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -29,6 +31,7 @@ struct EngineSettings {
   bool staleInfo = false;         ///< info: stale_on_outage
   double senseRadiusSquared = 0.0;
   int trajectoryDecimation = 1;
+  int trajectoryUavStride = 1;  ///< record every n-th UAV
   bool adaptGains = true;
   ChannelParams channel;
   int channels = 1;           ///< channels the plan uses (one power policy each)
@@ -65,12 +68,26 @@ struct RunState {
   std::vector<std::unique_ptr<PowerPolicy>> policies;  ///< one per channel
   std::vector<unsigned char> planned;                  ///< per channel: solved this slot (else silent)
   std::optional<ChannelModel> channelModel;
+  std::optional<MeanGainScratch> meanGainScratch;  ///< the prediction's tree mean gains
   CellList collisionCells;
   Points next;                          ///< scratch: the planner's output
   std::vector<unsigned char> received;  ///< scratch (stale_on_outage): received a packet this step
   int step = 0;
   int totalSwitches = 0;
   bool completed = false;
+};
+
+/// Adds the wall time of its scope to `seconds`.
+class ScopedSeconds {
+ public:
+  explicit ScopedSeconds(double& seconds) : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedSeconds() { seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopedSeconds(const ScopedSeconds&) = delete;
+  ScopedSeconds& operator=(const ScopedSeconds&) = delete;
+
+ private:
+  double& seconds_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 /// Each UAV's target position; `goals` keeps its storage between calls.

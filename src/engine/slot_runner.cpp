@@ -30,7 +30,7 @@ bool solvable(const SlotGeometry& geometry) {
 void recordTrajectory(const RunContext& c, int step) {
   if (!c.options.recordTrajectories) return;
   const RunState& s = c.state;
-  for (int i = 0; i < c.settings.uavs; ++i) {
+  for (int i = 0; i < c.settings.uavs; i += c.settings.trajectoryUavStride) {
     c.result.trajectories.push_back({step, i, s.world.uavs.row(i).transpose(), s.association.targetOfUav[i]});
   }
   for (Eigen::Index k = 0; k < s.world.targets.rows(); ++k) {
@@ -70,20 +70,26 @@ std::vector<SlotGeometry> SlotRunner::predict() {
   for (int y = 0; y < set.subslots; ++y) {
     ahead.advanceTargets(set.stepDuration);
     cache.jammers(y) = ahead.jammers;
-    findReceivers(cache.positionsBefore(y), s_.channel, cache.receivers(y));
+    {
+      ScopedSeconds timer(c_.result.phases.predictReceivers);
+      findReceivers(cache.positionsBefore(y), s_.channel, cache.receivers(y));
+    }
     predictGeometry(y, ahead.jammers, geometry);
     goalsOf(s_.association, ahead.targets, cache.goals(y));
+    ScopedSeconds timer(c_.result.phases.predictPlanner);
     cache.predictMove(y);
   }
   return geometry;
 }
 
-// Sub-slot y's representative geometry per channel: exact mean gains.
+// Sub-slot y's representative geometry per channel: mean gains (exact, or from the tree at large N).
 void SlotRunner::predictGeometry(int y, const Points& jammers, std::vector<SlotGeometry>& geometry) const {
   const ChannelParams& params = c_.settings.channel;
+  ScopedSeconds timer(c_.result.phases.predictGeometry);
   for (int c = 0; c < c_.settings.channels; ++c) {
-    const MeanFieldGains gains = exactMeanGains(c_.cache.positionsBefore(y), jammers, c_.cache.receivers(y), s_.channel,
-                                                params.perSubswarm ? c : -1, params);
+    if (!s_.meanGainScratch) s_.meanGainScratch.emplace(params);
+    const MeanFieldGains gains = meanGains(c_.cache.positionsBefore(y), jammers, c_.cache.receivers(y), s_.channel,
+                                           params.perSubswarm ? c : -1, params, *s_.meanGainScratch);
     // N_c is the same in every sub-slot: the labels are fixed while predicting.
     appendSubslot(geometry[static_cast<std::size_t>(c)], gains);
   }
@@ -93,6 +99,7 @@ void SlotRunner::predictGeometry(int y, const Points& jammers, std::vector<SlotG
 // UAVs' energies at the slot start.
 std::vector<SlotRecord> SlotRunner::planPower(const std::vector<SlotGeometry>& geometry) {
   const EngineSettings& set = c_.settings;
+  ScopedSeconds timer(c_.result.phases.powerPlan);
   std::vector<SlotRecord> records(static_cast<std::size_t>(set.channels));
   s_.planned.assign(static_cast<std::size_t>(set.channels), 0);
   for (int c = 0; c < set.channels; ++c) {
@@ -122,13 +129,27 @@ void SlotRunner::executeStep(int y, SlotTotals& totals) {
   record.time = s_.step * c_.settings.stepDuration;
   record.kRep = s_.gains.kRep;
   record.kJam = s_.gains.kJam;
-  moveTargets();                // 1. targets and jammers move
-  transmit(y, record);          // 2. powers, then SINR
-  refreshKnowledge();           // 3. what each UAV knows of its target
-  spendEnergy(record);          // 4. energies
-  moveUavs(y, record);          // 5. plan and move UAVs
-  reassociateIfNeeded(record);  // 6. association trigger
-  checkCompletion(record);      // 7. completion check
+  PhaseSeconds& t = c_.result.phases;
+  {
+    ScopedSeconds timer(t.other);
+    moveTargets();  // 1. targets and jammers move
+  }
+  transmit(y, record);  // 2. powers, then SINR
+  {
+    ScopedSeconds timer(t.other);
+    refreshKnowledge();   // 3. what each UAV knows of its target
+    spendEnergy(record);  // 4. energies
+  }
+  moveUavs(y, record);  // 5. plan and move UAVs
+  {
+    ScopedSeconds timer(t.association);
+    reassociateIfNeeded(record);  // 6. association trigger
+  }
+  {
+    ScopedSeconds timer(t.other);
+    checkCompletion(record);  // 7. completion check
+  }
+  ScopedSeconds timer(t.output);
   recordStep(record, totals);
 }
 
@@ -137,11 +158,15 @@ void SlotRunner::moveTargets() { s_.world.advanceTargets(c_.settings.stepDuratio
 // Each UAV's power from its own link and its last measured interference; then
 // every link's SINR with this step's fading.
 void SlotRunner::transmit(int y, StepRecord& record) {
-  if (c_.cache.following()) {
-    s_.links.receiver = c_.cache.predictedReceivers(y);
-  } else {
-    findReceivers(s_.world.uavs, s_.channel, s_.links.receiver);
+  {
+    ScopedSeconds timer(c_.result.phases.receivers);
+    if (c_.cache.following()) {
+      s_.links.receiver = c_.cache.predictedReceivers(y);
+    } else {
+      findReceivers(s_.world.uavs, s_.channel, s_.links.receiver);
+    }
   }
+  ScopedSeconds timer(c_.result.phases.channel);
   for (int i = 0; i < c_.settings.uavs; ++i) s_.power[i] = transmitPower(i, y);
   s_.channelModel->evaluateWithReceivers(s_.world.uavs, s_.world.jammers, s_.power, s_.channel, c_.streams.fading,
                                          s_.links);
@@ -205,9 +230,11 @@ void SlotRunner::moveUavs(int y, StepRecord& record) {
     c_.cache.take();
     ++c_.result.reusedMoves;
   } else {
+    ScopedSeconds timer(c_.result.phases.planning);
     c_.cache.leave(*s_.planner, c_.streams.planner);
     planLive(s_.estimates);
   }
+  ScopedSeconds timer(c_.result.phases.collisions);
   const CollisionCounts collisions = countCollisions(s_.world.uavs, c_.scenario.obstacles, s_.world.jammers,
                                                      c_.settings.collisionRadius, s_.collisionCells);
   record.collisionsUavUav = collisions.uavUav;

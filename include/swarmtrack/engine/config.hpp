@@ -21,6 +21,7 @@ struct EngineConfig {
   double interference_threshold_jam = 1e-3;  ///< I_th^J, W
   std::optional<double> k_max = 50.0;        ///< cap on k_rep, k_jam (none: eq. 32 literally)
   int trajectory_decimation = 10;            ///< record every n-th step of UAV trajectories
+  int trajectory_uav_stride = 1;             ///< record every n-th UAV (large swarms)
 
   template <class A>
   void visit(A& a) {
@@ -31,6 +32,7 @@ struct EngineConfig {
     a.field("interference_threshold_jam", interference_threshold_jam, "I_th^J, W", positive());
     a.field("k_max", k_max, "cap on adapted gains (none: uncapped)", positive());
     a.field("trajectory_decimation", trajectory_decimation, "record every n-th step", atLeast(1));
+    a.field("trajectory_uav_stride", trajectory_uav_stride, "record every n-th UAV's trajectory", atLeast(1));
   }
   bool operator==(const EngineConfig&) const = default;
 };

@@ -89,6 +89,22 @@ struct TrajectorySample {
   int target = 0;
 };
 
+/// Wall time of a run by phase, s (a diagnostic for `repro scale`; never written to a run's outputs).
+struct PhaseSeconds {
+  double start = 0.0;             ///< initial association, energies, first measurement
+  double predictPlanner = 0.0;    ///< the slot's planner dry run
+  double predictReceivers = 0.0;  ///< the prediction's nearest receivers
+  double predictGeometry = 0.0;   ///< the prediction's mean-field geometry
+  double powerPlan = 0.0;         ///< MFG (or other policy) solves
+  double receivers = 0.0;         ///< the execution's nearest receivers
+  double channel = 0.0;           ///< powers, I^U (near and far), I^J, SINR
+  double planning = 0.0;          ///< live planner moves (off the predicted path)
+  double collisions = 0.0;        ///< collision counts
+  double association = 0.0;       ///< re-association checks and runs
+  double output = 0.0;            ///< records and trajectories
+  double other = 0.0;             ///< targets, knowledge, energies, completion
+};
+
 struct RunResult {
   RunSummary summary;
   std::vector<StepRecord> steps;
@@ -97,6 +113,7 @@ struct RunResult {
   std::vector<TrajectorySample> trajectories;  ///< every `trajectory_decimation` steps (and the last)
   std::vector<TrajectorySample> targetTrack;   ///< targets, same decimation (uav = target index)
   int reusedMoves = 0;  ///< steps whose move came from the slot's prediction (diagnostic, not written)
+  PhaseSeconds phases;  ///< wall time by phase (diagnostic, not written)
 };
 
 struct RunOptions {

@@ -1,0 +1,70 @@
+// Large swarms end to end: the interference tree's runs do not depend on the
+// thread count, nothing N^2 is allocated, and an impossible N is refused.
+#include "cli_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using namespace swarmtrack::testing;
+
+namespace {
+
+std::string data(const std::string& name) { return std::string(SWARMTRACK_TEST_DIR) + "/e2e/data/" + name; }
+
+}  // namespace
+
+TEST(ScaleCli, OneAndTwoThreadsWriteTheSameBytes) {
+  const auto dir = scratchDirectory("scale-threads");
+  for (const char* threads : {"1", "2"}) {
+    const std::string command = "env OMP_NUM_THREADS=" + std::string(threads) + " '" + SWARMTRACK_CLI + "' run '" +
+                                data("tree-small.yaml") + "' --seed 3 --quiet --out '" +
+                                (dir / (std::string("t") + threads)).string() + "'";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  }
+  for (const char* file : {"steps.csv", "slots.csv", "summary.json", "trajectories.csv"}) {
+    const std::string one = readText(dir / "t1" / file);
+    EXPECT_FALSE(one.empty()) << file;
+    EXPECT_EQ(one, readText(dir / "t2" / file)) << file;
+  }
+  // Tree runs report the near and far field of I^U.
+  EXPECT_NE(readText(dir / "t1" / "steps.csv").find("mean_interference_far_w"), std::string::npos);
+}
+
+TEST(ScaleCli, TwoHundredThousandUavsRunUnderAThreeGigabyteLimit) {
+  // N^2 of anything at N = 2e5 is 4e10 entries: far beyond the 3 GB address
+  // space this child gets. Two steps of two sub-slots each.
+  const auto dir = scratchDirectory("scale-memory");
+  writeText(dir / "big.yaml",
+            "name: big\nworld:\n  uavs: 200000\n  scale:\n    per_group: 20\n"
+            "time:\n  subslots: 2\n  max_steps: 2\nengine:\n  trajectory_uav_stride: 1000\n");
+  const std::string command = "env OMP_NUM_THREADS=2 prlimit --as=3000000000 '" + std::string(SWARMTRACK_CLI) +
+                              "' run '" + (dir / "big.yaml").string() + "' --quiet --out '" + (dir / "r").string() +
+                              "' 2>'" + (dir / "err").string() + "'";
+  EXPECT_EQ(std::system(command.c_str()), 0) << readText(dir / "err");
+  EXPECT_NE(readText(dir / "r" / "summary.json").find("\"steps\": 2"), std::string::npos);
+}
+
+TEST(ScaleCli, AnImpossibleSwarmIsRefusedWithItsEstimate) {
+  const auto dir = scratchDirectory("scale-impossible");
+  writeText(dir / "huge.yaml", "name: huge\nworld:\n  uavs: 2000000000\n  scale:\n    per_group: 20\n");
+  const auto result =
+      runCli("run '" + (dir / "huge.yaml").string() + "' --quiet --out '" + (dir / "r").string() + "'", dir);
+  EXPECT_EQ(result.exitCode, 2) << result.err;
+  EXPECT_NE(result.err.find("world.uavs = 2000000000"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("estimated"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "r" / "summary.json"));
+}
+
+TEST(ScaleCli, TheExactSumAtLargeNIsRefusedBeforeAllocating) {
+  const auto dir = scratchDirectory("scale-exact");
+  writeText(dir / "exact.yaml",
+            "name: exact\nworld:\n  uavs: 200000\n  scale:\n    per_group: 20\n"
+            "channel:\n  interference: exact\n");
+  const std::string command = "prlimit --as=3000000000 '" + std::string(SWARMTRACK_CLI) + "' run '" +
+                              (dir / "exact.yaml").string() + "' --quiet --out '" + (dir / "r").string() + "' 2>'" +
+                              (dir / "err").string() + "'";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2) << readText(dir / "err");
+  EXPECT_NE(readText(dir / "err").find("estimated"), std::string::npos) << readText(dir / "err");
+}
