@@ -14,11 +14,11 @@ namespace swarmtrack {
 namespace {
 
 // Per UAV, outside the prediction: world positions, goals, estimates, truth,
-// the planner's output and state (~10 Points rows of 24 B), links (12
-// doubles), energies, channel labels, the interference tree (Morton code,
-// order, SoA copies, nodes: ~200 B) and cell lists, measured at ~1.6 kB per
-// UAV at N = 1e5 (peak RSS / N, docs/model.md "Memory").
-constexpr std::size_t kStateBytesPerUav = 1600;
+// the planner's output and state, links, energies, channel labels, the
+// interference tree and cell lists. Peak RSS of the large scenario at
+// N = 1e5, Y = 100 was 723 MB = 7.2 kB per UAV, of which the prediction
+// below is 5.25 kB: about 2 kB for the rest.
+constexpr std::size_t kStateBytesPerUav = 2000;
 // The prediction keeps, per sub-slot y = 0..Y, positions and goals (2 x 24 B)
 // and receivers (4 B).
 constexpr std::size_t kPredictionBytesPerUavSubslot = 2 * 24 + 4;
