@@ -1,5 +1,7 @@
 #include "swarmtrack/engine/run_output.hpp"
 
+#include <algorithm>
+
 namespace swarmtrack {
 
 nlohmann::json summaryToJson(const RunSummary& s) {
@@ -49,30 +51,43 @@ RunSummary summaryFromJson(const nlohmann::json& j) {
 
 namespace {
 
+// A run whose I^U came from the interference tree: steps.csv adds its near and far field.
+bool usedTree(const RunResult& result) {
+  return std::any_of(result.steps.begin(), result.steps.end(), [](const StepRecord& r) { return r.channel.tree; });
+}
+
+// steps.csv's columns: the safety layer's and the tree's only where they were used.
+std::vector<std::string> stepsColumns(bool safetyLayer, bool tree) {
+  std::vector<std::string> columns{"step",
+                                   "time_s",
+                                   "mean_interference_w",
+                                   "mean_interference_dbm",
+                                   "mean_interference_uav_w",
+                                   "mean_jamming_w",
+                                   "mean_sinr_db",
+                                   "mean_sinr_linear",
+                                   "outage_fraction",
+                                   "silent_fraction",
+                                   "mean_power_w",
+                                   "mean_energy_j",
+                                   "k_rep",
+                                   "k_jam",
+                                   "mean_target_distance_m",
+                                   "within_reach",
+                                   "reassociated",
+                                   "switches",
+                                   "collisions_uav_uav",
+                                   "collisions_uav_obstacle",
+                                   "collisions_uav_jammer"};
+  if (safetyLayer) columns.emplace_back("safety_changes");
+  if (tree) columns.insert(columns.end(), {"mean_interference_near_w", "mean_interference_far_w"});
+  return columns;
+}
+
+// steps.csv: one row per step.
 io::CsvTable stepsTable(const RunResult& result) {
-  std::vector<std::string> header{"step",
-                                  "time_s",
-                                  "mean_interference_w",
-                                  "mean_interference_dbm",
-                                  "mean_interference_uav_w",
-                                  "mean_jamming_w",
-                                  "mean_sinr_db",
-                                  "mean_sinr_linear",
-                                  "outage_fraction",
-                                  "silent_fraction",
-                                  "mean_power_w",
-                                  "mean_energy_j",
-                                  "k_rep",
-                                  "k_jam",
-                                  "mean_target_distance_m",
-                                  "within_reach",
-                                  "reassociated",
-                                  "switches",
-                                  "collisions_uav_uav",
-                                  "collisions_uav_obstacle",
-                                  "collisions_uav_jammer"};
-  if (result.safetyLayer) header.emplace_back("safety_changes");
-  io::CsvTable steps(header);
+  const bool tree = usedTree(result);
+  io::CsvTable steps(stepsColumns(result.safetyLayer, tree));
   for (const auto& r : result.steps) {
     std::vector<std::string> cells;
     for (double v : {static_cast<double>(r.step),
@@ -101,6 +116,10 @@ io::CsvTable stepsTable(const RunResult& result) {
     if (result.safetyLayer) cells.push_back(io::formatCell(static_cast<double>(r.safetyChanges)));
     // SINR is a mean over transmitting links: a step where no link transmits has none (empty cells).
     if (r.channel.transmitting == 0) cells[6] = cells[7] = "";
+    if (tree) {
+      cells.push_back(io::formatCell(r.channel.meanInterferenceNear));
+      cells.push_back(io::formatCell(r.channel.meanInterferenceFar));
+    }
     steps.rowText(cells);
   }
   return steps;
