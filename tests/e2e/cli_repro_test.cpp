@@ -2,6 +2,8 @@
 // they must run, write their data, figure and report fragment.
 #include "cli_runner.hpp"
 
+#include "sanitizers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -14,22 +16,8 @@ using swarmtrack::testing::readText;
 using swarmtrack::testing::runCli;
 using swarmtrack::testing::scratchDirectory;
 
-namespace {
-
-#ifdef SWARMTRACK_SANITIZED
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-
-// GTEST_SKIP must be in the test body itself: it returns from the function it is in.
-#define SKIP_UNDER_SANITIZERS() \
-  if (kSanitized) GTEST_SKIP() << "whole-scenario reproduction: run in the Release build only"
-
-}  // namespace
-
 TEST(CliRepro, Fig3QuickWritesBothCasesAndAReport) {
-  SKIP_UNDER_SANITIZERS();
+  SKIP_UNDER_SANITIZERS("whole-scenario reproduction: run in the Release build only");
   const auto dir = scratchDirectory("repro-fig3");
   const auto result = runCli("repro fig3 --quick --out '" + (dir / "f3").string() + "'", dir);
   ASSERT_EQ(result.exitCode, 0) << result.err;
@@ -41,7 +29,7 @@ TEST(CliRepro, Fig3QuickWritesBothCasesAndAReport) {
 }
 
 TEST(CliRepro, Fig10_11QuickWritesTableFourAndHeadline) {
-  SKIP_UNDER_SANITIZERS();
+  SKIP_UNDER_SANITIZERS("whole-scenario reproduction: run in the Release build only");
   const auto dir = scratchDirectory("repro-fig10");
   const auto result = runCli("repro fig10-11 --quick --runs 1 --threads 2 --out '" + (dir / "f10").string() + "'", dir);
   ASSERT_EQ(result.exitCode, 0) << result.err;

@@ -1,6 +1,7 @@
 // Large swarms end to end: the interference tree's runs do not depend on the
 // thread count, nothing N^2 is allocated, and an impossible N is refused.
 #include "cli_runner.hpp"
+#include "sanitizers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,17 +12,6 @@ using namespace swarmtrack::testing;
 namespace {
 
 std::string data(const std::string& name) { return std::string(SWARMTRACK_TEST_DIR) + "/e2e/data/" + name; }
-
-#ifdef SWARMTRACK_SANITIZED
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-
-// An address-space limit cannot hold a sanitizer's shadow memory, and 2e5 UAVs
-// without optimisation take minutes: these run in the Release build only.
-#define SKIP_UNDER_SANITIZERS() \
-  if (kSanitized) GTEST_SKIP() << "address-space limit and 2e5 UAVs: Release build only"
 
 }  // namespace
 
@@ -43,7 +33,9 @@ TEST(ScaleCli, OneAndTwoThreadsWriteTheSameBytes) {
 }
 
 TEST(ScaleCli, TwoHundredThousandUavsRunUnderAThreeGigabyteLimit) {
-  SKIP_UNDER_SANITIZERS();
+  // An address-space limit cannot hold a sanitizer's shadow memory, and 2e5 UAVs
+  // without optimisation take minutes.
+  SKIP_UNDER_SANITIZERS("address-space limit and 2e5 UAVs: Release build only");
   // N^2 of anything at N = 2e5 is 4e10 entries: far beyond the 3 GB address
   // space this child gets. Two steps of two sub-slots each.
   const auto dir = scratchDirectory("scale-memory");
@@ -69,7 +61,9 @@ TEST(ScaleCli, AnImpossibleSwarmIsRefusedWithItsEstimate) {
 }
 
 TEST(ScaleCli, TheExactSumAtLargeNIsRefusedBeforeAllocating) {
-  SKIP_UNDER_SANITIZERS();
+  // An address-space limit cannot hold a sanitizer's shadow memory, and 2e5 UAVs
+  // without optimisation take minutes.
+  SKIP_UNDER_SANITIZERS("address-space limit and 2e5 UAVs: Release build only");
   const auto dir = scratchDirectory("scale-exact");
   writeText(dir / "exact.yaml",
             "name: exact\nworld:\n  uavs: 200000\n  scale:\n    per_group: 20\n"
