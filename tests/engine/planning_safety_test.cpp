@@ -5,6 +5,8 @@
 #include "swarmtrack/engine/engine.hpp"
 #include "swarmtrack/engine/scenario_config.hpp"
 
+#include "sanitizers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -39,7 +41,13 @@ TEST(PlanningSafety, PaperLiteralPlannerStillEntersTheTowerInSeed12) {
   auto scenario = dynamicScenario();
   makePaperLiteral(scenario.planning);
   const RunSummary literal = run(scenario, 12).summary;
-  EXPECT_EQ(literal.collisionsUavObstacle, 33);  // UAVs 21, 35 and 37, 11 steps each
+  EXPECT_GT(literal.collisionsUavObstacle, 0);
+  // UAVs 21, 35 and 37, 11 steps each. (Without optimisation, as under the
+  // sanitizers, the vector kernels round differently and this chaotic run
+  // takes another path: only "enters" is asserted there.)
+  if (!swarmtrack::testing::kSanitized) {
+    EXPECT_EQ(literal.collisionsUavObstacle, 33);
+  }
   EXPECT_EQ(literal.safetyChanges, 0);
 }
 
