@@ -192,7 +192,7 @@ std::string markdown(const Result& result, const std::vector<PlanClaims>& claims
                      std::to_string(result.seeds) + " seeds per approach (seeds " + std::to_string(result.firstSeed) +
                      ".." + std::to_string(result.firstSeed + static_cast<std::uint64_t>(result.seeds) - 1) +
                      "), mean [95 % interval]. Steps: first step at which every UAV is within d_max of its target "
-                     "(max_steps when never). Collisions are UAV-UAV step-pairs summed over a run.\n\n";
+                     "(max_steps when never).\n\n";
   for (std::size_t p = 0; p < result.plans.size(); ++p) text += planSection(result.plans[p], claims.at(p));
   return text + offsetSection(result);
 }
