@@ -97,9 +97,8 @@ struct Balls {
     };
     scratch.jammerCells.forEachNear(
         q, limit, [&](Index m, double, double, double, double) { consider(jammers.row(m).transpose()); });
-    const double reach = limit + settings.maxStep;  // a UAV's new position is within L of its current one
-    scratch.cells.forEachNear(q, reach, [&](Index j, double, double, double, double) {
-      if (j == self) return;
+    // q is within L of this UAV's current position, a neighbour's new one within L of its current one.
+    scratch.neighbours.forEachNeighbour(self, [&](Index j, double, double, double, double) {
       consider(j < self ? Vec3(next.row(j).transpose()) : Vec3(current.row(j).transpose()));
     });
     return found;
@@ -243,7 +242,7 @@ SafetyReport applySafety(const Points& current, Points& next, const std::vector<
                          const SafetySettings& settings, SafetyScratch& scratch) {
   SWARMTRACK_CHECK(current.rows() == next.rows(), "safety: one proposed position per UAV required");
   const double ball = settings.collisionRadius + settings.clearance;
-  scratch.cells.build(current, ball + settings.maxStep);
+  scratch.neighbours.build(current, ball + 2.0 * settings.maxStep);
   scratch.jammerCells.build(jammers, ball);
   SafetyReport report;
   for (Index i = 0; i < current.rows(); ++i) {

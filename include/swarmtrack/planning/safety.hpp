@@ -22,6 +22,7 @@
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/world/box.hpp"
 #include "swarmtrack/world/cell_list.hpp"
+#include "swarmtrack/world/neighbour_lists.hpp"
 
 #include <vector>
 
@@ -41,8 +42,8 @@ struct SafetyReport {
 
 /// Storage reused between calls.
 struct SafetyScratch {
-  CellList cells;        ///< the UAVs' current positions
-  CellList jammerCells;  ///< the jammers
+  NeighbourLists neighbours;  ///< each UAV's candidates: current positions within r_collide + clearance + 2 L
+  CellList jammerCells;       ///< the jammers
 };
 
 /// The end point of the move from `from` (outside every box's clearance
