@@ -62,19 +62,17 @@ def main():
                         help="run with LEGACY_PLANNING against tests/golden/legacy-planning.sha256")
     parser.add_argument("--jobs", type=int, default=2)
     args = parser.parse_args()
-    global MANIFEST
-    if args.legacy_planning:
-        MANIFEST = LEGACY_MANIFEST
+    manifest = LEGACY_MANIFEST if args.legacy_planning else MANIFEST
     lines = compute(args.cli, args.jobs, args.legacy_planning)
     if args.update:
-        MANIFEST.write_text("\n".join(lines) + "\n")
-        print(f"check-outputs: wrote {len(lines)} digests to {MANIFEST.relative_to(ROOT)}")
+        manifest.write_text("\n".join(lines) + "\n")
+        print(f"check-outputs: wrote {len(lines)} digests to {manifest.relative_to(ROOT)}")
         return 0
-    expected = MANIFEST.read_text().splitlines()
+    expected = manifest.read_text().splitlines()
     differing = sorted(set(expected) ^ set(lines))
     names = sorted({line.split("  ", 1)[1] for line in differing})
     if names:
-        print(f"check-outputs: {len(names)} of {len(expected)} outputs differ from {MANIFEST.relative_to(ROOT)}:")
+        print(f"check-outputs: {len(names)} of {len(expected)} outputs differ from {manifest.relative_to(ROOT)}:")
         for name in names:
             print(f"  {name}")
         return 1

@@ -113,16 +113,18 @@ Vec3 reach(const Vec3& x, const Vec3& to, const std::vector<Box>& boxes, const S
   return slideAlongBoxes(x, capped, boxes, settings.clearance);
 }
 
-/// Pushes q out of the balls it is in (at most a few times), boxes first each time.
-Vec3 pushOut(const Vec3& x, Vec3 q, const Balls& balls, const std::vector<Box>& boxes) {
+/// Pushes q out of the balls it is in (a few rounds, boxes first each time);
+/// true when q ends clear of every ball.
+bool pushOut(const Vec3& x, Vec3& q, const Balls& balls, const std::vector<Box>& boxes) {
   Vec3 centre;
-  for (int round = 0; round < 4 && balls.deepest(q, centre); ++round) {
+  for (int round = 0; round < 4; ++round) {
+    if (!balls.deepest(q, centre)) return true;
     Vec3 out = q - centre;
     if (out.norm() < 1e-12) out = x - centre;
     if (out.norm() < 1e-12) out = Vec3::UnitX();
     q = reach(x, centre + out.normalized() * balls.radius(), boxes, balls.settings);
   }
-  return q;
+  return !balls.deepest(q, centre);
 }
 
 /// A UAV standing in a box (it started there) leaves through the nearest face.
@@ -144,22 +146,18 @@ Vec3 safeEnd(const Vec3& x, const Vec3& proposed, const Balls& balls, const std:
   Vec3 q;
   if (leaveBox(x, boxes, settings, q)) return q;
   Vec3 centre;
-  q = pushOut(x, reach(x, proposed, boxes, settings), balls, boxes);
-  if (!balls.deepest(q, centre)) return q;
+  q = reach(x, proposed, boxes, settings);
+  if (pushOut(x, q, balls, boxes)) return q;
   for (const double t : {0.5, 0.25, 0.125}) {  // shortened moves
     q = reach(x, x + t * (proposed - x), boxes, settings);
     if (!balls.deepest(q, centre)) return q;
   }
   if (!balls.deepest(x, centre)) return x;
   // Standing inside a ball (a jammer moved into the UAV): back out.
-  q = pushOut(x, x, balls, boxes);
-  unresolved = balls.deepest(q, centre);
+  q = x;
+  unresolved = !pushOut(x, q, balls, boxes);
   return q;
 }
-
-}  // namespace
-
-namespace {
 
 /// The first box the segment from -> to enters (with the clearance band), if any.
 const Box* firstHit(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance, Entry& entry) {

@@ -6,10 +6,10 @@
 // stays exact.
 //
 // Per UAV, in index order:
-//   1. boxes: the move stops where it would first come within `clearance` of
-//      a box and slides along that face, then edge (collide and slide): the
-//      end point is the one of largest progress along the move that the
-//      boxes allow;
+//   1. boxes: a move that would come within `clearance` of a box ends at
+//      the nearest point a straight move reaches: on the nearest face plane
+//      of that box that the start lies behind (the largest progress the box
+//      allows); collide and slide when that does not settle;
 //   2. balls of radius r_collide + clearance around every jammer and every
 //      other UAV (a lower index: its new position; a higher one: its current
 //      position, which it may always keep): an end point inside one is pushed
