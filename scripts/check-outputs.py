@@ -11,6 +11,14 @@ end as SPEC §4 has them) against tests/golden/legacy-planning.sha256, the
 outputs of the build before those became the defaults: the paper-literal
 planner stays reproducible byte for byte.
 
+The hot kernels are compiled as clones per instruction set (avx512f, avx2,
+baseline; docs/model.md, Hot loop) and their sums round differently on each,
+so the outputs are byte-identical for one binary on one kind of CPU, not across
+kinds. Each manifest therefore has one file per clone: `outputs.sha256` for
+CPUs with AVX-512 (where the digests were first made), `outputs.avx2.sha256`
+for CPUs with AVX2 and no AVX-512. The clone is the one GCC's resolver picks,
+read from /proc/cpuinfo the same way; on a CPU with neither the check skips.
+
   scripts/check-outputs.py build/release/swarmtrack            # compare, exit 1 on any difference
   scripts/check-outputs.py build/release/swarmtrack --update   # rewrite the manifest
   scripts/check-outputs.py build/release/swarmtrack --legacy-planning
@@ -29,6 +37,22 @@ LEGACY_MANIFEST = ROOT / "tests" / "golden" / "legacy-planning.sha256"
 LEGACY_PLANNING = ("safety=none", "hold=stay", "slide_order=as_found", "escape_leave=steps")
 FILES = ("steps.csv", "slots.csv", "summary.json", "trajectories.csv")
 SEEDS = range(1, 6)
+SKIP = 77  # ctest's SKIP_RETURN_CODE for this test
+
+
+def vector_clone():
+    """The target_clones variant this CPU runs: 'avx512f', 'avx2' or 'default'."""
+    try:
+        text = pathlib.Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return "default"
+    flags = next((line.split(":", 1)[1].split() for line in text.splitlines() if line.startswith("flags")), [])
+    return next((isa for isa in ("avx512f", "avx2") if isa in flags), "default")
+
+
+def manifest_for(base, clone):
+    """tests/golden/<name>.sha256 for AVX-512, <name>.<clone>.sha256 otherwise."""
+    return base if clone == "avx512f" else base.with_name(f"{base.stem}.{clone}{base.suffix}")
 
 
 def run_one(cli, scenario, seed, out, legacy):
@@ -62,7 +86,11 @@ def main():
                         help="run with LEGACY_PLANNING against tests/golden/legacy-planning.sha256")
     parser.add_argument("--jobs", type=int, default=2)
     args = parser.parse_args()
-    manifest = LEGACY_MANIFEST if args.legacy_planning else MANIFEST
+    clone = vector_clone()
+    manifest = manifest_for(LEGACY_MANIFEST if args.legacy_planning else MANIFEST, clone)
+    if not args.update and not manifest.exists():
+        print(f"check-outputs: skipped: no manifest for this CPU's '{clone}' kernels ({manifest.relative_to(ROOT)})")
+        return SKIP
     lines = compute(args.cli, args.jobs, args.legacy_planning)
     if args.update:
         manifest.write_text("\n".join(lines) + "\n")

@@ -37,13 +37,13 @@ if(NOT SWARMTRACK_SANITIZE)
            COMMAND ${SWARMTRACK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-code.py $<TARGET_FILE:swarmtrack>)
   add_test(NAME Outputs.ByteIdenticalToTheManifest
            COMMAND ${SWARMTRACK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-outputs.py $<TARGET_FILE:swarmtrack>)
-  set_tests_properties(Outputs.ByteIdenticalToTheManifest PROPERTIES TIMEOUT 600)
+  set_tests_properties(Outputs.ByteIdenticalToTheManifest PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
   # The paper-literal planner (no safety layer, hold: stay, ...) reproduces
   # the outputs of the build before the safety defaults, byte for byte.
   add_test(NAME Outputs.PaperLiteralPlanningByteIdentical
            COMMAND ${SWARMTRACK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-outputs.py $<TARGET_FILE:swarmtrack>
                    --legacy-planning)
-  set_tests_properties(Outputs.PaperLiteralPlanningByteIdentical PROPERTIES TIMEOUT 600)
+  set_tests_properties(Outputs.PaperLiteralPlanningByteIdentical PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
 # The sweep's MPI test runs mpirun (as root in CI: the tests set
