@@ -18,7 +18,7 @@
 // Writes per slot the mean field m(t, e), the policy p(t, e), cross-sections,
 // the geometry over time and a solver comparison (CSV), then summary.json,
 // note.md (the §IV-C statements checked against the data) and the PNGs
-// (python/plot_fig6_9.py).
+// (python/swarmtrack/plots/plot_fig6_9.py).
 //
 // The job of each file: fig6_9_slots.cpp sets the slots up, fig6_9_solve.cpp
 // solves them (compute), fig6_9_measures.cpp measures the series and Fig. 9b,

@@ -29,13 +29,14 @@ CommandResult runCommand(const std::string& command) {
 }
 
 void plot(const std::string& script, const std::vector<std::string>& arguments) {
-  std::string command = shellQuote(SWARMTRACK_PYTHON) + " " + shellQuote(SWARMTRACK_SOURCE_DIR "/python/" + script);
+  std::string command =
+      shellQuote(SWARMTRACK_PYTHON) + " " + shellQuote(SWARMTRACK_SOURCE_DIR "/python/swarmtrack/plots/" + script);
   for (const auto& argument : arguments) command += " " + shellQuote(argument);
   const CommandResult result = runCommand(command);
   std::cout << result.output;
   if (result.exitCode != 0) {
-    throw std::runtime_error("plotting failed (python/" + script + ", exit status " + std::to_string(result.exitCode) +
-                             "; the data files are written): " + command);
+    throw std::runtime_error("plotting failed (python/swarmtrack/plots/" + script + ", exit status " +
+                             std::to_string(result.exitCode) + "; the data files are written): " + command);
   }
 }
 

@@ -6,8 +6,8 @@ cli=$1
 out=$2
 mkdir -p "$out"
 "$cli" scenario scenarios/paper.yaml --out "$out/scenario" > /dev/null
-/usr/bin/python3 python/plot_scenario.py "$out/scenario" "$out/scenario/world.png" > /dev/null
+/usr/bin/python3 python/swarmtrack/plots/plot_scenario.py "$out/scenario" "$out/scenario/world.png" > /dev/null
 "$cli" run scenarios/paper.yaml --out "$out/run"
-/usr/bin/python3 python/plot_run.py "$out/run"
+/usr/bin/python3 python/swarmtrack/plots/plot_run.py "$out/run"
 echo "demo: results in $out/run/ (summary.md, summary.json, steps.csv, slots.csv, trajectories.csv,"
 echo "      timeseries.png, trajectories.png); the initial world in $out/scenario/ (world.png)"

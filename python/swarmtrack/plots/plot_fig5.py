@@ -1,6 +1,6 @@
 """Fig. 5: average total interference vs time for three clusterers.
 
-Usage: /usr/bin/python3 python/plot_fig5.py OUT
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_fig5.py OUT
 """
 import os
 import sys

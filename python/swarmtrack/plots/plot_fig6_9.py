@@ -1,6 +1,6 @@
 """Plot F6-9 (paper Figs. 6-9) from the CSVs `swarmtrack repro fig6-9` writes.
 
-Usage: /usr/bin/python3 python/plot_fig6_9.py DIR
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_fig6_9.py DIR
 DIR holds summary.json and one sub-directory per slot (mean_field.csv,
 policy.csv, density_sections.csv, policy_sections.csv, geometry.csv). Writes
 fig6_mean_field.png, fig7_density_sections.png, fig8_policy.png,

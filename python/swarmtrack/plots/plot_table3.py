@@ -1,6 +1,6 @@
 """Table III figure: one deployment partitioned by every method, side by side.
 
-Usage: /usr/bin/python3 python/plot_table3.py DIR OUT.png
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_table3.py DIR OUT.png
 DIR holds partitions.json as written by `swarmtrack repro table3`.
 Top view (x, y); colour = sub-swarm; black crosses = the method's centres
 (CETA: the centre UAVs; k-means, FCM: their centres).

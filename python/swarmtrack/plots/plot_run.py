@@ -1,6 +1,6 @@
 """Plots and a one-page summary of one `swarmtrack run` output directory.
 
-Usage: /usr/bin/python3 python/plot_run.py RUN_DIR
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_run.py RUN_DIR
 Writes RUN_DIR/timeseries.png, RUN_DIR/trajectories.png and RUN_DIR/summary.md.
 """
 import csv

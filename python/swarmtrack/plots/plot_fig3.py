@@ -1,6 +1,6 @@
 """Fig. 3: trajectories of CETA + JSSCT-APF in two cases, target switches marked.
 
-Usage: /usr/bin/python3 python/plot_fig3.py OUT   (OUT/fig3a, OUT/fig3b as written by `swarmtrack repro fig3`)
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_fig3.py OUT   (OUT/fig3a, OUT/fig3b as written by `swarmtrack repro fig3`)
 """
 import os
 import sys

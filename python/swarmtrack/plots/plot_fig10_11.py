@@ -1,6 +1,6 @@
 """Figs. 10-11 (interference and SINR vs time, four approaches) and the jammer offset sweep.
 
-Usage: /usr/bin/python3 python/plot_fig10_11.py OUT  (OUT as written by `swarmtrack repro fig10-11`)
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_fig10_11.py OUT  (OUT as written by `swarmtrack repro fig10-11`)
 """
 import json
 import os

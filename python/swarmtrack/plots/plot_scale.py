@@ -1,6 +1,6 @@
 """Scale: engine step time vs N, log-log, 1 and 2 threads.
 
-Usage: /usr/bin/python3 python/plot_scale.py OUT
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_scale.py OUT
 """
 import csv
 import sys

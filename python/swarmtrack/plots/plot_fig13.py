@@ -1,6 +1,6 @@
 """Plot Fig. 13a/13b: every run's trajectory, the obstacles and their influence circles.
 
-Usage: /usr/bin/python3 python/plot_fig13.py DIR
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_fig13.py DIR
 DIR holds fig13_scene.json and fig13{a,b}_trajectories.csv as written by
 `swarmtrack repro fig13`; writes DIR/fig13a.png and DIR/fig13b.png.
 """

@@ -1,6 +1,6 @@
 """Fig. 4: 3-D trajectories of seven UAVs in the full scenario, and a zoom.
 
-Usage: /usr/bin/python3 python/plot_fig4.py OUT UAV_ID...
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_fig4.py OUT UAV_ID...
 """
 import os
 import sys

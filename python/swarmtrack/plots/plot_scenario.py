@@ -1,6 +1,6 @@
 """Plot a scenario's initial world (top view and side view).
 
-Usage: /usr/bin/python3 python/plot_scenario.py DIR OUT.png
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_scenario.py DIR OUT.png
 DIR holds world.json as written by `swarmtrack scenario`.
 """
 import json
