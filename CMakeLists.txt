@@ -98,6 +98,21 @@ else()
   set(SWARMTRACK_HAVE_MPI OFF)
 endif()
 
+# The Python package (python/, docs/python.md): swarmtrack._core into
+# build/<tree>/python/swarmtrack/. Never in a sanitized tree (a sanitized
+# extension fails in a plain interpreter). The library is then compiled as
+# position-independent code for the module; -fno-semantic-interposition keeps
+# the inlining of a non-PIC build.
+option(SWARMTRACK_BUILD_PYTHON "Build the Python module swarmtrack._core (needs pybind11-dev)" ON)
+if(SWARMTRACK_BUILD_PYTHON AND NOT SWARMTRACK_SANITIZE)
+  set_target_properties(swarmtrack_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(swarmtrack_lib PRIVATE -fno-semantic-interposition)
+  add_subdirectory(python)
+  set(SWARMTRACK_HAVE_PYTHON ON)
+else()
+  set(SWARMTRACK_HAVE_PYTHON OFF)
+endif()
+
 if(SWARMTRACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

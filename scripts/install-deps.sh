@@ -10,6 +10,8 @@ packages=(
   # OMPL; its CMake config links Boost libraries that libompl-dev does not pull in.
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   python3 python3-numpy python3-scipy python3-sklearn python3-matplotlib
+  # The Python package (python/, docs/python.md): bindings, its tests, sweeps as DataFrames, Scenario.to_dict.
+  pybind11-dev python3-dev python3-pytest python3-pandas python3-yaml
   # MPI for `mpirun -n K swarmtrack sweep` (docs/cluster.md); the tests run mpirun.
   libopenmpi-dev openmpi-bin
 )

@@ -64,3 +64,12 @@ if(NOT SWARMTRACK_SANITIZE)
     set_tests_properties(Sweep.MpiWorkerKilledMidRunThenResumedHasEveryRunOnce PROPERTIES TIMEOUT 600)
   endif()
 endif()
+
+# The Python package's pytest suite (tests/python, docs/python.md), with the
+# module of this tree. Release only: a sanitized tree builds no module.
+if(SWARMTRACK_HAVE_PYTHON)
+  add_test(NAME Python.Pytest
+           COMMAND ${SWARMTRACK_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.Pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SWARMTRACK_CLI=$<TARGET_FILE:swarmtrack>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+endif()

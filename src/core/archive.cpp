@@ -150,14 +150,18 @@ void YamlReader::choice(const char* key, std::string& value, std::span<const std
   const std::string path = join(key);
   if (!child->IsScalar()) throw errorAtNode(*child, path, "expected one of a fixed set of names");
   const std::string& text = child->Scalar();
-  if (std::find(allowed.begin(), allowed.end(), text) != allowed.end()) {
+  std::vector<std::string_view> names(allowed.begin(), allowed.end());
+  if (const auto extra = context_.extraChoices.find(path); extra != context_.extraChoices.end()) {
+    names.insert(names.end(), extra->second.begin(), extra->second.end());
+  }
+  if (std::find(names.begin(), names.end(), text) != names.end()) {
     value = text;
     return;
   }
-  std::string reason = "must be one of: " + joinNames(allowed);
+  std::string reason = "must be one of: " + joinNames(names);
   std::string_view best;
   std::size_t bestDistance = 3;
-  for (const std::string_view candidate : allowed) {
+  for (const std::string_view candidate : names) {
     const std::size_t distance = editDistance(text, candidate);
     if (distance < bestDistance) {
       bestDistance = distance;

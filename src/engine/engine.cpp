@@ -8,22 +8,27 @@
 #include "slot_runner.hpp"
 
 #include "swarmtrack/core/streams.hpp"
-#include "swarmtrack/engine/memory.hpp"
+#include "swarmtrack/engine/simulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 
 namespace swarmtrack {
 
 using engine_detail::EngineSettings;
 using engine_detail::RunContext;
-using engine_detail::RunState;
 using engine_detail::RunStreams;
 
-Engine::Engine(Scenario scenario)
+Engine::Engine(Scenario scenario, std::shared_ptr<const UserVariants> variants)
     : scenario_(std::move(scenario)),
       clusterer_(makeClusterer(scenario_.config.association)),
-      planner_(makePlanner(scenario_.config.planning)) {}
+      planner_(makePlanner(scenario_.config.planning)),
+      variants_(std::move(variants)) {}
+
+config::ExtraChoices UserVariants::choices() const {
+  config::ExtraChoices extra;
+  for (const auto& entry : powerPolicies) extra["power.policy"].push_back(entry.first);
+  return extra;
+}
 
 namespace engine_detail {
 
@@ -73,6 +78,18 @@ void goalsOf(const Association& association, const Points& targets, Points& goal
 
 namespace {
 
+// `power.policy`: a user variant of that name, else the registry's.
+std::unique_ptr<PowerPolicy> makeChannelPolicy(const RunContext& c) {
+  const config::ScenarioConfig& cfg = c.scenario.config;
+  if (c.variants != nullptr) {
+    const auto user = c.variants->powerPolicies.find(cfg.power.policy);
+    if (user != c.variants->powerPolicies.end()) return user->second(cfg.power, cfg.channel);
+  }
+  return makePowerPolicy(cfg.power, cfg.channel);
+}
+
+}  // namespace
+
 // Algorithm 4 step 1 and what the first slot needs: the initial association,
 // energy budgets, planner state and the jamming measured before anyone transmits.
 void startRun(const RunContext& c) {
@@ -88,7 +105,7 @@ void startRun(const RunContext& c) {
   goalsOf(s.association, s.world.targets, s.estimates);
   s.planner = c.planner.initialState(c.settings.uavs);
   s.gains = c.settings.initialGains;
-  for (int k = 0; k < c.settings.channels; ++k) s.policies.push_back(makePowerPolicy(cfg.power, cfg.channel));
+  for (int k = 0; k < c.settings.channels; ++k) s.policies.push_back(makeChannelPolicy(c));
   s.channelModel.emplace(c.settings.channel);
   s.channelModel->evaluate(s.world.uavs, s.world.jammers, s.power, s.channel, c.streams.fading, s.links);
   s.interferenceUav = s.links.interferenceUav;
@@ -128,31 +145,10 @@ void summarize(const RunState& s, int maxSteps, int uavs, RunResult& result) {
   summary.finalKJam = s.gains.kJam;
 }
 
-}  // namespace
 }  // namespace engine_detail
 
-RunResult Engine::run(const RunOptions& options) const {
-  const auto wallStart = std::chrono::steady_clock::now();
-  checkRunMemory(scenario_.config);  // before the run allocates anything
-  const EngineSettings settings = EngineSettings::from(scenario_);
-  RunStreams streams(options.seed, options.run);
-  RunState state;
-  engine_detail::PredictionCache cache(*planner_, settings.safety, settings.subslots, options.reusePrediction);
-  RunResult result;
-  result.summary.scenario = scenario_.config.name;
-  result.summary.seed = options.seed;
-  result.safetyLayer = settings.safety.has_value();
-  const RunContext context{settings, scenario_, *clusterer_, *planner_, options, streams, state, cache, result};
-  {
-    engine_detail::ScopedSeconds timer(result.phases.start);
-    engine_detail::startRun(context);
-  }
-  for (int slot = 0; state.step < settings.maxSteps && !state.completed; ++slot) {
-    engine_detail::SlotRunner(context, slot).run();
-  }
-  engine_detail::summarize(state, settings.maxSteps, settings.uavs, result);
-  result.summary.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-  return result;
-}
+// The run is a Simulation stepped to the end (simulation.cpp): one code path
+// for the CLI and the Python module.
+RunResult Engine::run(const RunOptions& options) const { return Simulation(*this, options).finish(); }
 
 }  // namespace swarmtrack

@@ -127,6 +127,17 @@ io::CsvTable stepsTable(const RunResult& result) {
 
 }  // namespace
 
+nlohmann::json runSummaryJson(const RunResult& result) {
+  nlohmann::json summary = summaryToJson(result.summary);
+  if (result.safetyLayer) summary["safety_changes"] = result.summary.safetyChanges;
+  nlohmann::json slotNotes = nlohmann::json::array();
+  for (const auto& r : result.slots) {
+    if (!r.power.note.empty()) slotNotes.push_back({{"slot", r.slot}, {"channel", r.channel}, {"note", r.power.note}});
+  }
+  summary["slot_notes"] = slotNotes;
+  return summary;
+}
+
 void writeRun(const std::filesystem::path& directory, const RunResult& result) {
   const io::CsvTable steps = stepsTable(result);
   io::CsvTable slots({"slot", "channel", "kappa", "iterations", "residual", "mass_error", "converged",
@@ -140,13 +151,7 @@ void writeRun(const std::filesystem::path& directory, const RunResult& result) {
   for (const auto& e : result.associations) {
     associations.row({static_cast<double>(e.step), static_cast<double>(e.switches), e.initial ? 1.0 : 0.0});
   }
-  nlohmann::json summary = summaryToJson(result.summary);
-  if (result.safetyLayer) summary["safety_changes"] = result.summary.safetyChanges;
-  nlohmann::json slotNotes = nlohmann::json::array();
-  for (const auto& r : result.slots) {
-    if (!r.power.note.empty()) slotNotes.push_back({{"slot", r.slot}, {"channel", r.channel}, {"note", r.power.note}});
-  }
-  summary["slot_notes"] = slotNotes;
+  const nlohmann::json summary = runSummaryJson(result);
 
   steps.write(directory / "steps.csv");
   slots.write(directory / "slots.csv");

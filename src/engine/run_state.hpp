@@ -7,6 +7,7 @@
 #include "swarmtrack/channel/mean_field.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/engine/engine.hpp"
+#include "swarmtrack/engine/simulation.hpp"
 #include "swarmtrack/planning/planner.hpp"
 #include "swarmtrack/planning/safety.hpp"
 #include "swarmtrack/power/energy.hpp"
@@ -70,6 +71,8 @@ struct RunState {
   std::optional<EnergyBook> energy;
   std::vector<std::unique_ptr<PowerPolicy>> policies;  ///< one per channel
   std::vector<unsigned char> planned;                  ///< per channel: solved this slot (else silent)
+  std::vector<int> member;         ///< per UAV: its rank on its channel at the slot start (planSlot's order)
+  std::vector<int> memberChannel;  ///< per UAV: its channel then
   std::optional<ChannelModel> channelModel;
   std::optional<MeanGainScratch> meanGainScratch;  ///< the prediction's tree mean gains
   CellList collisionCells;
@@ -79,6 +82,7 @@ struct RunState {
   int step = 0;
   int totalSwitches = 0;
   bool completed = false;
+  const StepOverride* stepOverride = nullptr;  ///< the caller's decisions for this step (Simulation::step)
 };
 
 /// Adds the wall time of its scope to `seconds`.

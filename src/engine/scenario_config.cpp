@@ -20,8 +20,9 @@ Scenario::Scenario(config::ScenarioConfig cfg)
 
 namespace swarmtrack::config {
 
-ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>& overrides) {
-  return loadFile<ScenarioConfig>(file, overrides);
+ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>& overrides,
+                            const ExtraChoices& extra) {
+  return loadFile<ScenarioConfig>(file, overrides, extra);
 }
 
 }  // namespace swarmtrack::config

@@ -40,15 +40,24 @@ void recordTrajectory(const RunContext& c, int step) {
 }
 
 void SlotRunner::run() {
+  begin();
+  while (!over()) next();
+  end();
+}
+
+void SlotRunner::begin() {
   s_.energy->beginSlot();
   const std::vector<SlotGeometry> geometry = predict();
-  std::vector<SlotRecord> records = planPower(geometry);
-  SlotTotals totals;
-  for (int y = 0; y < c_.settings.subslots && s_.step < c_.settings.maxSteps && !s_.completed; ++y) {
-    executeStep(y, totals);
-  }
+  records_ = planPower(geometry);
+}
+
+void SlotRunner::next() { executeStep(y_++, totals_); }
+
+bool SlotRunner::over() const { return y_ >= c_.settings.subslots || s_.step >= c_.settings.maxSteps || s_.completed; }
+
+void SlotRunner::end() {
   c_.cache.finishSlot(s_.planner, c_.streams.planner);
-  adaptGains(totals, records);
+  adaptGains(totals_, records_);
   if (c_.options.progress) c_.options.progress(s_.step, c_.settings.maxSteps);
 }
 
@@ -104,11 +113,15 @@ std::vector<SlotRecord> SlotRunner::planPower(const std::vector<SlotGeometry>& g
   ScopedSeconds timer(c_.result.phases.powerPlan);
   std::vector<SlotRecord> records(static_cast<std::size_t>(set.channels));
   s_.planned.assign(static_cast<std::size_t>(set.channels), 0);
+  s_.member.assign(static_cast<std::size_t>(set.uavs), -1);
+  s_.memberChannel = s_.channel;
   for (int c = 0; c < set.channels; ++c) {
     const auto k = static_cast<std::size_t>(c);
     std::vector<double> energies;
     for (int i = 0; i < set.uavs; ++i) {
-      if (!set.channel.perSubswarm || s_.channel[i] == c) energies.push_back(s_.energy->energies()[i]);
+      if (set.channel.perSubswarm && s_.channel[i] != c) continue;
+      s_.member[i] = static_cast<int>(energies.size());
+      energies.push_back(s_.energy->energies()[i]);
     }
     records[k].slot = slot_;
     records[k].channel = c;
@@ -169,7 +182,11 @@ void SlotRunner::transmit(int y, StepRecord& record) {
     }
   }
   ScopedSeconds timer(c_.result.phases.channel);
-  for (int i = 0; i < c_.settings.uavs; ++i) s_.power[i] = transmitPower(i, y);
+  if (s_.stepOverride != nullptr && s_.stepOverride->powers) {
+    s_.power = *s_.stepOverride->powers;
+  } else {
+    for (int i = 0; i < c_.settings.uavs; ++i) s_.power[i] = transmitPower(i, y);
+  }
   s_.channelModel->evaluateWithReceivers(s_.world.uavs, s_.world.jammers, s_.power, s_.channel, c_.streams.fading,
                                          s_.links);
   s_.interferenceUav = s_.links.interferenceUav;
@@ -187,8 +204,9 @@ double SlotRunner::transmitPower(int i, int y) const {
   const double ownGain =
       params.nakagamiOmega *
       pathGainFromSquared((s_.world.uavs.row(i) - s_.world.uavs.row(j)).squaredNorm(), params.alpha, params.dRef);
-  return s_.policies[channel]->transmitPower(y, s_.energy->energies()[i], ownGain, s_.interferenceUav[i],
-                                             s_.jamming[i]);
+  const int member = !params.perSubswarm || s_.channel[i] == s_.memberChannel[i] ? s_.member[i] : -1;
+  return s_.policies[channel]->transmitPowerOf(member, y, s_.energy->energies()[i], ownGain, s_.interferenceUav[i],
+                                               s_.jamming[i]);
 }
 
 // Perfect information: every UAV knows its target. stale_on_outage: a UAV
@@ -228,7 +246,10 @@ void SlotRunner::spendEnergy(StepRecord& record) {
 
 // The predicted move when its inputs are the predicted ones, else a live one.
 void SlotRunner::moveUavs(int y, StepRecord& record) {
-  if (c_.cache.matches(y, s_.estimates, s_.world.jammers, s_.goalVelocities)) {
+  if (s_.stepOverride != nullptr && s_.stepOverride->moves) {
+    c_.cache.leave(*s_.planner, c_.streams.planner);
+    s_.world.uavs = *s_.stepOverride->moves;
+  } else if (c_.cache.matches(y, s_.estimates, s_.world.jammers, s_.goalVelocities)) {
     s_.world.uavs = c_.cache.predictedPositionsAfter(y);
     record.safetyChanges = c_.cache.predictedSafetyChanges(y);
     c_.cache.take();

@@ -25,6 +25,7 @@ struct RunContext {
   RunState& state;
   PredictionCache& cache;
   RunResult& result;
+  const UserVariants* variants = nullptr;  ///< the engine's user variants (none: null)
 };
 
 class SlotRunner {
@@ -34,6 +35,19 @@ class SlotRunner {
   /// Runs the slot: predict, plan power, execute until the slot ends, the run
   /// completes or max_steps is reached, then adapt the gains.
   void run();
+
+  // The same slot in pieces (Simulation steps it): begin(), then next() until
+  // over(), then end().
+  /// Predicts the slot and plans its power.
+  void begin();
+  /// Executes the slot's next step.
+  void next();
+  /// The slot has ended, the run completed or max_steps is reached.
+  [[nodiscard]] bool over() const;
+  /// Adapts the gains and records the slot.
+  void end();
+  /// This slot's power reports (one per channel; the adaptation fields are set by end()).
+  [[nodiscard]] const std::vector<SlotRecord>& records() const { return records_; }
 
  private:
   /// Slot sums for eq. (31).
@@ -66,9 +80,18 @@ class SlotRunner {
   RunContext c_;
   RunState& s_;
   int slot_;
+  int y_ = 0;  ///< the next step's sub-slot
+  std::vector<SlotRecord> records_;
+  SlotTotals totals_;
 };
 
 /// Records the UAVs' and targets' positions at `step` (when the run records trajectories).
 void recordTrajectory(const RunContext& c, int step);
+
+/// Algorithm 4 step 1: the initial association, energies, planner state and
+/// the jamming measured before anyone transmits (engine.cpp).
+void startRun(const RunContext& c);
+/// The run's means over the steps recorded so far into `result.summary` (engine.cpp).
+void summarize(const RunState& s, int maxSteps, int uavs, RunResult& result);
 
 }  // namespace swarmtrack::engine_detail

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -135,18 +136,35 @@ struct RunOptions {
   std::function<void(int, int, const SlotGeometry&, const std::vector<double>&, const SlotReport&)> onSlotPlanned;
 };
 
+class Simulation;
+
+/// Variants a caller adds for its own runs, under names the config then
+/// accepts (the Python module's registered ones): the library keeps no
+/// global list. A power policy made here is one instance per channel per run.
+struct UserVariants {
+  using PowerPolicyFactory =
+      std::function<std::unique_ptr<PowerPolicy>(const config::PowerConfig&, const config::ChannelConfig&)>;
+  std::map<std::string, PowerPolicyFactory, std::less<>> powerPolicies;
+
+  /// The names for the config reader (`power.policy`: the power policies').
+  [[nodiscard]] config::ExtraChoices choices() const;
+};
+
 /// Runs scenarios. Immutable after construction; `run` may be called from
 /// several threads at once (each run owns its state and its streams).
 class Engine {
  public:
-  explicit Engine(Scenario scenario);
+  /// `variants`: the user variants the scenario may name (kept alive by the engine).
+  explicit Engine(Scenario scenario, std::shared_ptr<const UserVariants> variants = nullptr);
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
   [[nodiscard]] RunResult run(const RunOptions& options) const;
 
  private:
+  friend class Simulation;  // a run, step by step (simulation.hpp)
   Scenario scenario_;
   std::unique_ptr<Clusterer> clusterer_;
   std::unique_ptr<Planner> planner_;
+  std::shared_ptr<const UserVariants> variants_;
 };
 
 }  // namespace swarmtrack

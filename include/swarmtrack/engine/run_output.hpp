@@ -12,6 +12,10 @@ nlohmann::json summaryToJson(const RunSummary& summary);
 /// The summary back from JSON (sweeps resume from finished runs).
 RunSummary summaryFromJson(const nlohmann::json& json);
 
+/// summary.json's content: the summary, safety_changes (with the safety
+/// layer) and the slots' notes.
+nlohmann::json runSummaryJson(const RunResult& result);
+
 /// Writes summary.json, steps.csv, slots.csv, associations.csv and, when
 /// recorded, trajectories.csv and targets.csv to `directory`. Everything in
 /// these files is a function of (scenario, seed): wall time goes to

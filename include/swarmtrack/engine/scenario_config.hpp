@@ -4,6 +4,7 @@
 #include "swarmtrack/association/config.hpp"
 #include "swarmtrack/channel/config.hpp"
 #include "swarmtrack/engine/config.hpp"
+#include "swarmtrack/engine/env_config.hpp"
 #include "swarmtrack/planning/config.hpp"
 #include "swarmtrack/power/config.hpp"
 #include "swarmtrack/world/config.hpp"
@@ -24,6 +25,7 @@ struct ScenarioConfig {
   PlanningConfig planning;
   PowerConfig power;
   EngineConfig engine;
+  EnvConfig env;  ///< swarmtrack.env only (Python)
 
   template <class A>
   void visit(A& a) {
@@ -36,6 +38,7 @@ struct ScenarioConfig {
     a.field("planning", planning, "");
     a.field("power", power, "");
     a.field("engine", engine, "");
+    a.field("env", env, "");
   }
   void validate(const Scope& scope) const {
     const double speed = world.step_length / time.stepDuration();
@@ -52,7 +55,9 @@ struct ScenarioConfig {
 };
 
 /// Reads and validates a scenario file (with the files its `base:` names)
-/// and the overrides over it, in order. Throws ConfigError.
-ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>& overrides = {});
+/// and the overrides over it, in order; `extra`: names a choice accepts
+/// beyond its registry's (user variants). Throws ConfigError.
+ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>& overrides = {},
+                            const ExtraChoices& extra = {});
 
 }  // namespace swarmtrack::config

@@ -2,8 +2,8 @@
 // Power control (SPEC §5, Algorithm 3): one interface per family.
 
 #include "swarmtrack/channel/config.hpp"
-#include "swarmtrack/power/config.hpp"
 #include "swarmtrack/core/registry.hpp"
+#include "swarmtrack/power/config.hpp"
 
 #include <memory>
 #include <string>
@@ -52,6 +52,14 @@ class PowerPolicy {
   /// subtracting an estimate of it. Clipped to [0, min(p_max, e/dt)].
   [[nodiscard]] virtual double transmitPower(int subslot, double energy, double linkGain, double interferenceUav,
                                              double jamming) const = 0;
+  /// The same for the channel's UAV `member`: its rank among the channel's
+  /// UAVs at the slot start, the order of planSlot's `energies` (-1: a UAV
+  /// that joined the channel since). The engine calls this one; the built-in
+  /// variants ignore the rank, a per-UAV table (a Python policy) uses it.
+  [[nodiscard]] virtual double transmitPowerOf(int /*member*/, int subslot, double energy, double linkGain,
+                                               double interferenceUav, double jamming) const {
+    return transmitPower(subslot, energy, linkGain, interferenceUav, jamming);
+  }
 };
 
 /// The power policies by the name `power.policy` uses, each with its line for

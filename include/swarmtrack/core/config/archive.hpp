@@ -146,10 +146,16 @@ struct Source {
 /// document layered from several files and flags, which part came from where
 /// (by field path; the longest enclosing path that has an entry decides, and
 /// `file` is the source of everything else).
+/// Names a registry choice accepts beyond its registry's, by field path
+/// (`power.policy`): the variants a caller added for its own runs (the Python
+/// module's registered ones; the library keeps no global list).
+using ExtraChoices = std::map<std::string, std::vector<std::string>, std::less<>>;
+
 struct ReadContext {
   std::string file;
   std::map<std::string, YAML::Mark> marks;
   std::map<std::string, Source> sources;
+  ExtraChoices extraChoices;
 
   /// "FILE:LINE", "FILE" or the flag, for the field at `path` found at `mark`.
   [[nodiscard]] std::string where(const std::string& path, const YAML::Mark& mark) const;
@@ -342,8 +348,8 @@ YAML::Node layeredDocument(const std::string& file, const std::vector<Override>&
 /// Reads a config struct from a YAML file (with its bases) and overrides.
 /// Throws ConfigError.
 template <class T>
-T loadFile(const std::string& file, const std::vector<Override>& overrides = {}) {
-  ReadContext context{file, {}, {}};
+T loadFile(const std::string& file, const std::vector<Override>& overrides = {}, const ExtraChoices& extra = {}) {
+  ReadContext context{file, {}, {}, extra};
   YAML::Node root = layeredDocument(file, overrides, context);
   T value{};
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
@@ -353,14 +359,14 @@ T loadFile(const std::string& file, const std::vector<Override>& overrides = {})
 
 /// Reads a config struct from YAML text (`name` stands in for the file name).
 template <class T>
-T loadString(const std::string& text, const std::string& name = "<string>") {
+T loadString(const std::string& text, const std::string& name = "<string>", const ExtraChoices& extra = {}) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& error) {
     throw ConfigError(name + ":" + std::to_string(error.mark.line + 1) + ": YAML syntax error: " + error.msg);
   }
-  ReadContext context{name, {}, {}};
+  ReadContext context{name, {}, {}, extra};
   T value{};
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   YamlReader::readStruct(root, "", context, value);
