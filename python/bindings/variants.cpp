@@ -52,7 +52,8 @@ class PythonPowerPolicy final : public PowerPolicy {
     slot["jammers"] = geometry.jammers;
     slot["step_duration"] = geometry.stepDuration;
     slot["p_max"] = pMax_;
-    const py::object result = (*fn_)(py::module_::import("types").attr("SimpleNamespace")(**slot));
+    if (!namespace_) namespace_ = shared(py::module_::import("types").attr("SimpleNamespace"));
+    const py::object result = (*fn_)((*namespace_)(**slot));
     store(result);
     SlotReport report;
     report.note = "";
@@ -88,11 +89,16 @@ class PythonPowerPolicy final : public PowerPolicy {
                      .cast<std::string>()
                : std::string("no array")));
     }
-    table_.resize(static_cast<std::size_t>(subslots_) * static_cast<std::size_t>(members_));
+    const auto size = static_cast<std::size_t>(subslots_) * static_cast<std::size_t>(members_);
+    table_.resize(size);
+    const double* source = powers.data();  // C order: row y holds the channel's UAVs
+    if (full) {
+      std::copy(source, source + size, table_.begin());
+      return;
+    }
     for (int y = 0; y < subslots_; ++y) {
-      for (int k = 0; k < members_; ++k) {
-        table_[static_cast<std::size_t>(y * members_ + k)] = full ? powers.at(y, k) : powers.at(y);
-      }
+      const auto first = table_.begin() + static_cast<std::ptrdiff_t>(y) * members_;
+      std::fill(first, first + members_, source[y]);
     }
   }
 
@@ -103,6 +109,7 @@ class PythonPowerPolicy final : public PowerPolicy {
   int subslots_ = 0;
   int members_ = 0;
   std::vector<double> table_;
+  std::shared_ptr<py::object> namespace_;  ///< types.SimpleNamespace
 };
 
 void registerPowerPolicy(PyVariants& v, const std::string& name, py::object fn) {
