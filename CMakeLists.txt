@@ -109,3 +109,40 @@ endif()
 
 # The vector-maths kernels only: fast-math is what makes glibc declare its SIMD log.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/vector_math.cpp ${PROJECT_SOURCE_DIR}/src/channel/gain_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-ffp-contract=fast")
+
+# The browser viewer of `swarmtrack view` (viewer/, docs/viewer.md): `npm ci`
+# into the build tree (node_modules never sits in the source tree), then
+# esbuild bundles three.js and the viewer into one script next to the CLI,
+# which inlines it into every HTML page it writes.
+option(SWARMTRACK_BUILD_VIEWER "Build the browser viewer for `swarmtrack view` (needs node and npm)" ON)
+if(SWARMTRACK_BUILD_VIEWER)
+  find_program(SWARMTRACK_NPM npm)
+  find_program(SWARMTRACK_NODE node)
+  if(NOT SWARMTRACK_NPM OR NOT SWARMTRACK_NODE)
+    message(FATAL_ERROR "swarmtrack: the browser viewer needs node and npm (scripts/install-deps.sh installs them); "
+                        "configure with -DSWARMTRACK_BUILD_VIEWER=OFF to build without `swarmtrack view`")
+  endif()
+  set(SWARMTRACK_VIEWER_NPM_DIR ${CMAKE_BINARY_DIR}/viewer-npm)
+  set(SWARMTRACK_VIEWER_MODULES ${SWARMTRACK_VIEWER_NPM_DIR}/node_modules)
+  set(SWARMTRACK_VIEWER_BUNDLE ${CMAKE_BINARY_DIR}/swarmtrack-viewer.js)
+  file(MAKE_DIRECTORY ${SWARMTRACK_VIEWER_NPM_DIR})
+  add_custom_command(OUTPUT ${SWARMTRACK_VIEWER_MODULES}/.swarmtrack-stamp
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/viewer/package.json
+            ${PROJECT_SOURCE_DIR}/viewer/package-lock.json ${SWARMTRACK_VIEWER_NPM_DIR}/
+    COMMAND ${SWARMTRACK_NPM} ci --no-audit --no-fund --loglevel=error
+    COMMAND ${CMAKE_COMMAND} -E touch ${SWARMTRACK_VIEWER_MODULES}/.swarmtrack-stamp
+    WORKING_DIRECTORY ${SWARMTRACK_VIEWER_NPM_DIR}
+    DEPENDS ${PROJECT_SOURCE_DIR}/viewer/package.json ${PROJECT_SOURCE_DIR}/viewer/package-lock.json
+    COMMENT "viewer: npm ci (three, esbuild, playwright-core) into the build tree")
+  file(GLOB SWARMTRACK_VIEWER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/viewer/src/*.js)
+  # NODE_PATH lets esbuild resolve `three` from the build tree's node_modules.
+  add_custom_command(OUTPUT ${SWARMTRACK_VIEWER_BUNDLE}
+    COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${SWARMTRACK_VIEWER_MODULES}
+            ${SWARMTRACK_VIEWER_MODULES}/.bin/esbuild ${PROJECT_SOURCE_DIR}/viewer/src/main.js
+            --bundle --minify --format=iife --target=es2020 --legal-comments=none --log-level=warning
+            --outfile=${SWARMTRACK_VIEWER_BUNDLE}
+    DEPENDS ${SWARMTRACK_VIEWER_MODULES}/.swarmtrack-stamp ${SWARMTRACK_VIEWER_SOURCES}
+    COMMENT "viewer: esbuild bundle -> swarmtrack-viewer.js")
+  add_custom_target(swarmtrack_viewer ALL DEPENDS ${SWARMTRACK_VIEWER_BUNDLE})
+  add_dependencies(swarmtrack swarmtrack_viewer)
+endif()

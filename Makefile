@@ -7,7 +7,7 @@ ASAN    := build/asan
 PYTHON  := /usr/bin/python3
 DEMO_OUT ?= results/demo
 
-.PHONY: all deps build build-asan demo test bench format clean
+.PHONY: all deps build build-asan demo test bench bench-viewer format clean
 
 all: build
 
@@ -37,6 +37,10 @@ test: build build-asan
 
 bench: build
 	@bash scripts/bench.sh $(RELEASE)
+
+# The browser viewer at 100, 10^4 and 10^5 UAVs: load time, size, fps (docs/viewer.md).
+bench-viewer: build
+	@bash bench/viewer_bench.sh $(RELEASE)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

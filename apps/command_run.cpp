@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "swarmtrack/engine/engine.hpp"
+#include "swarmtrack/engine/frames.hpp"
 #include "swarmtrack/engine/run_output.hpp"
 
 #include <cstdio>
@@ -12,7 +13,7 @@ namespace swarmtrack::cli {
 namespace {
 
 int runOnce(const std::string& file, const std::vector<std::string>& sets, std::optional<std::uint64_t> seedOption,
-            const std::string& out, bool quiet, bool noTrajectories) {
+            const std::string& out, bool quiet, bool noTrajectories, int frameEvery) {
   Scenario scenario(config::loadScenario(file, parseOverrides(sets)));
   const std::uint64_t seed = seedOption.value_or(scenario.config.seed);
   const Engine engine(std::move(scenario));
@@ -25,10 +26,17 @@ int runOnce(const std::string& file, const std::vector<std::string>& sets, std::
       std::fflush(stderr);
     };
   }
+  // `--frames`: replay frames for `swarmtrack view` (docs/viewer.md); off, the outputs are unchanged.
+  std::optional<FrameRecorder> frames;
+  if (frameEvery > 0) {
+    frames.emplace(frameEvery);
+    options.onStep = [&frames](const StepView& view) { frames->record(view); };
+  }
   const RunResult result = engine.run(options);
   if (!quiet) std::fprintf(stderr, "\n");
   const std::filesystem::path directory(out);
   writeRun(directory, result);
+  if (frames) frames->write(directory, engine.scenario(), result.summary);
   io::writeFileAtomically(directory / "config.yaml", config::toYaml(engine.scenario().config));
 
   const auto& s = result.summary;
@@ -47,7 +55,8 @@ int runOnce(const std::string& file, const std::vector<std::string>& sets, std::
             << "  gains           k_rep " << s.finalKRep << ", k_jam " << s.finalKJam << " at the end\n"
             << "  wall time       " << s.wallSeconds << " s\n"
             << "  wrote           " << directory.string()
-            << "/{summary.json, steps.csv, slots.csv, associations.csv, trajectories.csv, targets.csv}\n";
+            << "/{summary.json, steps.csv, slots.csv, associations.csv, trajectories.csv, targets.csv"
+            << (frames ? ", frames.bin, frames.json" : "") << "}\n";
   return kExitOk;
 }
 
@@ -61,14 +70,22 @@ void addRunCommand(CLI::App& app, Invocation& invocation) {
   auto quiet = std::make_shared<bool>(false);
   auto noTrajectories = std::make_shared<bool>(false);
   auto sets = std::make_shared<std::vector<std::string>>();
+  auto recordFrames = std::make_shared<bool>(false);
+  auto frameEvery = std::make_shared<int>(1);
   command->add_option("file", *file, "scenario YAML file")->required();
   addSetOption(command, *sets);
   command->add_option("--seed", *seed, "seed (default: the file's seed)");
   command->add_option("--out", *out, "output directory")->required();
   command->add_flag("--quiet", *quiet, "no progress line");
   command->add_flag("--no-trajectories", *noTrajectories, "do not record UAV trajectories");
-  command->callback([&invocation, file, sets, seed, out, quiet, noTrajectories] {
-    invocation.run = [=] { return runOnce(*file, *sets, *seed, *out, *quiet, *noTrajectories); };
+  command->add_flag("--frames", *recordFrames,
+                    "also write replay frames (frames.bin, frames.json) for `swarmtrack view`");
+  command->add_option("--frame-every", *frameEvery, "with --frames: keep every N-th step (and the first and last)")
+      ->check(CLI::PositiveNumber);
+  command->callback([&invocation, file, sets, seed, out, quiet, noTrajectories, recordFrames, frameEvery] {
+    invocation.run = [=] {
+      return runOnce(*file, *sets, *seed, *out, *quiet, *noTrajectories, *recordFrames ? *frameEvery : 0);
+    };
   });
 }
 

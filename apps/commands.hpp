@@ -42,6 +42,8 @@ void addSetOption(CLI::App* command, std::vector<std::string>& texts);
 std::vector<config::Override> parseOverrides(const std::vector<std::string>& texts);
 /// "A..B" (inclusive) or one seed; config::ConfigError naming the flag otherwise.
 std::vector<std::uint64_t> parseSeedRange(const std::string& text);
+/// `swarmtrack view RUN_DIR`: a self-contained HTML replay (docs/viewer.md).
+void addViewCommand(CLI::App& app, Invocation& invocation);
 /// `swarmtrack repro <target>`: every reproduction target of SPEC §7.
 void addReproCommand(CLI::App& app, Invocation& invocation);
 

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cli::addSweepCommand(app, invocation);
   cli::addMergeCommand(app, invocation);
   cli::addReproCommand(app, invocation);
+  cli::addViewCommand(app, invocation);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

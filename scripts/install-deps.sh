@@ -20,9 +20,18 @@ for package in "${packages[@]}"; do
     missing+=("$package")
   fi
 done
+# The browser viewer (`swarmtrack view`, docs/viewer.md): node and npm build it,
+# chromium runs its test. Checked by command, not by package: a machine with
+# another nodejs (e.g. one that ships its own npm) must not get Debian's npm,
+# which would conflict with it.
+for tool in node:nodejs npm:npm chromium:chromium; do
+  if ! command -v "${tool%%:*}" >/dev/null 2>&1; then
+    missing+=("${tool#*:}")
+  fi
+done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
+  echo "install-deps: all ${#packages[@]} packages and node, npm, chromium present"
   exit 0
 fi
 

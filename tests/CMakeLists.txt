@@ -64,3 +64,14 @@ if(NOT SWARMTRACK_SANITIZE)
     set_tests_properties(Sweep.MpiWorkerKilledMidRunThenResumedHasEveryRunOnce PROPERTIES TIMEOUT 600)
   endif()
 endif()
+
+# The browser viewer (issue 16, docs/viewer.md): a small run, its `view` page
+# and a `--compare` page, driven in Debian's chromium (software WebGL) by
+# playwright-core from the build tree's node_modules; screenshots go to
+# viewer-test/screenshots in the build folder. Release only (about 15 s).
+if(SWARMTRACK_BUILD_VIEWER AND NOT SWARMTRACK_SANITIZE)
+  add_test(NAME Viewer.HeadlessChromiumAcceptance
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/viewer_test.sh $<TARGET_FILE:swarmtrack> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/viewer-test ${SWARMTRACK_VIEWER_MODULES})
+  set_tests_properties(Viewer.HeadlessChromiumAcceptance PROPERTIES TIMEOUT 120)
+endif()

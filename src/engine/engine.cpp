@@ -94,6 +94,7 @@ void startRun(const RunContext& c) {
   s.interferenceUav = s.links.interferenceUav;
   s.jamming = s.links.jamming;
   engine_detail::recordTrajectory(c, 0);
+  engine_detail::reportStep(c);
 }
 
 // Run means over the recorded steps (SINR over the steps where some link transmits).

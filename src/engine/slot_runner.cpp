@@ -39,6 +39,25 @@ void recordTrajectory(const RunContext& c, int step) {
   }
 }
 
+void reportStep(const RunContext& c) {
+  if (!c.options.onStep) return;
+  const RunState& s = c.state;
+  StepView view;
+  view.step = s.step;
+  view.uavs = &s.world.uavs;
+  view.targets = &s.world.targets;
+  view.jammers = &s.world.jammers;
+  view.targetOfUav = &s.association.targetOfUav;
+  view.subswarm = &s.association.subswarm;
+  view.receiver = &s.links.receiver;
+  view.power = &s.power;
+  view.sinr = &s.links.sinr;
+  view.interference = &s.links.interferenceUav;
+  view.energy = &s.energy->energies();
+  view.kRep = s.gains.kRep;
+  c.options.onStep(view);
+}
+
 void SlotRunner::run() {
   s_.energy->beginSlot();
   const std::vector<SlotGeometry> geometry = predict();
@@ -312,6 +331,7 @@ void SlotRunner::recordStep(const StepRecord& record, SlotTotals& totals) {
   if (step % c_.settings.trajectoryDecimation == 0 || s_.completed || step == c_.settings.maxSteps) {
     recordTrajectory(c_, step);
   }
+  reportStep(c_);
 }
 
 // (d) k_rep, k_jam for the next slot from the slot's average interference (eqs. 31-33).

@@ -68,6 +68,8 @@ class SlotRunner {
   int slot_;
 };
 
+/// Hands the step's state to `options.onStep` (when set).
+void reportStep(const RunContext& c);
 /// Records the UAVs' and targets' positions at `step` (when the run records trajectories).
 void recordTrajectory(const RunContext& c, int step);
 

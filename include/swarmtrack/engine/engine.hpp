@@ -119,6 +119,23 @@ struct RunResult {
   PhaseSeconds phases;       ///< wall time by phase (diagnostic, not written)
 };
 
+/// The state a step leaves behind, for a caller that records replay frames
+/// (`run --frames`). Valid only during the `onStep` call.
+struct StepView {
+  int step = 0;  ///< 0 before the first step
+  const Points* uavs = nullptr;
+  const Points* targets = nullptr;
+  const Points* jammers = nullptr;
+  const std::vector<int>* targetOfUav = nullptr;
+  const std::vector<int>* subswarm = nullptr;
+  const std::vector<Index>* receiver = nullptr;       ///< kNoIndex: no receiver
+  const std::vector<double>* power = nullptr;         ///< p_i, W
+  const std::vector<double>* sinr = nullptr;          ///< linear SINR
+  const std::vector<double>* interference = nullptr;  ///< I^U at i', W
+  const std::vector<double>* energy = nullptr;        ///< remaining energy, J
+  double kRep = 0.0;
+};
+
 struct RunOptions {
   std::uint64_t seed = 1;
   std::uint64_t run = 0;
@@ -133,6 +150,8 @@ struct RunOptions {
   /// geometry, the channel's energies at the slot start, the solver's report):
   /// experiments use it to look at a slot the engine actually solved (F6-9).
   std::function<void(int, int, const SlotGeometry&, const std::vector<double>&, const SlotReport&)> onSlotPlanned;
+  /// Called after the start (step 0) and after every step; reads only.
+  std::function<void(const StepView&)> onStep;
 };
 
 /// Runs scenarios. Immutable after construction; `run` may be called from
