@@ -10,6 +10,8 @@ option(SWARMTRACK_WERROR "Treat warnings as errors" ON)
 option(SWARMTRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SWARMTRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWARMTRACK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# `swarmtrack view` and its browser test (viewer/, docs/viewer.md); needs node and npm.
+option(SWARMTRACK_BUILD_VIEWER "Build the browser viewer for `swarmtrack view` (needs node and npm)" ON)
 # `mpirun -n K swarmtrack sweep ...` (docs/cluster.md). On when an MPI library is found.
 option(SWARMTRACK_WITH_MPI "Build the sweep's MPI backend (needs an MPI library, e.g. Debian's libopenmpi-dev)" ON)
 
@@ -114,7 +116,6 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/vector_math.cpp ${PRO
 # into the build tree (node_modules never sits in the source tree), then
 # esbuild bundles three.js and the viewer into one script next to the CLI,
 # which inlines it into every HTML page it writes.
-option(SWARMTRACK_BUILD_VIEWER "Build the browser viewer for `swarmtrack view` (needs node and npm)" ON)
 if(SWARMTRACK_BUILD_VIEWER)
   find_program(SWARMTRACK_NPM npm)
   find_program(SWARMTRACK_NODE node)

@@ -72,6 +72,6 @@ endif()
 if(SWARMTRACK_BUILD_VIEWER AND NOT SWARMTRACK_SANITIZE)
   add_test(NAME Viewer.HeadlessChromiumAcceptance
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/viewer_test.sh $<TARGET_FILE:swarmtrack> ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_BINARY_DIR}/viewer-test ${SWARMTRACK_VIEWER_MODULES})
+                   ${CMAKE_BINARY_DIR}/viewer-test ${CMAKE_BINARY_DIR}/viewer-npm/node_modules)
   set_tests_properties(Viewer.HeadlessChromiumAcceptance PROPERTIES TIMEOUT 120)
 endif()

@@ -1,7 +1,7 @@
 // swarmtrack view: the page. One RunView per embedded run (two with
 // --compare), one shared timeline, the side panel, and `window.swarmtrack`,
 // a small handle the browser tests drive.
-import { loadRun, column } from './data.js';
+import { loadRun, column, position } from './data.js';
 import { RunView } from './scene.js';
 import { TimeSeriesPanel } from './timeseries.js';
 import { modeScale, drawColourBar } from './colours.js';
@@ -243,6 +243,8 @@ function start() {
     setFrame: (i) => app.setFrame(i),
     setSpeed: (s) => { app.speedSelect.value = String(s); app.speed = s; },
     project: (view, i) => app.views[view].project(i),
+    positionOf: (view, i) => { const v = app.views[view]; return position(v.h, v.run.frames[v.frameIndex], i, [0, 0, 0]); },
+    quantum: () => { const h = runs[0].header; return Math.max(...[0, 1, 2].map((d) => (h.upper[d] - h.lower[d]) / 65535)); },
     uavs: () => runs[0].header.uavs,
     notices: () => app.views.map((v) => v.notice),
     measuredMs: () => app.views.map((v) => v.measuredMs),

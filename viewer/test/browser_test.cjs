@@ -52,6 +52,12 @@ async function canvasStats(page, selector) {
   }, selector);
 }
 
+// One mouse press and release at the button's centre (page.click may retry under load).
+async function clickButton(page, selector) {
+  const b = await (await page.$(selector)).boundingBox();
+  await page.mouse.click(b.x + b.width / 2, b.y + b.height / 2);
+}
+
 const results = [];
 function check(name, ok, detail) {
   results.push(ok);
@@ -95,16 +101,18 @@ async function single(context, file, shots, associationsCsv) {
   const cursor = await page.evaluate(() => ({ c: window.swarmtrack.cursorStep(), s: window.swarmtrack.step(), tol: window.swarmtrack.cursorTolerance() }));
   check('time-series cursor matches the slider step', Math.abs(cursor.c - cursor.s) <= cursor.tol, `cursor at step ${cursor.c}, slider step ${cursor.s} (one pixel = ${cursor.tol.toFixed(1)} steps)`);
 
-  // Play at 16x, wait, pause; the counter must move, then stay.
+  // Play at 16x until the counter moves (a loaded machine may start late), pause; the counter must then stay.
   await page.evaluate(() => { window.swarmtrack.setFrame(0); window.swarmtrack.setSpeed(16); });
-  await page.click('#st-play');
-  await page.waitForTimeout(1500);
-  await page.click('#st-play');
+  await clickButton(page, '#st-play');
+  const moved = await page.waitForFunction(() => window.swarmtrack.step() > 0, null, { timeout: 10000 }).then(() => true, () => false);
+  await page.waitForTimeout(300);
+  await clickButton(page, '#st-play');
+  const stopped = await page.waitForFunction(() => !window.swarmtrack.app.playing, null, { timeout: 5000 }).then(() => true, () => false);
   const paused = await page.evaluate(() => window.swarmtrack.step());
   await page.waitForTimeout(600);
   const later = await page.evaluate(() => window.swarmtrack.step());
-  check('play moves the step counter', paused > 0, `after 1.5 s at 16x: step ${paused}`);
-  check('pause stops it', later === paused, `0.6 s after pause: step ${later} (was ${paused})`);
+  check('play moves the step counter', moved && paused > 0, `playing at 16x: step ${paused} when paused`);
+  check('pause stops it', stopped && later === paused, `0.6 s after pause: step ${later} (was ${paused})`);
   const before = await page.evaluate(() => window.swarmtrack.frameIndex());
   await page.keyboard.press('ArrowRight');
   const stepped = await page.evaluate(() => window.swarmtrack.frameIndex());
@@ -117,6 +125,17 @@ async function single(context, file, shots, associationsCsv) {
   const info = await page.evaluate(() => { const e = document.getElementById('st-info-0'); return { hidden: e.hidden, text: e.textContent }; });
   await page.screenshot({ path: path.join(shots, 'view-click.png') });
   check('click on a UAV shows its id', !info.hidden && info.text.startsWith(`UAV ${target.uav}\n`), `clicked UAV ${target.uav} at (${target.at.x.toFixed(0)}, ${target.at.y.toFixed(0)}): "${info.text.split('\n')[0]}"`);
+  // Decoded positions against trajectories.csv (the run's own output) at the last frame's step.
+  const lastStep = await page.evaluate((f) => { window.swarmtrack.setFrame(f); return window.swarmtrack.step(); }, last);
+  const rows = fs.readFileSync(path.join(path.dirname(associationsCsv), 'trajectories.csv'), 'utf8').trim().split('\n').slice(1)
+    .map((l) => l.split(',').map(Number)).filter((r) => r[0] === lastStep);
+  const worst = await page.evaluate((rs) => Math.max(...rs.map((r) => {
+    const p = window.swarmtrack.positionOf(0, r[1]);
+    return Math.max(Math.abs(p[0] - r[2]), Math.abs(p[1] - r[3]), Math.abs(p[2] - r[4]));
+  })), rows);
+  const quantum = await page.evaluate(() => window.swarmtrack.quantum());
+  check('decoded positions match trajectories.csv', rows.length > 0 && worst <= quantum, `${rows.length} UAVs at step ${lastStep}: worst error ${worst.toFixed(4)} m, quantisation step ${quantum.toFixed(4)} m`);
+  await page.evaluate(() => window.swarmtrack.setFrame(0));
   const events = await page.evaluate(() => document.querySelectorAll('#st-timeline .st-mark').length);
   const csv = fs.readFileSync(associationsCsv, 'utf8').trim().split('\n').slice(1).filter((l) => !l.endsWith(',1'));
   check('re-association markers on the timeline', events === csv.length, `${events} markers, ${csv.length} re-associations in associations.csv`);
@@ -129,13 +148,13 @@ async function compare(context, file, shots) {
   const canvases = await page.$$eval('.st-canvas', (cs) => cs.length);
   check('compare page has two canvases', canvases === 2, `${canvases} canvases`);
   await page.evaluate(() => window.swarmtrack.setSpeed(4));
-  await page.click('#st-play');
+  await clickButton(page, '#st-play');
   const seen = [];
   for (let k = 0; k < 6; ++k) {
     await page.waitForTimeout(200);
     seen.push(await page.evaluate(() => window.swarmtrack.counters()));
   }
-  await page.click('#st-play');
+  await clickButton(page, '#st-play');
   await page.screenshot({ path: path.join(shots, 'compare.png') });
   const equal = seen.every(([a, b]) => a === b);
   const moved = seen[seen.length - 1][0] > seen[0][0] || seen[0][0] > 0;
