@@ -95,7 +95,8 @@ export class RunView {
     this.jammerSpheres = [];
     const targetGeometry = new THREE.OctahedronGeometry(r * 2.2);
     const jammerGeometry = new THREE.TetrahedronGeometry(r * 2);
-    const sphereGeometry = new THREE.SphereGeometry(1, 24, 16);
+    // Hundreds of jammers at large N: coarser spheres (the rasteriser may be software).
+    const sphereGeometry = this.h.jammers > 50 ? new THREE.SphereGeometry(1, 10, 6) : new THREE.SphereGeometry(1, 24, 16);
     for (let k = 0; k < this.h.targets; ++k) {
       const colour = paletteColour(k);
       const t = new THREE.Mesh(targetGeometry, new THREE.MeshLambertMaterial({ color: colour, emissive: colour, emissiveIntensity: 0.4 }));
@@ -119,7 +120,8 @@ export class RunView {
 
   buildUavs() {
     const r = this.extent() / 200;
-    const geometry = this.n > 20000 ? new THREE.OctahedronGeometry(r) : new THREE.SphereGeometry(r, 10, 8);
+    // Software WebGL fills triangles on the CPU: 8 per UAV from 1000 UAVs on, 160 below.
+    const geometry = this.n >= 1000 ? new THREE.OctahedronGeometry(r) : new THREE.SphereGeometry(r, 10, 8);
     this.uavMesh = new THREE.InstancedMesh(geometry, new THREE.MeshLambertMaterial({ color: 0xffffff }), this.n);
     this.uavMesh.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
     this.uavMesh.setColorAt(0, new THREE.Color(1, 1, 1));
