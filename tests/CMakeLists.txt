@@ -73,3 +73,14 @@ if(SWARMTRACK_HAVE_PYTHON)
   set_tests_properties(Python.Pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SWARMTRACK_CLI=$<TARGET_FILE:swarmtrack>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# The browser viewer (issue 16, docs/viewer.md): a small run, its `view` page
+# and a `--compare` page, driven in Debian's chromium (software WebGL) by
+# playwright-core from the build tree's node_modules; screenshots go to
+# viewer-test/screenshots in the build folder. Release only (about 15 s).
+if(SWARMTRACK_BUILD_VIEWER AND NOT SWARMTRACK_SANITIZE)
+  add_test(NAME Viewer.HeadlessChromiumAcceptance
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/viewer_test.sh $<TARGET_FILE:swarmtrack> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/viewer-test ${CMAKE_BINARY_DIR}/viewer-npm/node_modules)
+  set_tests_properties(Viewer.HeadlessChromiumAcceptance PROPERTIES TIMEOUT 120)
+endif()

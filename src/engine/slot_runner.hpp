@@ -85,6 +85,8 @@ class SlotRunner {
   SlotTotals totals_;
 };
 
+/// Hands the step's state to `options.onStep` (when set).
+void reportStep(const RunContext& c);
 /// Records the UAVs' and targets' positions at `step` (when the run records trajectories).
 void recordTrajectory(const RunContext& c, int step);
 
