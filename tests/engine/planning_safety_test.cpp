@@ -42,11 +42,15 @@ TEST(PlanningSafety, PaperLiteralPlannerStillEntersTheTowerInSeed12) {
   makePaperLiteral(scenario.planning);
   const RunSummary literal = run(scenario, 12).summary;
   EXPECT_GT(literal.collisionsUavObstacle, 0);
-  // UAVs 21, 35 and 37, 11 steps each. (Without optimisation, as under the
-  // sanitizers, the vector kernels round differently and this chaotic run
-  // takes another path: only "enters" is asserted there.)
-  if (!swarmtrack::testing::kSanitized) {
+  // The exact count of this chaotic run depends on how the vector kernels
+  // round: their avx512f and avx2 clones sum in different orders, and without
+  // optimisation (the sanitizers) they round differently again, so only
+  // "enters" is asserted there. With AVX-512: UAVs 21, 35 and 37, 11 steps
+  // each; with AVX2 only (measured on an AMD EPYC): 38.
+  if (!swarmtrack::testing::kSanitized && __builtin_cpu_supports("avx512f")) {
     EXPECT_EQ(literal.collisionsUavObstacle, 33);
+  } else if (!swarmtrack::testing::kSanitized && __builtin_cpu_supports("avx2")) {
+    EXPECT_EQ(literal.collisionsUavObstacle, 38);
   }
   EXPECT_EQ(literal.safetyChanges, 0);
 }
