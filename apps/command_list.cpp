@@ -4,6 +4,7 @@
 #include "swarmtrack/association/clusterer.hpp"
 #include "swarmtrack/planning/planner.hpp"
 #include "swarmtrack/power/power_policy.hpp"
+#include "swarmtrack/world/motion.hpp"
 
 #include <cstdio>
 
@@ -29,6 +30,8 @@ void addListCommand(CLI::App& app, Invocation& invocation) {
       printFamily("clusterers", "association.clusterer", clustererRegistry().entries());
       printFamily("planners", "planning.planner", plannerRegistry().entries());
       printFamily("power policies", "power.policy", powerPolicyRegistry().entries());
+      printFamily("target motions", "world.target.motion", targetMotionRegistry().entries());
+      printFamily("jammer motions", "world.jammer.motion", jammerMotionRegistry().entries());
       return kExitOk;
     };
   });

@@ -24,7 +24,8 @@ int runScenario(const std::string& file, const std::vector<std::string>& sets, s
 
   // Snapshot at the uniform power min(p_max, e0/T), everyone on one label
   // (sub-swarm labels come from association, which the snapshot does not run).
-  const ChannelParams params = ChannelParams::fromConfig(scenario.config.channel);
+  ChannelParams params = ChannelParams::fromConfig(scenario.config.channel);
+  params.meanRepresentative = scenario.config.power.representative_gain == config::RepresentativeGain::kMean;
   const auto n = static_cast<std::size_t>(state.uavs.rows());
   const double power = std::min(params.pMax, scenario.config.power.energy_max / scenario.config.time.slot_duration);
   const std::vector<double> powers(n, power);

@@ -35,6 +35,8 @@ constexpr std::array<TargetSpec, 7> kTargets = {{{"table3", "table3.md", false, 
                                                  {"fig3", "report.md", true, 0},
                                                  {"fig4", "report.md", true, 0},
                                                  {"fig10-11", "report.md", true, 0}}};
+// --with-study: issue 17's designed experiment, after the reproduction.
+constexpr TargetSpec kStudy{"study", "report.md", true, 0};
 
 std::string selfPath() {
   std::array<char, 4096> buffer{};
@@ -105,6 +107,7 @@ Result compute(const Options& options) {
   const std::string self = selfPath();
   const auto start = std::chrono::steady_clock::now();
   for (const auto& target : kTargets) result.sections.push_back(runTarget(self, target, options.common));
+  if (options.withStudy) result.sections.push_back(runTarget(self, kStudy, options.common));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string git = "git -C " + shellQuote(SWARMTRACK_SOURCE_DIR);
   result.commit = outputOf(git + " rev-parse --short HEAD 2>/dev/null");
@@ -179,6 +182,8 @@ Target target() {
             auto options = std::make_shared<Options>();
             addCommonOptions(command, options->common, "results/repro");
             command.add_option("--report", options->report, "where to write the report")->capture_default_str();
+            command.add_flag("--with-study", options->withStudy,
+                             "also run `repro study` (where each claim holds) and add its section");
             return Run([options] { run(*options); });
           }};
 }

@@ -16,6 +16,7 @@ namespace swarmtrack::experiments::all {
 struct Options {
   CommonOptions common;  ///< passed on to the engine-based targets; --out holds every target's folder
   std::string report = SWARMTRACK_SOURCE_DIR "/docs/results.md";
+  bool withStudy = false;  ///< --with-study: also `repro study` (its section last; ~1000+ runs per approach)
 };
 
 /// One target's part of the report.

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <span>
 
 namespace swarmtrack::experiments::fig10_11 {
 
@@ -90,7 +91,8 @@ Result compute(const CommonOptions& options) {
   result.firstSeed = options.seed;
   result.seeds = options.runs > 0 ? options.runs : (options.quick ? 2 : 100);
   result.offsetSeeds = options.quick ? 1 : std::max(10, result.seeds / 5);
-  for (const auto& plan : config::kChannelPlanNames) {
+  // The paper's two plans (k_channels is the study's: experiments/study.cpp).
+  for (const auto& plan : std::span(config::kChannelPlanNames).first(2)) {
     result.plans.push_back(sweepInto(plan.name, plan.name, approachScenarios(plan.value, options.quick),
                                      seedRange(options.seed, result.seeds), options));
   }

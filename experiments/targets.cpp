@@ -7,14 +7,15 @@
 #include "fig5.hpp"
 #include "fig6_9.hpp"
 #include "scale.hpp"
+#include "study.hpp"
 #include "table3.hpp"
 #include "target.hpp"
 
 namespace swarmtrack::experiments {
 
 std::vector<Target> targets() {
-  return {table3::target(),   fig3::target(),  fig4::target(),  fig5::target(), fig6_9::target(),
-          fig10_11::target(), fig13::target(), scale::target(), all::target()};
+  return {table3::target(),   fig3::target(),  fig4::target(),  fig5::target(),  fig6_9::target(),
+          fig10_11::target(), fig13::target(), scale::target(), study::target(), all::target()};
 }
 
 }  // namespace swarmtrack::experiments

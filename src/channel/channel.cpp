@@ -22,7 +22,9 @@ ChannelParams ChannelParams::fromConfig(const config::ChannelConfig& channel) {
   params.sinrThreshold = channel.sinrThresholdLinear();
   params.pMax = channel.p_max;
   params.jammerPower = channel.jammer_power;
-  params.perSubswarm = channel.plan == config::ChannelPlan::kPerSubswarm;
+  params.perSubswarm = channel.plan != config::ChannelPlan::kShared;
+  params.kChannels = channel.plan == config::ChannelPlan::kKChannels ? channel.channels : 0;
+  params.spatialColouring = channel.colouring == config::ChannelColouring::kSpatial;
   params.interference = channel.interference;
   params.treeAbove = channel.tree_above;
   params.nearCells = channel.near_cells;
@@ -44,12 +46,59 @@ void LinkState::resize(std::size_t n) {
   sinr.assign(n, 0.0);
 }
 
-int channelCount(const ChannelParams& params, int subswarms) { return params.perSubswarm ? subswarms : 1; }
+int channelCount(const ChannelParams& params, int subswarms) {
+  if (!params.perSubswarm) return 1;
+  return params.kChannels > 0 ? std::min(params.kChannels, subswarms) : subswarms;
+}
 
-std::vector<int> channelLabels(const ChannelParams& params, std::span<const int> subswarm, std::size_t uavCount) {
+std::vector<int> channelLabels(const ChannelParams& params, std::span<const int> subswarm, std::size_t uavCount,
+                               const Points* uavs) {
   if (!params.perSubswarm) return std::vector<int>(uavCount, 0);
-  SWARMTRACK_CHECK(subswarm.size() == uavCount, "channel plan per_subswarm needs a sub-swarm label for every UAV");
-  return std::vector<int>(subswarm.begin(), subswarm.end());
+  SWARMTRACK_CHECK(subswarm.size() == uavCount, "a channel plan per sub-swarm needs a sub-swarm label for every UAV");
+  std::vector<int> labels(subswarm.begin(), subswarm.end());
+  if (params.kChannels <= 0) return labels;
+  const int groups = labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1;
+  const std::vector<int> colour = params.spatialColouring && uavs != nullptr
+                                      ? spatialColours(*uavs, labels, groups, params.kChannels)
+                                      : roundRobinColours(groups, params.kChannels);
+  for (int& label : labels) label = colour[static_cast<std::size_t>(label)];
+  return labels;
+}
+
+std::vector<int> roundRobinColours(int groups, int channels) {
+  std::vector<int> colour(static_cast<std::size_t>(std::max(groups, 0)));
+  for (int g = 0; g < groups; ++g) colour[static_cast<std::size_t>(g)] = g % channels;
+  return colour;
+}
+
+std::vector<int> spatialColours(const Points& uavs, std::span<const int> group, int groups, int channels) {
+  // Centroid of each group, then group by group (in label order): the channel
+  // whose nearest already coloured centroid is farthest; an unused channel
+  // first (lowest first), so K >= groups gives every group its own.
+  Points centroid = Points::Zero(groups, 3);
+  std::vector<int> members(static_cast<std::size_t>(groups), 0);
+  for (std::size_t i = 0; i < group.size(); ++i) {
+    centroid.row(group[i]) += uavs.row(static_cast<Eigen::Index>(i));
+    ++members[static_cast<std::size_t>(group[i])];
+  }
+  for (int g = 0; g < groups; ++g)
+    centroid.row(g) /= static_cast<double>(std::max(1, members[static_cast<std::size_t>(g)]));
+  std::vector<int> colour(static_cast<std::size_t>(groups), 0);
+  for (int g = 0; g < groups; ++g) {
+    double best = -1.0;
+    for (int c = 0; c < channels; ++c) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int h = 0; h < g; ++h) {
+        if (colour[static_cast<std::size_t>(h)] == c)
+          nearest = std::min(nearest, (centroid.row(g) - centroid.row(h)).norm());
+      }
+      if (nearest > best) {
+        best = nearest;
+        colour[static_cast<std::size_t>(g)] = c;
+      }
+    }
+  }
+  return colour;
 }
 
 namespace {

@@ -63,14 +63,21 @@ int populationOf(const std::vector<int>& population, int channelId) {
   return population.empty() ? 0 : *std::max_element(population.begin(), population.end());
 }
 
-// The link means, the median own gain and kappa (SPEC §5) from the sums over links.
+// The link means, the representative own gain (median, or mean with
+// meanRepresentative) and kappa (SPEC §5) from the sums over links.
 void finishGains(double sumUav, double sumJam, std::vector<double> ownGains, const ChannelParams& params,
                  MeanFieldGains& result) {
   result.links = static_cast<int>(ownGains.size());
   if (result.links == 0) return;
   result.meanGainUav = sumUav / result.links;
   result.meanGainJammer = sumJam / result.links;
-  result.linkGain = median(std::move(ownGains));
+  if (params.meanRepresentative) {
+    double sum = 0.0;
+    for (double g : ownGains) sum += g;
+    result.linkGain = sum / static_cast<double>(ownGains.size());
+  } else {
+    result.linkGain = median(std::move(ownGains));
+  }
   result.kappa = result.linkGain > 0.0
                      ? params.sinrThreshold * std::max(0, result.population - 2) * result.meanGainUav / result.linkGain
                      : 0.0;

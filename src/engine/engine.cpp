@@ -42,6 +42,7 @@ EngineSettings EngineSettings::from(const Scenario& scenario) {
   s.trajectoryUavStride = cfg.engine.trajectory_uav_stride;
   s.adaptGains = cfg.engine.adapt_gains;
   s.channel = ChannelParams::fromConfig(cfg.channel);
+  s.channel.meanRepresentative = cfg.power.representative_gain == config::RepresentativeGain::kMean;
   s.channels = channelCount(s.channel, cfg.world.targets);
   s.planning.obstacles = &scenario.obstacles;
   s.planning.stepLength = cfg.world.step_length;
@@ -82,7 +83,7 @@ void startRun(const RunContext& c) {
   s.world = makeInitialState(c.scenario, c.options.seed, c.options.run);
   s.association = associate(c.clusterer, cfg.association, s.world.uavs, s.world.targets, c.streams.association);
   c.result.associations.push_back({0, 0, true});
-  s.channel = channelLabels(c.settings.channel, s.association.subswarm, n);
+  s.channel = channelLabels(c.settings.channel, s.association.subswarm, n, &s.world.uavs);
   s.energy.emplace(cfg.power, drawEnergyBudgets(n, cfg.power.energy_max, c.streams.energy));
   s.power.assign(n, 0.0);
   goalsOf(s.association, s.world.targets, s.estimates);

@@ -52,9 +52,10 @@ void SlotRunner::run() {
   if (c_.options.progress) c_.options.progress(s_.step, c_.settings.maxSteps);
 }
 
-// (a) Targets and jammers are deterministic, so the prediction advances them
-// exactly as the execution will; the planner runs on the cache's copies of
-// its state and stream.
+// (a) Targets and jammers move by their models from the UAVs' positions
+// before each step, so the prediction (on a copy of the world and its
+// models) advances them exactly as the execution will while the predicted
+// moves hold; the planner runs on the cache's copies of its state and stream.
 std::vector<SlotGeometry> SlotRunner::predict() {
   const EngineSettings& set = c_.settings;
   PredictionCache& cache = c_.cache;
@@ -70,7 +71,7 @@ std::vector<SlotGeometry> SlotRunner::predict() {
   input.goalVelocities = &s_.goalVelocities;
   cache.start(s_.world.uavs, *s_.planner, c_.streams.planner, input);
   for (int y = 0; y < set.subslots; ++y) {
-    ahead.advanceTargets(set.stepDuration);
+    ahead.advanceTargets(set.stepDuration, MotionView{&cache.positionsBefore(y), &s_.association.targetOfUav});
     cache.jammers(y) = ahead.jammers;
     {
       ScopedSeconds timer(c_.result.phases.predictReceivers);
@@ -155,7 +156,9 @@ void SlotRunner::executeStep(int y, SlotTotals& totals) {
   recordStep(record, totals);
 }
 
-void SlotRunner::moveTargets() { s_.world.advanceTargets(c_.settings.stepDuration); }
+void SlotRunner::moveTargets() {
+  s_.world.advanceTargets(c_.settings.stepDuration, MotionView{&s_.world.uavs, &s_.association.targetOfUav});
+}
 
 // Each UAV's power from its own link and its last measured interference; then
 // every link's SINR with this step's fading.
@@ -274,7 +277,8 @@ void SlotRunner::reassociateIfNeeded(StepRecord& record) {
     }
   }
   s_.association = std::move(fresh);
-  s_.channel = channelLabels(c_.settings.channel, s_.association.subswarm, static_cast<std::size_t>(c_.settings.uavs));
+  s_.channel = channelLabels(c_.settings.channel, s_.association.subswarm, static_cast<std::size_t>(c_.settings.uavs),
+                             &s_.world.uavs);
   ++c_.result.summary.reassociations;
   c_.result.associations.push_back({s_.step, record.switches, false});
 }

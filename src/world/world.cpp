@@ -28,18 +28,30 @@ config::WorldConfig scaledWorld(config::WorldConfig world) {
   return world;
 }
 
-void WorldState::advanceTargets(double dt) {
-  targets += targetVelocities * dt;
-  jammers = targets + jammerOffsets;
+void WorldState::advanceTargets(double dt) { advanceTargets(dt, MotionView{}); }
+
+void WorldState::advanceTargets(double dt, const MotionView& view) {
+  if (targetMotion) {
+    targetMotion.get()->step(targets, targetVelocities, view, dt);
+  } else {
+    targets += targetVelocities * dt;
+  }
+  if (jammerMotion) {
+    jammerMotion.get()->step(jammers, targets, jammerOffsets, view, dt);
+  } else {
+    jammers = targets + jammerOffsets;
+  }
   ++step;
 }
 
 void WorldState::predictTargets(int steps, double dt, Points& targetsOut, Points& jammersOut) const {
-  // Step by step, as advanceTargets moves them, so that a prediction is
-  // bitwise what the execution will see.
-  targetsOut = targets;
-  for (int k = 0; k < steps; ++k) targetsOut += targetVelocities * dt;
-  jammersOut = targetsOut + jammerOffsets;
+  // Step by step on a copy (models and their random streams cloned), as
+  // advanceTargets moves them, so that a prediction is bitwise what the
+  // execution will see.
+  WorldState ahead = *this;
+  for (int k = 0; k < steps; ++k) ahead.advanceTargets(dt);
+  targetsOut = ahead.targets;
+  jammersOut = ahead.jammers;
 }
 
 Points deployUavs(const config::WorldConfig& world, Rng& rng) {
@@ -99,24 +111,29 @@ WorldState makeInitialState(const config::WorldConfig& world, std::uint64_t seed
   state.targets.resize(m, 3);
   state.targetVelocities.resize(m, 3);
   state.jammerOffsets.resize(m, 3);
+  Rng targetsRng = Rng::stream(seed, run, streams::kTargets);
   if (!world.target.list.empty()) {
     for (int k = 0; k < m; ++k) {
       state.targets.row(k) = world.target.list[static_cast<std::size_t>(k)].position.transpose();
       state.targetVelocities.row(k) = world.target.list[static_cast<std::size_t>(k)].velocity.transpose();
     }
   } else {
-    Rng headingRng = Rng::stream(seed, run, streams::kTargets);
     for (int k = 0; k < m; ++k) {
       const double angle = 2.0 * std::numbers::pi * k / m;
       state.targets.row(k) << world.target.ring_radius * std::cos(angle), world.target.ring_radius * std::sin(angle),
           world.target.altitude;
       const double heading = world.target.heading == config::TargetHeading::kRandom
-                                 ? headingRng.uniform(0.0, 2.0 * std::numbers::pi)
+                                 ? targetsRng.uniform(0.0, 2.0 * std::numbers::pi)
                                  : angle;
       state.targetVelocities.row(k) << world.target.speed * std::cos(heading), world.target.speed * std::sin(heading),
           0.0;
     }
   }
+  // The model may place the targets anew (crossing, from_file); it draws from
+  // the same stream after the ring's headings.
+  state.targetMotion = MotionHandle<TargetMotion>(
+      targetMotionRegistry().make(world.target.motion, world, state.targets, state.targetVelocities, targetsRng));
+  state.jammerMotion = MotionHandle<JammerMotion>(jammerMotionRegistry().make(world.jammer.motion, world));
   for (int k = 0; k < m; ++k) {
     state.jammerOffsets.row(k) = jammerOffset(world.jammer, state.targetVelocities.row(k).transpose()).transpose();
   }

@@ -54,10 +54,19 @@ struct SwarmMetrics {
 };
 
 /// Channel label of each UAV under the configured plan: all 0 when shared,
-/// the sub-swarm label when per_subswarm.
-std::vector<int> channelLabels(const ChannelParams& params, std::span<const int> subswarm, std::size_t uavCount);
+/// the sub-swarm label when per_subswarm, the sub-swarm's colour when
+/// k_channels (spatial colouring needs `uavs`; without them, round robin).
+std::vector<int> channelLabels(const ChannelParams& params, std::span<const int> subswarm, std::size_t uavCount,
+                               const Points* uavs = nullptr);
 
-/// How many channels the plan uses for M sub-swarms: 1 when shared, M when per_subswarm.
+/// k_channels, round robin: group g on channel g mod `channels`.
+std::vector<int> roundRobinColours(int groups, int channels);
+/// k_channels, spatial: group by group in label order, the channel whose
+/// nearest already coloured group centroid is farthest (an unused one first).
+std::vector<int> spatialColours(const Points& uavs, std::span<const int> group, int groups, int channels);
+
+/// How many channels the plan uses for M sub-swarms: 1 when shared, M when
+/// per_subswarm, min(K, M) when k_channels.
 int channelCount(const ChannelParams& params, int subswarms);
 
 /// The nearest UAV on the same channel for every UAV (KD-tree per channel).

@@ -7,10 +7,18 @@
 
 namespace swarmtrack::config {
 
-/// One shared channel, or one orthogonal channel per sub-swarm.
-enum class ChannelPlan { kShared, kPerSubswarm };
-inline constexpr std::array<Named<ChannelPlan>, 2> kChannelPlanNames{
-    {{"shared", ChannelPlan::kShared}, {"per_subswarm", ChannelPlan::kPerSubswarm}}};
+/// One shared channel, one orthogonal channel per sub-swarm, or K orthogonal
+/// channels shared out among the sub-swarms.
+enum class ChannelPlan { kShared, kPerSubswarm, kKChannels };
+inline constexpr std::array<Named<ChannelPlan>, 3> kChannelPlanNames{{{"shared", ChannelPlan::kShared},
+                                                                      {"per_subswarm", ChannelPlan::kPerSubswarm},
+                                                                      {"k_channels", ChannelPlan::kKChannels}}};
+
+/// k_channels: sub-swarm s on channel s mod K, or a greedy colouring that
+/// puts each sub-swarm on the channel whose nearest user is farthest.
+enum class ChannelColouring { kRoundRobin, kSpatial };
+inline constexpr std::array<Named<ChannelColouring>, 2> kChannelColouringNames{
+    {{"round_robin", ChannelColouring::kRoundRobin}, {"spatial", ChannelColouring::kSpatial}}};
 
 /// Small-scale power fading.
 enum class Fading { kNakagami, kNone };
@@ -29,22 +37,24 @@ inline constexpr std::array<Named<FarFading>, 2> kFarFadingNames{
     {{"mean", FarFading::kMean}, {"moment_matched", FarFading::kMomentMatched}}};
 
 struct ChannelConfig {
-  double path_loss_exponent = 4.0;                   ///< alpha
-  double d_ref = 1.0;                                ///< distances below this are clamped to it, m
-  Fading fading = Fading::kNakagami;                 ///< nakagami | none
-  double nakagami_m = 2.0;                           ///< Nakagami shape m (>= 0.5)
-  double nakagami_omega = 1.0;                       ///< Nakagami spread Omega = E[h]
-  double noise_power = 1e-8;                         ///< sigma^2, W
-  double sinr_threshold_db = 3.0;                    ///< gamma_th, dB
-  double p_max = 0.1;                                ///< maximum UAV transmit power, W
-  double jammer_power = 0.4;                         ///< p^J, W (jammers always transmit)
-  ChannelPlan plan = ChannelPlan::kShared;           ///< shared | per_subswarm
-  int probes = 8;                                    ///< Proposition 1: probe pairs averaged
-  double probe_power_1 = 0.1;                        ///< Proposition 1: first UAV probe power, W
-  double probe_power_2 = 0.05;                       ///< Proposition 1: second UAV probe power, W
-  Interference interference = Interference::kAuto;   ///< exact | tree | auto
-  int tree_above = 5000;                             ///< auto: the tree from this many UAVs on
-  int near_cells = 2;                                ///< tree: leaf widths summed exactly around a receiver
+  double path_loss_exponent = 4.0;                             ///< alpha
+  double d_ref = 1.0;                                          ///< distances below this are clamped to it, m
+  Fading fading = Fading::kNakagami;                           ///< nakagami | none
+  double nakagami_m = 2.0;                                     ///< Nakagami shape m (>= 0.5)
+  double nakagami_omega = 1.0;                                 ///< Nakagami spread Omega = E[h]
+  double noise_power = 1e-8;                                   ///< sigma^2, W
+  double sinr_threshold_db = 3.0;                              ///< gamma_th, dB
+  double p_max = 0.1;                                          ///< maximum UAV transmit power, W
+  double jammer_power = 0.4;                                   ///< p^J, W (jammers always transmit)
+  ChannelPlan plan = ChannelPlan::kShared;                     ///< shared | per_subswarm | k_channels
+  int channels = 2;                                            ///< k_channels: K orthogonal channels
+  ChannelColouring colouring = ChannelColouring::kRoundRobin;  ///< k_channels: round_robin | spatial
+  int probes = 8;                                              ///< Proposition 1: probe pairs averaged
+  double probe_power_1 = 0.1;                                  ///< Proposition 1: first UAV probe power, W
+  double probe_power_2 = 0.05;                                 ///< Proposition 1: second UAV probe power, W
+  Interference interference = Interference::kAuto;             ///< exact | tree | auto
+  int tree_above = 5000;                                       ///< auto: the tree from this many UAVs on
+  int near_cells = 2;                                          ///< tree: leaf widths summed exactly around a receiver
   double theta = 0.5;                                ///< tree: a far cell is one term when size/distance < theta
   int leaf_size = 8;                                 ///< tree: most sources in a leaf cell
   FarFading far_fading = FarFading::kMomentMatched;  ///< tree: mean | moment_matched
@@ -61,6 +71,8 @@ struct ChannelConfig {
     a.field("p_max", p_max, "maximum UAV transmit power, W", nonNegative());
     a.field("jammer_power", jammer_power, "jamming power p^J, W", nonNegative());
     a.choice("plan", plan, kChannelPlanNames, "channel plan");
+    a.field("channels", channels, "k_channels: K orthogonal channels", atLeast(1));
+    a.choice("colouring", colouring, kChannelColouringNames, "k_channels: sub-swarm to channel rule");
     a.field("probes", probes, "Proposition 1 probe pairs averaged", atLeast(1));
     a.field("probe_power_1", probe_power_1, "Proposition 1 first UAV probe power, W", positive());
     a.field("probe_power_2", probe_power_2, "Proposition 1 second UAV probe power, W", positive());

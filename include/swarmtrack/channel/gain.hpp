@@ -10,16 +10,19 @@ namespace swarmtrack {
 
 /// Channel constants taken from the config once (no string compares in loops).
 struct ChannelParams {
-  double alpha = 4.0;                                                ///< path loss exponent
-  double dRef = 1.0;                                                 ///< clamp distance, m
-  bool fading = true;                                                ///< Nakagami-m fading on
-  double nakagamiM = 2.0;                                            ///< shape m
-  double nakagamiOmega = 1.0;                                        ///< spread Omega = E[h]
-  double noise = 1e-8;                                               ///< sigma^2, W
-  double sinrThreshold = 1.9952623149688795;                         ///< gamma_th, linear
-  double pMax = 0.1;                                                 ///< W
-  double jammerPower = 0.4;                                          ///< W
-  bool perSubswarm = false;                                          ///< channel plan
+  double alpha = 4.0;                         ///< path loss exponent
+  double dRef = 1.0;                          ///< clamp distance, m
+  bool fading = true;                         ///< Nakagami-m fading on
+  double nakagamiM = 2.0;                     ///< shape m
+  double nakagamiOmega = 1.0;                 ///< spread Omega = E[h]
+  double noise = 1e-8;                        ///< sigma^2, W
+  double sinrThreshold = 1.9952623149688795;  ///< gamma_th, linear
+  double pMax = 0.1;                          ///< W
+  double jammerPower = 0.4;                   ///< W
+  bool perSubswarm = false;                   ///< channel plan: labels per UAV (not shared)
+  int kChannels = 0;                          ///< k_channels: K (0: per_subswarm)
+  bool spatialColouring = false;              ///< k_channels: spatial (else round robin)
+  bool meanRepresentative = false;  ///< representative g: mean over links (else the median; power.representative_gain)
   config::Interference interference = config::Interference::kExact;  ///< exact | tree | auto
   int treeAbove = 5000;                                              ///< auto: tree from this many UAVs on
   int nearCells = 2;                                                 ///< tree: leaf widths summed exactly

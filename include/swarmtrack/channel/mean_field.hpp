@@ -12,7 +12,7 @@ namespace swarmtrack {
 struct MeanFieldGains {
   double meanGainUav = 0.0;     ///< g-bar^U: mean over links of the mean interferer gain at the receiver
   double meanGainJammer = 0.0;  ///< g-bar^J: mean over links of the mean jammer gain at the receiver
-  double linkGain = 0.0;        ///< representative g: median over links of the mean own-link gain
+  double linkGain = 0.0;        ///< representative g: median (or mean) over links of the mean own-link gain
   double kappa = 0.0;           ///< feasibility number gamma_th (N_c - 2) g-bar^U / g (SPEC §5)
   int population = 0;           ///< N_c, UAVs sharing the channel
   int links = 0;                ///< links averaged over

@@ -21,6 +21,12 @@ enum class EnergyBookkeeping { kPerSlot, kCarry };
 inline constexpr std::array<Named<EnergyBookkeeping>, 2> kEnergyBookkeepingNames{
     {{"per_slot", EnergyBookkeeping::kPerSlot}, {"carry", EnergyBookkeeping::kCarry}}};
 
+/// The representative own-link gain g of the mean field (SPEC §5): the median
+/// over links (the default), or their mean.
+enum class RepresentativeGain { kMedian, kMean };
+inline constexpr std::array<Named<RepresentativeGain>, 2> kRepresentativeGainNames{
+    {{"median", RepresentativeGain::kMedian}, {"mean", RepresentativeGain::kMean}}};
+
 struct PowerConfig {
   std::string policy = "jamfg";  ///< jamfg | mfg_nojam | fractional | uniform
   double energy_max = 1.0;       ///< e0, J
@@ -29,7 +35,8 @@ struct PowerConfig {
   bool execution_noise = true;   ///< apply nu dW to the UAVs' energies in execution too
   double omega1 = 1.0;           ///< SINR cost weight (eq. 19, applied once)
   double omega2 = 1.0;           ///< interference cost weight (eq. 20; no effect on the policy)
-  EnergyBookkeeping energy = EnergyBookkeeping::kPerSlot;  ///< per_slot (reset each slot) | carry
+  EnergyBookkeeping energy = EnergyBookkeeping::kPerSlot;                ///< per_slot (reset each slot) | carry
+  RepresentativeGain representative_gain = RepresentativeGain::kMedian;  ///< g of the mean field: median | mean
   MfgSolverConfig solver;
   FractionalConfig fractional;
 
@@ -43,6 +50,8 @@ struct PowerConfig {
     a.field("omega1", omega1, "SINR cost weight", positive());
     a.field("omega2", omega2, "interference cost weight", nonNegative());
     a.choice("energy", energy, kEnergyBookkeepingNames, "energy bookkeeping");
+    a.choice("representative_gain", representative_gain, kRepresentativeGainNames,
+             "representative own-link gain g of the mean field (and of kappa)");
     a.field("solver", solver, "");
     a.field("fractional", fractional, "");
   }

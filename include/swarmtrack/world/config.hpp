@@ -3,8 +3,16 @@
 
 #include "swarmtrack/core/config/archive.hpp"
 
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
+
+namespace swarmtrack {
+/// The registered motion models' names, in registration order (world/motion.cpp).
+std::span<const std::string_view> targetMotionNames();
+std::span<const std::string_view> jammerMotionNames();
+}  // namespace swarmtrack
 
 namespace swarmtrack::config {
 
@@ -85,12 +93,58 @@ struct DeploymentConfig {
   bool operator==(const DeploymentConfig&) const = default;
 };
 
+/// crossing: targets 2k and 2k+1 reach the same point at `time`, their
+/// headings `angle_deg` apart (an odd last target keeps its ring motion).
+struct CrossingConfig {
+  double angle_deg = 90.0;  ///< angle between the two headings of a pair, degrees
+  double time = 60.0;       ///< when the pair meets, s
+
+  template <class A>
+  void visit(A& a) {
+    a.field("angle_deg", angle_deg, "angle between a pair's headings, degrees");
+    a.field("time", time, "when a pair's paths cross, s", nonNegative());
+  }
+  bool operator==(const CrossingConfig&) const = default;
+};
+
+/// random_waypoint: fly to a uniform point of the box at a uniform speed,
+/// pause, repeat.
+struct RandomWaypointConfig {
+  Vec3 box_min{-350.0, -350.0, 30.0};  ///< lower corner of the waypoint box, m
+  Vec3 box_max{350.0, 350.0, 30.0};    ///< upper corner, m
+  double speed_min = 2.0;              ///< m/s
+  double speed_max = 4.0;              ///< m/s
+  double pause = 5.0;                  ///< pause at each waypoint, s
+
+  template <class A>
+  void visit(A& a) {
+    a.field("box_min", box_min, "waypoint box lower corner, m");
+    a.field("box_max", box_max, "waypoint box upper corner, m");
+    a.field("speed_min", speed_min, "slowest leg speed, m/s", positive());
+    a.field("speed_max", speed_max, "fastest leg speed, m/s", positive());
+    a.field("pause", pause, "pause at a waypoint, s", nonNegative());
+  }
+  void validate(const Scope& scope) const {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (box_min[axis] > box_max[axis]) scope.fail("box_min", formatValue(box_min), "box has min > max");
+    }
+    if (speed_min > speed_max) scope.fail("speed_min", speed_min, "must not exceed speed_max");
+  }
+  bool operator==(const RandomWaypointConfig&) const = default;
+};
+
 struct TargetsConfig {
   double ring_radius = 350.0;                      ///< targets start on a ring of this radius around the origin, m
   double altitude = 30.0;                          ///< target altitude, m
   double speed = 3.0;                              ///< v_tar, m/s (same for all)
   TargetHeading heading = TargetHeading::kRandom;  ///< random (uniform per seed) | outward (radial)
   std::vector<TargetSpec> list;                    ///< explicit targets; when non-empty, overrides the ring
+  std::string motion = "radial";  ///< radial | crossing | random_waypoint | evasive | circle | from_file
+  CrossingConfig crossing;
+  RandomWaypointConfig random_waypoint;
+  double evade_radius = 30.0;   ///< evasive: flees the nearest UAV closer than this, m
+  double circle_radius = 50.0;  ///< circle: radius of each target's circle (centre left of its heading), m
+  std::string file;             ///< from_file: CSV target,time,x,y,z (relative to the working folder)
 
   template <class A>
   void visit(A& a) {
@@ -99,21 +153,31 @@ struct TargetsConfig {
     a.field("speed", speed, "v_tar, m/s", nonNegative());
     a.choice("heading", heading, kTargetHeadingNames, "ring targets' headings");
     a.field("list", list, "explicit targets (position, velocity); overrides the ring");
+    a.choice("motion", motion, targetMotionNames(), "target motion model");
+    a.field("crossing", crossing, "");
+    a.field("random_waypoint", random_waypoint, "");
+    a.field("evade_radius", evade_radius, "evasive: flee radius, m", nonNegative());
+    a.field("circle_radius", circle_radius, "circle: radius, m", positive());
+    a.field("file", file, "from_file: CSV of timed waypoints (target,time,x,y,z)");
   }
   bool operator==(const TargetsConfig&) const = default;
 };
 
 /// Jammer m keeps a fixed offset from target m, in the target's heading frame.
 struct JammerConfig {
-  double offset_left = 6.0;     ///< horizontal offset to the left of the heading, m
-  double offset_up = 3.0;       ///< vertical offset, m
-  double offset_forward = 0.0;  ///< offset along the heading, m
+  double offset_left = 6.0;              ///< horizontal offset to the left of the heading, m
+  double offset_up = 3.0;                ///< vertical offset, m
+  double offset_forward = 0.0;           ///< offset along the heading, m
+  std::string motion = "follow_target";  ///< follow_target | static | pursue
+  double speed = 3.0;                    ///< pursue: jammer speed, m/s
 
   template <class A>
   void visit(A& a) {
     a.field("offset_left", offset_left, "offset left of the target's heading, m");
     a.field("offset_up", offset_up, "offset up, m");
     a.field("offset_forward", offset_forward, "offset along the heading, m");
+    a.choice("motion", motion, jammerMotionNames(), "jammer motion model");
+    a.field("speed", speed, "pursue: jammer speed, m/s", nonNegative());
   }
   bool operator==(const JammerConfig&) const = default;
 };

@@ -6,6 +6,7 @@
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/world/box.hpp"
 #include "swarmtrack/world/config.hpp"
+#include "swarmtrack/world/motion.hpp"
 
 #include <vector>
 
@@ -19,18 +20,23 @@ std::vector<Box> obstacleBoxes(const config::WorldConfig& world);
 /// sqrt(groups / base_groups). Unchanged when per_group = 0.
 config::WorldConfig scaledWorld(config::WorldConfig world);
 
-/// Everything that moves. Targets fly at constant velocity; jammer m sits at
-/// target m plus its fixed offset.
+/// Everything that moves. Targets and jammers move by their motion models
+/// (world/motion.hpp); without one (a hand-made state), targets fly at
+/// constant velocity and jammer m sits at target m plus its fixed offset.
 struct WorldState {
-  int step = 0;             ///< steps taken since the start
-  Points uavs;              ///< N x 3 UAV positions, m
-  Points targets;           ///< M x 3 target positions, m
-  Points targetVelocities;  ///< M x 3, m/s
-  Points jammerOffsets;     ///< M x 3, jammer minus target, m (fixed)
-  Points jammers;           ///< M x 3 jammer positions, m
+  int step = 0;                             ///< steps taken since the start
+  Points uavs;                              ///< N x 3 UAV positions, m
+  Points targets;                           ///< M x 3 target positions, m
+  Points targetVelocities;                  ///< M x 3, m/s
+  Points jammerOffsets;                     ///< M x 3, jammer minus target, m (fixed)
+  Points jammers;                           ///< M x 3 jammer positions, m
+  MotionHandle<TargetMotion> targetMotion;  ///< world.target.motion (empty: constant velocity)
+  MotionHandle<JammerMotion> jammerMotion;  ///< world.jammer.motion (empty: follow_target)
 
-  /// Moves targets and jammers one step of dt seconds.
+  /// Moves targets and jammers one step of dt seconds, with no UAV to react to.
   void advanceTargets(double dt);
+  /// The same, the models seeing the UAVs and who tracks which target.
+  void advanceTargets(double dt, const MotionView& view);
   /// Target and jammer positions `steps` steps ahead: bitwise what `steps`
   /// calls of advanceTargets give.
   void predictTargets(int steps, double dt, Points& targetsOut, Points& jammersOut) const;
