@@ -142,17 +142,19 @@ std::vector<Cell> oneFactorCells(const std::vector<Factor>& design, const std::s
   for (std::string item; std::getline(list, item, ',');) {
     if (!item.empty()) wanted.insert(item);
   }
+  const bool all = wanted.empty();
+  std::set<std::string> missing = wanted;
+  missing.erase("paper");  // always run
   std::vector<Cell> cells{{"paper", {}}};
   for (std::size_t f = 0; f < design.size(); ++f) {
     for (std::size_t l = 0; l < design[f].levels.size(); ++l) {
       if (l == design[f].paper) continue;
       Cell cell{cellName(design, {{f, l}}), {{f, l}}};
-      if (wanted.empty() || wanted.count(cell.name) > 0) cells.push_back(cell);
-      wanted.erase(cell.name);
+      if (all || wanted.count(cell.name) > 0) cells.push_back(cell);
+      missing.erase(cell.name);
     }
   }
-  wanted.erase("paper");
-  if (!wanted.empty()) throw config::ConfigError("--cells = " + *wanted.begin() + ": no such cell of the study");
+  if (!missing.empty()) throw config::ConfigError("--cells = " + *missing.begin() + ": no such cell of the study");
   return cells;
 }
 
