@@ -50,8 +50,8 @@ std::string header(const Result& r) {
 std::string answer(std::size_t k, const Result& r, const std::vector<std::vector<ClaimCell>>& ofat,
                    const std::vector<std::vector<ClaimCell>>& grid) {
   const ClaimCell& paper = ofat[k][0];
-  std::string text =
-      "At the paper's point it " + std::string(verdictName(paper.verdict)) + " (" + effectText(paper) + "). ";
+  std::string text = "At the paper's point it " + std::string(paper.verdict == Verdict::kNotSignificant ? "is " : "") +
+                     verdictName(paper.verdict) + " (" + effectText(paper) + "). ";
   std::string flips;
   for (std::size_t c = 1; c < r.ofat.size(); ++c) {
     if (ofat[k][c].verdict != paper.verdict) {
