@@ -70,13 +70,19 @@ std::pair<double, double> reduction(const Metric& m) {
 
 // H: holds when every reduction is significantly positive and its interval
 // reaches the paper's figure; fails when one interval lies below it. The
-// effect is the smallest margin (reduction minus the paper's), in points.
+// effect is the smallest margin (reduction minus the paper's), in points. A
+// metric uniform never shows (no switch in any run) has no reduction: it
+// cannot hold, and that metric alone does not make it fail.
 ClaimCell headline(const CellResult& cell) {
   const Metric* metrics[] = {&cell.interference, &cell.steps, &cell.switches};
   bool holds = true;
   bool fails = false;
   double effect = std::numeric_limits<double>::infinity(), effectSe = 0.0;
   for (std::size_t k = 0; k < 3; ++k) {
+    if (metrics[k]->mean[3] == 0.0) {  // uniform has none of it (no switch): no reduction to measure
+      holds = false;
+      continue;
+    }
     const auto [r, s] = reduction(*metrics[k]);
     holds = holds && r - kZ * s > 0.0 && r + kZ * s >= kPaperReductions[k];
     fails = fails || r + kZ * s < kPaperReductions[k];
@@ -85,6 +91,7 @@ ClaimCell headline(const CellResult& cell) {
       effectSe = s;
     }
   }
+  if (!std::isfinite(effect)) effect = 0.0;  // nothing measurable
   return fromInterval(effect, effectSe, holds, fails);
 }
 
