@@ -2,6 +2,8 @@
 // CLI, and the motion models in whole runs.
 #include "cli_runner.hpp"
 
+#include "sanitizers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -32,6 +34,7 @@ void expectSameOutputs(const std::filesystem::path& a, const std::filesystem::pa
 }  // namespace
 
 TEST(KChannels, OneChannelIsSharedAndMChannelsArePerSubswarmByteForByte) {
+  SKIP_UNDER_SANITIZERS("five whole paper runs: run in the Release build only");
   const auto scratch = scratchDirectory("k-channels");
   const auto shared = runWith(scratch, "shared", "--set channel.plan=shared");
   const auto one = runWith(scratch, "k1", "--set channel.plan=k_channels --set channel.channels=1");
@@ -48,6 +51,7 @@ TEST(KChannels, OneChannelIsSharedAndMChannelsArePerSubswarmByteForByte) {
 
 // (evasive reacts only once a UAV is within 30 m: not in 300 steps; tests/world covers it.)
 TEST(MotionModels, EveryModelRunsThroughTheEngineAndDiffersFromRadial) {
+  SKIP_UNDER_SANITIZERS("seven engine runs: run in the Release build only (tests/world covers the models)");
   const auto scratch = scratchDirectory("motion-runs");
   const auto radial = runWith(scratch, "radial", "--set time.max_steps=300");
   for (const std::string& sets :
