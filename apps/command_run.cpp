@@ -3,6 +3,7 @@
 
 #include "swarmtrack/engine/engine.hpp"
 #include "swarmtrack/engine/run_output.hpp"
+#include "swarmtrack/io/snapshot.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -30,6 +31,7 @@ int runOnce(const std::string& file, const std::vector<std::string>& sets, std::
   const std::filesystem::path directory(out);
   writeRun(directory, result);
   io::writeFileAtomically(directory / "config.yaml", config::toYaml(engine.scenario().config));
+  io::writeJson(directory / "shapes.json", io::shapesToJson(engine.scenario().obstacles));  // for the plots and viewer
 
   const auto& s = result.summary;
   const auto& cfg = engine.scenario().config;
@@ -47,7 +49,7 @@ int runOnce(const std::string& file, const std::vector<std::string>& sets, std::
             << "  gains           k_rep " << s.finalKRep << ", k_jam " << s.finalKJam << " at the end\n"
             << "  wall time       " << s.wallSeconds << " s\n"
             << "  wrote           " << directory.string()
-            << "/{summary.json, steps.csv, slots.csv, associations.csv, trajectories.csv, targets.csv}\n";
+            << "/{summary.json, steps.csv, slots.csv, associations.csv, trajectories.csv, targets.csv, shapes.json}\n";
   return kExitOk;
 }
 

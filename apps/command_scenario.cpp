@@ -47,6 +47,7 @@ int runScenario(const std::string& file, const std::vector<std::string>& sets, s
   world["run"] = 0;
   io::writeJson(directory / "world.json", world);
   io::writeWorldCsv(directory, scenario.obstacles, state);
+  io::writeJson(directory / "shapes.json", io::shapesToJson(scenario.obstacles));
   io::linksTable(links).write(directory / "links.csv");
   nlohmann::json snapshot = {{"scenario", scenario.config.name},
                              {"seed", seed},
@@ -63,7 +64,7 @@ int runScenario(const std::string& file, const std::vector<std::string>& sets, s
             << "  mean interference " << metrics.meanInterferenceDbm << " dBm, mean SINR " << metrics.meanSinrDb
             << " dB, outage " << metrics.outageFraction << ", kappa " << exact.kappa << "\n"
             << "  wrote world.json, channel.json, config.yaml, uavs.csv, targets.csv, jammers.csv, obstacles.csv, "
-               "links.csv to "
+               "shapes.json, links.csv to "
             << directory.string() << "\n";
   return kExitOk;
 }

@@ -59,7 +59,8 @@ void planningStep(benchmark::State& state, const char* name) {
   config::PlanningConfig config;
   config.planner = name;
   const auto planner = makePlanner(config);
-  PlanningInput input{&swarm.uavs, &swarm.goals, &swarm.jammers, &swarm.obstacles, {}, 0.5, 10.0};
+  const Obstacles swarmObstacles(swarm.obstacles);
+  PlanningInput input{&swarm.uavs, &swarm.goals, &swarm.jammers, &swarmObstacles, {}, 0.5, 10.0};
   Rng rng(1);
   // Fly the swarm from its deployment and record the positions, so the timed
   // steps see a moving swarm (a frozen one would sit in balance-point escapes).

@@ -156,13 +156,14 @@ Flight fly(const Case& scene, const Variant& variant, std::uint64_t seed, int ma
   input.uavs = &uav;
   input.goals = &goals;
   input.jammers = &jammers;
-  input.obstacles = &scene.obstacles;
+  const Obstacles sceneObstacles(scene.obstacles);
+  input.obstacles = &sceneObstacles;
   input.gains = PlannerGains{variant.planning.k_rep, variant.planning.k_jam};
   input.stepLength = kStepLength;
   input.holdRadius = kReachRadius;
 
   Rng rng = Rng::stream(seed, 0, streams::kSingleFlight);
-  TrajectoryRecorder recorder(1, kReachRadius, scene.obstacles);
+  TrajectoryRecorder recorder(1, kReachRadius, sceneObstacles);
   recorder.start(uav, goals);
   CellList scratch;
   std::vector<int> perUav;
@@ -172,7 +173,7 @@ Flight fly(const Case& scene, const Variant& variant, std::uint64_t seed, int ma
   for (int step = 0; step < maxSteps && !recorder.metrics()[0].reached; ++step) {
     planner->step(input, *state, next, rng);
     perUav.assign(1, 0);
-    countCollisions(next, scene.obstacles, jammers, kCollide, scratch, &perUav);
+    countCollisions(next, sceneObstacles, jammers, kCollide, scratch, &perUav);
     recorder.record(uav, next, goals, &perUav);
     uav = next;
     flight.path.push_back(uav.row(0).transpose());

@@ -12,7 +12,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.patches import Rectangle  # noqa: E402
+
+from shapes import boxes_as_shapes, draw_top, load_shapes  # noqa: E402
 
 
 def read_csv(path):
@@ -23,12 +24,13 @@ def read_csv(path):
 
 
 def load_yaml_obstacles(path):
-    # The resolved config lists obstacles as "- min: [...]" / "max: [...]" lines.
+    # The resolved config lists box obstacles as "min: [...]" / "max: [...]" lines
+    # (folders written before shapes.json).
     boxes, current = [], None
     with open(path) as handle:
         for line in handle:
-            text = line.strip()
-            if text.startswith("- min:"):
+            text = line.strip().removeprefix("- ")
+            if text.startswith("min:"):
                 current = [float(v) for v in text.split("[")[1].split("]")[0].split(",")]
             elif text.startswith("max:") and current is not None:
                 boxes.append((current, [float(v) for v in text.split("[")[1].split("]")[0].split(",")]))
@@ -69,15 +71,14 @@ def plot_timeseries(directory, steps, threshold_db):
     plt.close(fig)
 
 
-def plot_trajectories(directory, boxes):
+def plot_trajectories(directory, shapes):
     traj = read_csv(f"{directory}/trajectories.csv")
     targets = read_csv(f"{directory}/targets.csv")
     if not traj:
         return False
     fig = plt.figure(figsize=(13, 6))
     top = fig.add_subplot(1, 2, 1)
-    for lo, hi in boxes:
-        top.add_patch(Rectangle((lo[0], lo[1]), hi[0] - lo[0], hi[1] - lo[1], color="0.6"))
+    draw_top(top, shapes)
     colours = plt.cm.tab10.colors
     uavs = np.unique(traj["uav"]).astype(int)
     for uav in uavs:
@@ -121,9 +122,11 @@ def main(directory):
         for line in handle:
             if line.strip().startswith("sinr_threshold_db:"):
                 threshold_db = float(line.split(":")[1].split("#")[0])
-    boxes = load_yaml_obstacles(f"{directory}/config.yaml")
+    shapes = load_shapes(directory)
+    if shapes is None:
+        shapes = boxes_as_shapes(load_yaml_obstacles(f"{directory}/config.yaml"))
     plot_timeseries(directory, steps, threshold_db)
-    has_trajectories = plot_trajectories(directory, boxes)
+    has_trajectories = plot_trajectories(directory, shapes)
     lines = [
         f"# Run summary: scenario `{summary['scenario']}`, seed {summary['seed']}",
         "",

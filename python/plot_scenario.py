@@ -1,7 +1,7 @@
 """Plot a scenario's initial world (top view and side view).
 
 Usage: /usr/bin/python3 python/plot_scenario.py DIR OUT.png
-DIR holds world.json as written by `swarmtrack scenario`.
+DIR holds world.json and shapes.json as written by `swarmtrack scenario`.
 """
 import json
 import sys
@@ -10,8 +10,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.patches import Rectangle  # noqa: E402
 import numpy as np  # noqa: E402
+
+from shapes import boxes_as_shapes, draw_side, draw_top, load_shapes  # noqa: E402
 
 
 def main(directory: str, out: str) -> None:
@@ -22,10 +23,12 @@ def main(directory: str, out: str) -> None:
     velocities = np.array(world["target_velocities"])
     jammers = np.array(world["jammers"])
     fig, (top, side) = plt.subplots(1, 2, figsize=(13, 6), gridspec_kw={"width_ratios": [1.4, 1]})
-    for box in world["obstacles"]:
-        lo, hi = box["min"], box["max"]
-        top.add_patch(Rectangle((lo[0], lo[1]), hi[0] - lo[0], hi[1] - lo[1], color="0.6", zorder=1))
-        side.add_patch(Rectangle((lo[0], lo[2]), hi[0] - lo[0], hi[2] - lo[2], color="0.85", zorder=1))
+    # Footprints from shapes.json; an older folder has only the bounding boxes.
+    shapes = load_shapes(directory)
+    if shapes is None:
+        shapes = boxes_as_shapes([(box["min"], box["max"]) for box in world["obstacles"]])
+    draw_top(top, shapes)
+    draw_side(side, shapes)
     top.scatter(uavs[:, 0], uavs[:, 1], s=8, label="UAVs", zorder=3)
     top.scatter(targets[:, 0], targets[:, 1], marker="o", s=60, facecolors="none", edgecolors="k", label="targets", zorder=3)
     top.quiver(targets[:, 0], targets[:, 1], velocities[:, 0], velocities[:, 1], angles="xy", scale_units="xy", scale=0.1, width=0.004)

@@ -8,8 +8,8 @@ int planMove(const Planner& planner, const std::optional<planning::SafetySetting
              PlannerState& state, Rng& rng, Points& next, planning::SafetyScratch& scratch) {
   planner.step(input, state, next, rng);
   if (!safety) return 0;
-  static const std::vector<Box> kNoObstacles;
-  const std::vector<Box>& boxes = input.obstacles != nullptr ? *input.obstacles : kNoObstacles;
+  static const Obstacles kNoObstacles;
+  const Obstacles& boxes = input.obstacles != nullptr ? *input.obstacles : kNoObstacles;
   return planning::applySafety(*input.uavs, next, boxes, *input.jammers, *safety, scratch).changed;
 }
 

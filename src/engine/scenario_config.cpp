@@ -2,6 +2,8 @@
 #include "swarmtrack/engine/scenario.hpp"
 #include "swarmtrack/world/world.hpp"
 
+#include <filesystem>
+
 namespace swarmtrack {
 
 namespace {
@@ -14,14 +16,21 @@ config::ScenarioConfig scaled(config::ScenarioConfig cfg) {
 }  // namespace
 
 Scenario::Scenario(config::ScenarioConfig cfg)
-    : config(scaled(std::move(cfg))), obstacles(obstacleBoxes(config.world)) {}
+    : config(scaled(std::move(cfg))), obstacles(worldObstacles(config.world)) {}
 
 }  // namespace swarmtrack
 
 namespace swarmtrack::config {
 
 ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>& overrides) {
-  return loadFile<ScenarioConfig>(file, overrides);
+  ScenarioConfig cfg = loadFile<ScenarioConfig>(file, overrides);
+  // world.buildings.geojson is relative to the scenario file.
+  std::string& geojson = cfg.world.buildings.geojson;
+  if (!geojson.empty() && std::filesystem::path(geojson).is_relative()) {
+    geojson =
+        std::filesystem::absolute(std::filesystem::path(file).parent_path() / geojson).lexically_normal().string();
+  }
+  return cfg;
 }
 
 }  // namespace swarmtrack::config

@@ -12,15 +12,40 @@ nlohmann::json pointsToJson(const Points& points) {
   return rows;
 }
 
-nlohmann::json worldToJson(const std::vector<Box>& obstacles, const WorldState& state) {
+nlohmann::json worldToJson(const Obstacles& obstacles, const WorldState& state) {
   nlohmann::json boxes = nlohmann::json::array();
-  for (const auto& box : obstacles) boxes.push_back({{"min", toJson(box.min)}, {"max", toJson(box.max)}});
+  for (const auto& o : obstacles) boxes.push_back({{"min", toJson(o.bounds().min)}, {"max", toJson(o.bounds().max)}});
   return {{"step", state.step},
           {"uavs", pointsToJson(state.uavs)},
           {"targets", pointsToJson(state.targets)},
           {"target_velocities", pointsToJson(state.targetVelocities)},
           {"jammers", pointsToJson(state.jammers)},
           {"obstacles", boxes}};
+}
+
+nlohmann::json shapesToJson(const Obstacles& obstacles) {
+  nlohmann::json shapes = nlohmann::json::array();
+  for (const Obstacle& o : obstacles) {
+    switch (o.kind()) {
+      case ObstacleKind::kBox:
+        shapes.push_back({{"kind", "box"}, {"lower", toJson(o.bounds().min)}, {"upper", toJson(o.bounds().max)}});
+        break;
+      case ObstacleKind::kPrism: {
+        nlohmann::json footprint = nlohmann::json::array();
+        for (const Vec2& v : o.footprint()) footprint.push_back({v.x(), v.y()});
+        shapes.push_back({{"kind", "prism"}, {"footprint", footprint}, {"base", o.base()}, {"top", o.top()}});
+        break;
+      }
+      case ObstacleKind::kCylinder:
+        shapes.push_back({{"kind", "cylinder"},
+                          {"centre", {o.centre().x(), o.centre().y()}},
+                          {"radius", o.radius()},
+                          {"base", o.base()},
+                          {"top", o.top()}});
+        break;
+    }
+  }
+  return shapes;
 }
 
 nlohmann::json metricsToJson(const SwarmMetrics& metrics) {
@@ -59,7 +84,7 @@ CsvTable pointsTable(const Points& points) {
 }
 }  // namespace
 
-void writeWorldCsv(const std::filesystem::path& directory, const std::vector<Box>& obstacles, const WorldState& state) {
+void writeWorldCsv(const std::filesystem::path& directory, const Obstacles& obstacles, const WorldState& state) {
   pointsTable(state.uavs).write(directory / "uavs.csv");
   pointsTable(state.jammers).write(directory / "jammers.csv");
   CsvTable targets({"id", "x", "y", "z", "vx", "vy", "vz"});
@@ -70,7 +95,7 @@ void writeWorldCsv(const std::filesystem::path& directory, const std::vector<Box
   targets.write(directory / "targets.csv");
   CsvTable boxes({"id", "min_x", "min_y", "min_z", "max_x", "max_y", "max_z"});
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    const auto& box = obstacles[k];
+    const Box& box = obstacles[k].bounds();
     boxes.row({static_cast<double>(k), box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z()});
   }
   boxes.write(directory / "obstacles.csv");

@@ -104,9 +104,9 @@ void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Po
   SWARMTRACK_CHECK(goals.rows() == n, "planner: one goal per UAV required");
   SWARMTRACK_CHECK(state.uavCount() == n, "planner: state is for " + std::to_string(state.uavCount()) +
                                               " UAVs, input has " + std::to_string(n));
-  static const std::vector<Box> kNoObstacles;
+  static const Obstacles kNoObstacles;
   static const Points kNoJammers(0, 3);
-  const std::vector<Box>& obstacles = input.obstacles != nullptr ? *input.obstacles : kNoObstacles;
+  const Obstacles& obstacles = input.obstacles != nullptr ? *input.obstacles : kNoObstacles;
   const Points& jammers = input.jammers != nullptr ? *input.jammers : kNoJammers;
 
   FieldParams params = params_;
@@ -131,7 +131,7 @@ void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Po
       state.neighbours_.forEachNeighbour(
           i, [&](Index, double dx, double dy, double dz, double d2) { accumulator.addUavDelta(Vec3(dx, dy, dz), d2); });
     }
-    for (const Box& box : obstacles) accumulator.addObstacle(box);
+    obstacles.forEachNear(x, params.d0Obstacle, [&](const Obstacle& o) { accumulator.addObstacle(o); });
     if (params.jammerTerms) {
       for (Index m = 0; m < static_cast<Index>(jammers.rows()); ++m) accumulator.addJammer(jammers.row(m).transpose());
     }
@@ -223,8 +223,11 @@ bool ApfPlanner::wayBlocked(const Vec3& x, const Field& field, const PlanningInp
                             const FieldParams& params) const {
   if (input.obstacles == nullptr) return false;
   const Vec3 ahead = x + std::min(field.goalDistance, params.d0Obstacle + input.stepLength) * field.nGoal;
-  return std::any_of(input.obstacles->begin(), input.obstacles->end(),
-                     [&](const Box& box) { return box.intersectsSegment(x, ahead); });
+  bool blocked = false;
+  input.obstacles->forEachNear(x.cwiseMin(ahead), x.cwiseMax(ahead), 0.0, [&](const Obstacle& o) {
+    if (!blocked) blocked = o.intersectsSegment(x, ahead);
+  });
+  return blocked;
 }
 
 Vec3 ApfPlanner::slide(Index i, const Vec3& x, const Vec3& direction, const Vec3& nGoal, const PlanningInput& input,
@@ -243,10 +246,10 @@ Vec3 ApfPlanner::slide(Index i, const Vec3& x, const Vec3& direction, const Vec3
   };
   const auto obstacles = [&](int pass) {
     if (input.obstacles == nullptr) return;
-    for (const Box& box : *input.obstacles) {
-      if (box.squaredDistance(x) > params.d0Obstacle * params.d0Obstacle) continue;
-      project(boxProximity(box, x, -nGoal).away, pass);
-    }
+    input.obstacles->forEachNear(x, params.d0Obstacle, [&](const Obstacle& o) {
+      if (o.squaredDistance(x) > params.d0Obstacle * params.d0Obstacle) return;
+      project(o.proximity(x, -nGoal).away, pass);
+    });
   };
   const auto jammersAndUavs = [&](int pass) {
     if (params.jammerTerms && input.jammers != nullptr) {

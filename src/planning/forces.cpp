@@ -6,32 +6,8 @@
 namespace swarmtrack::planning {
 
 BoxProximity boxProximity(const Box& box, const Vec3& x, const Vec3& fallback) {
-  const Vec3 delta = x - box.nearestPoint(x);
-  const double d = delta.norm();
-  if (d > 0.0) return {d, delta / d};
-  // On the surface or inside: leave through the nearest face (a zero-size
-  // axis has depth 0 on both sides, so a flat box is left through its flat side).
-  if ((box.max.array() <= box.min.array()).all()) return {0.0, fallback};  // a point box at x itself
-  int bestAxis = 0;
-  double bestDepth = std::numeric_limits<double>::infinity();
-  double sign = -1.0;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double low = x[axis] - box.min[axis];
-    const double high = box.max[axis] - x[axis];
-    if (low < bestDepth) {
-      bestAxis = axis;
-      bestDepth = low;
-      sign = -1.0;
-    }
-    if (high < bestDepth) {
-      bestAxis = axis;
-      bestDepth = high;
-      sign = 1.0;
-    }
-  }
-  Vec3 away = Vec3::Zero();
-  away[bestAxis] = sign;
-  return {0.0, away};
+  const Proximity near = Obstacle::box(box).proximity(x, fallback);
+  return {near.distance, near.away};
 }
 
 Vec3 deterministicPerpendicular(const Vec3& v) {
@@ -62,10 +38,10 @@ void FieldAccumulator::addPoint(const Vec3& delta, double d2, double k, double d
   addSource(d, away, k, d0, force, sumB);
 }
 
-void FieldAccumulator::addObstacle(const Box& box) {
-  if (box.squaredDistance(x_) > params_.d0Obstacle * params_.d0Obstacle) return;
+void FieldAccumulator::addObstacle(const Obstacle& obstacle) {
+  if (obstacle.squaredDistance(x_) > params_.d0Obstacle * params_.d0Obstacle) return;
   const Vec3 fallback = field_.goalDistance > 0.0 ? Vec3(-field_.nGoal) : Vec3(Vec3::UnitX());
-  const BoxProximity near = boxProximity(box, x_, fallback);
+  const Proximity near = obstacle.proximity(x_, fallback);
   addSource(near.distance, near.away, params_.kObs, params_.d0Obstacle, field_.obstacle, field_.sumBObstacle);
 }
 
@@ -77,19 +53,19 @@ void FieldAccumulator::addSource(double d, const Vec3& away, double k, double d0
 }
 
 Field evaluateField(const FieldParams& params, const Vec3& x, const Vec3& goal, std::span<const Vec3> neighbours,
-                    const std::vector<Box>& obstacles, std::span<const Vec3> jammers) {
+                    const Obstacles& obstacles, std::span<const Vec3> jammers) {
   FieldAccumulator accumulator(params, x, goal);
   for (const Vec3& other : neighbours) {
     const Vec3 delta = x - other;
     accumulator.addUavDelta(delta, delta.squaredNorm());
   }
-  for (const Box& box : obstacles) accumulator.addObstacle(box);
+  for (const Obstacle& o : obstacles) accumulator.addObstacle(o);
   for (const Vec3& jammer : jammers) accumulator.addJammer(jammer);
   return accumulator.field();
 }
 
 Potential evaluatePotential(const FieldParams& params, const Vec3& x, const Vec3& goal,
-                            std::span<const Vec3> neighbours, const std::vector<Box>& obstacles,
+                            std::span<const Vec3> neighbours, const Obstacles& obstacles,
                             std::span<const Vec3> jammers) {
   Potential potential;
   const double rho = (goal - x).norm();
@@ -99,9 +75,9 @@ Potential evaluatePotential(const FieldParams& params, const Vec3& x, const Vec3
     potential.uav +=
         repulsionPotential(params.law, params.kRep, clamp((x - other).norm()), params.d0Uav, rho, params.q);
   }
-  for (const Box& box : obstacles) {
+  for (const Obstacle& o : obstacles) {
     potential.obstacle +=
-        repulsionPotential(params.law, params.kObs, clamp(box.distance(x)), params.d0Obstacle, rho, params.q);
+        repulsionPotential(params.law, params.kObs, clamp(o.distance(x)), params.d0Obstacle, rho, params.q);
   }
   if (params.jammerTerms) {
     for (const Vec3& jammer : jammers) {

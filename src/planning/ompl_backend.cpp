@@ -70,15 +70,15 @@ SamplingResult solveWithOmpl(const SamplingProblem& problem, const OmplPlannerFa
   const config::RrtConfig& rrt = *problem.rrt;
   const int dims = rrt.dimensions;
   const double altitude = problem.start.z();
-  const std::vector<Box> obstacles = *problem.obstacles;
+  const Obstacles obstacles = *problem.obstacles;
   const Points jammers = *problem.jammers;
 
   // Sampling box: everything in the scene, padded.
   Vec3 low = problem.start.cwiseMin(problem.goal);
   Vec3 high = problem.start.cwiseMax(problem.goal);
-  for (const Box& box : obstacles) {
-    low = low.cwiseMin(box.min);
-    high = high.cwiseMax(box.max);
+  for (const Obstacle& o : obstacles) {
+    low = low.cwiseMin(o.bounds().min);
+    high = high.cwiseMax(o.bounds().max);
   }
   for (Index m = 0; m < static_cast<Index>(jammers.rows()); ++m) {
     low = low.cwiseMin(jammers.row(m).transpose());

@@ -105,17 +105,52 @@ struct Balls {
   }
 };
 
-/// Moves x towards `to`, at most the step length, sliding along boxes.
-Vec3 reach(const Vec3& x, const Vec3& to, const std::vector<Box>& boxes, const SafetySettings& settings) {
+/// The first prism or cylinder that q is within clearance / 2 of, or that the move x -> q crosses.
+const Obstacle* shapeInTheWay(const Vec3& x, const Vec3& q, const Obstacles& obstacles, double clearance) {
+  const Obstacle* hit = nullptr;
+  obstacles.forEachNear(x.cwiseMin(q), x.cwiseMax(q), clearance, [&](const Obstacle& o) {
+    if (hit != nullptr || o.kind() == ObstacleKind::kBox) return;
+    if (o.signedDistance(q) < 0.5 * clearance || o.intersectsSegment(x, q)) hit = &o;
+  });
+  return hit;
+}
+
+bool insideAny(const Vec3& q, const Obstacles& obstacles) {
+  bool inside = false;
+  obstacles.forEachNear(q, 0.0, [&](const Obstacle& o) { inside = inside || o.contains(q); });
+  return inside;
+}
+
+/// The end of the move x -> to kept `clearance` off every prism and cylinder
+/// (x stands clear of them): onto the nearest surface point plus clearance
+/// outwards, a few rounds, within L of x; x itself when that does not settle.
+Vec3 clearOfShapes(const Vec3& x, const Vec3& to, const Obstacles& obstacles, const SafetySettings& settings) {
+  Vec3 q = to;
+  for (int round = 0; round < 4; ++round) {
+    const Obstacle* hit = shapeInTheWay(x, q, obstacles, settings.clearance);
+    if (hit == nullptr) return insideAny(q, obstacles) ? x : q;
+    const Vec3 back = x - q;
+    const Vec3 fallback = back.norm() > 0.0 ? Vec3(back.normalized()) : Vec3(Vec3::UnitZ());
+    const Proximity near = hit->proximity(q, fallback);
+    q = hit->nearestSurfacePoint(q) + settings.clearance * near.away;
+    const Vec3 move = q - x;
+    if (move.norm() > settings.maxStep) q = x + move * (settings.maxStep / move.norm());
+  }
+  return shapeInTheWay(x, q, obstacles, settings.clearance) == nullptr && !insideAny(q, obstacles) ? q : x;
+}
+
+/// Moves x towards `to`, at most the step length, sliding along boxes (and other shapes).
+Vec3 reach(const Vec3& x, const Vec3& to, const Obstacles& boxes, const SafetySettings& settings) {
   const Vec3 move = to - x;
   const double length = move.norm();
   const Vec3 capped = length > settings.maxStep ? Vec3(x + move * (settings.maxStep / length)) : to;
-  return slideAlongBoxes(x, capped, boxes, settings.clearance);
+  const Vec3 end = slideAlongBoxes(x, capped, boxes, settings.clearance);
+  return boxes.boxesOnly() ? end : clearOfShapes(x, end, boxes, settings);
 }
 
 /// Pushes q out of the balls it is in (a few rounds, boxes first each time);
 /// true when q ends clear of every ball.
-bool pushOut(const Vec3& x, Vec3& q, const Balls& balls, const std::vector<Box>& boxes) {
+bool pushOut(const Vec3& x, Vec3& q, const Balls& balls, const Obstacles& boxes) {
   Vec3 centre;
   for (int round = 0; round < 4; ++round) {
     if (!balls.deepest(q, centre)) return true;
@@ -127,21 +162,30 @@ bool pushOut(const Vec3& x, Vec3& q, const Balls& balls, const std::vector<Box>&
   return !balls.deepest(q, centre);
 }
 
-/// A UAV standing in a box (it started there) leaves through the nearest face.
-bool leaveBox(const Vec3& x, const std::vector<Box>& boxes, const SafetySettings& settings, Vec3& out) {
-  for (const Box& box : boxes) {
-    if (!box.contains(x)) continue;
+/// A UAV standing in a building (it started there) leaves through the nearest face.
+bool leaveBox(const Vec3& x, const Obstacles& boxes, const SafetySettings& settings, Vec3& out) {
+  bool inside = false;
+  boxes.forEachNear(x, 0.0, [&](const Obstacle& o) {
+    if (inside || !o.contains(x)) return;
+    inside = true;
+    if (o.kind() != ObstacleKind::kBox) {
+      const Vec3 surface = o.nearestSurfacePoint(x);
+      const Vec3 away = o.proximity(x, Vec3::UnitZ()).away;
+      const double depth = (surface - x).norm() + settings.clearance;
+      out = x + std::min(depth, settings.maxStep) * away;
+      return;
+    }
+    const Box& box = o.bounds();
     const Face face = nearestFace(x, box.min, box.max);
     const int a = face.axis;
     out = x;
     out[a] = face.low ? std::max(box.min[a] - settings.clearance, x[a] - settings.maxStep)
                       : std::min(box.max[a] + settings.clearance, x[a] + settings.maxStep);
-    return true;
-  }
-  return false;
+  });
+  return inside;
 }
 
-Vec3 safeEnd(const Vec3& x, const Vec3& proposed, const Balls& balls, const std::vector<Box>& boxes, bool& unresolved) {
+Vec3 safeEnd(const Vec3& x, const Vec3& proposed, const Balls& balls, const Obstacles& boxes, bool& unresolved) {
   const SafetySettings& settings = balls.settings;
   Vec3 q;
   if (leaveBox(x, boxes, settings, q)) return q;
@@ -160,22 +204,24 @@ Vec3 safeEnd(const Vec3& x, const Vec3& proposed, const Balls& balls, const std:
 }
 
 /// The first box the segment from -> to enters (with the clearance band), if any.
-const Box* firstHit(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance, Entry& entry) {
+const Box* firstHit(const Vec3& from, const Vec3& to, const Obstacles& boxes, double clearance, Entry& entry) {
   const Vec3 band = Vec3::Constant(clearance);
   const Vec3 sweptLo = from.cwiseMin(to);
   const Vec3 sweptHi = from.cwiseMax(to);
   const Box* hit = nullptr;
   entry = Entry{};
-  for (const Box& box : boxes) {
+  boxes.forEachNear(sweptLo, sweptHi, clearance, [&](const Obstacle& o) {
+    if (o.kind() != ObstacleKind::kBox) return;
+    const Box& box = o.bounds();
     const Vec3 lo = box.min - band;
     const Vec3 hi = box.max + band;
-    if ((sweptHi.array() < lo.array()).any() || (sweptLo.array() > hi.array()).any()) continue;
+    if ((sweptHi.array() < lo.array()).any() || (sweptLo.array() > hi.array()).any()) return;
     const Entry e = entryInto(from, to - from, lo, hi);
     if (e.axis >= 0 && e.t < entry.t) {
       entry = e;
       hit = &box;
     }
-  }
+  });
   return hit;
 }
 
@@ -203,7 +249,7 @@ bool nearestOutside(const Vec3& from, const Vec3& to, const Box& box, double cle
 
 /// Collide and slide: stops at the first band face, keeps the motion along
 /// it (face, edge, corner). Safe from any start, but not always the nearest point.
-Vec3 slideFrom(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance) {
+Vec3 slideFrom(const Vec3& from, const Vec3& to, const Obstacles& boxes, double clearance) {
   Vec3 pos = from;
   Vec3 move = to - from;
   for (int contact = 0; contact < 3 && move.squaredNorm() > 0.0; ++contact) {
@@ -222,7 +268,7 @@ Vec3 slideFrom(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, 
 
 }  // namespace
 
-Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance) {
+Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const Obstacles& boxes, double clearance) {
   // The nearest free point that a straight move reaches: each box entered
   // moves the end onto the nearest of its faces that `from` is outside of.
   Vec3 end = to;
@@ -236,7 +282,7 @@ Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const std::vector<Box>& b
   return slideFrom(from, to, boxes, clearance);
 }
 
-SafetyReport applySafety(const Points& current, Points& next, const std::vector<Box>& boxes, const Points& jammers,
+SafetyReport applySafety(const Points& current, Points& next, const Obstacles& boxes, const Points& jammers,
                          const SafetySettings& settings, SafetyScratch& scratch) {
   SWARMTRACK_CHECK(current.rows() == next.rows(), "safety: one proposed position per UAV required");
   const double ball = settings.collisionRadius + settings.clearance;

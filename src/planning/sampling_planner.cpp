@@ -32,12 +32,13 @@ void SamplingState::assign(const PlannerState& other) {
   planStatus_ = source->planStatus_;
 }
 
-bool pointIsFree(const Vec3& p, const std::vector<Box>& obstacles, const Points& jammers, double margin,
-                 double jammerRadius) {
-  for (const Box& box : obstacles) {
-    // Strict: with margin 0 the closed box itself is forbidden.
-    if (box.squaredDistance(p) <= margin * margin) return false;
-  }
+bool pointIsFree(const Vec3& p, const Obstacles& obstacles, const Points& jammers, double margin, double jammerRadius) {
+  bool free = true;
+  obstacles.forEachNear(p, margin, [&](const Obstacle& o) {
+    // Strict: with margin 0 the closed solid itself is forbidden.
+    if (free && o.squaredDistance(p) <= margin * margin) free = false;
+  });
+  if (!free) return false;
   for (Index m = 0; m < static_cast<Index>(jammers.rows()); ++m) {
     if ((jammers.row(m).transpose() - p).squaredNorm() <= jammerRadius * jammerRadius) return false;
   }
@@ -60,7 +61,7 @@ void SamplingPlanner::step(const PlanningInput& input, PlannerState& plannerStat
   SWARMTRACK_CHECK(
       state.uavCount() == static_cast<std::size_t>(n),
       "planner: state is for " + std::to_string(state.uavCount()) + " UAVs, input has " + std::to_string(n));
-  static const std::vector<Box> kNoObstacles;
+  static const Obstacles kNoObstacles;
   static const Points kNoJammers(0, 3);
   next.resize(n, 3);
   for (Index i = 0; i < n; ++i) {

@@ -17,7 +17,7 @@ namespace swarmtrack::planning {
 struct SamplingProblem {
   Vec3 start = Vec3::Zero();
   Vec3 goal = Vec3::Zero();
-  const std::vector<Box>* obstacles = nullptr;
+  const Obstacles* obstacles = nullptr;
   const Points* jammers = nullptr;
   const config::RrtConfig* rrt = nullptr;
   std::uint64_t seed = 0;  ///< the only source of randomness of the search
@@ -30,9 +30,8 @@ struct SamplingResult {
 
 using SamplingSearch = SamplingResult (*)(const SamplingProblem&);
 
-/// True when p keeps `margin` from every box and `jammerRadius` from every jammer.
-bool pointIsFree(const Vec3& p, const std::vector<Box>& obstacles, const Points& jammers, double margin,
-                 double jammerRadius);
+/// True when p keeps `margin` from every obstacle and `jammerRadius` from every jammer.
+bool pointIsFree(const Vec3& p, const Obstacles& obstacles, const Points& jammers, double margin, double jammerRadius);
 
 class SamplingPlanner final : public Planner {
  public:

@@ -8,8 +8,11 @@
 
 namespace swarmtrack {
 
-double segmentBoxDistance(const Vec3& a, const Vec3& b, const Box& box) {
-  const auto at = [&](double t) { return box.distance(a + t * (b - a)); };
+namespace {
+
+template <class Distance>
+double segmentDistance(const Vec3& a, const Vec3& b, const Distance& distance) {
+  const auto at = [&](double t) { return distance(a + t * (b - a)); };
   double lo = 0.0;
   double hi = 1.0;
   constexpr double kInvPhi = 0.6180339887498949;
@@ -37,7 +40,19 @@ double segmentBoxDistance(const Vec3& a, const Vec3& b, const Box& box) {
   return std::min({at(0.0), at(1.0), at(0.5 * (lo + hi))});
 }
 
-TrajectoryRecorder::TrajectoryRecorder(int uavCount, double reachRadius, std::vector<Box> obstacles)
+}  // namespace
+
+double segmentBoxDistance(const Vec3& a, const Vec3& b, const Box& box) {
+  return segmentDistance(a, b, [&](const Vec3& p) { return box.distance(p); });
+}
+
+double segmentObstacleDistance(const Vec3& a, const Vec3& b, const Obstacle& obstacle) {
+  if (obstacle.kind() == ObstacleKind::kBox) return segmentBoxDistance(a, b, obstacle.bounds());
+  if (obstacle.intersectsSegment(a, b)) return 0.0;
+  return segmentDistance(a, b, [&](const Vec3& p) { return obstacle.distance(p); });
+}
+
+TrajectoryRecorder::TrajectoryRecorder(int uavCount, double reachRadius, Obstacles obstacles)
     : reachRadius_(reachRadius),
       obstacles_(std::move(obstacles)),
       metrics_(static_cast<std::size_t>(uavCount)),
@@ -47,8 +62,8 @@ void TrajectoryRecorder::start(const Points& positions, const Points& goals) {
   for (Index i = 0; i < static_cast<Index>(metrics_.size()); ++i) {
     auto& m = metrics_[static_cast<std::size_t>(i)];
     if ((positions.row(i) - goals.row(i)).norm() <= reachRadius_) m.reached = true;
-    for (const Box& box : obstacles_)
-      m.minClearance = std::min(m.minClearance, box.distance(positions.row(i).transpose()));
+    for (const Obstacle& o : obstacles_)
+      m.minClearance = std::min(m.minClearance, o.distance(positions.row(i).transpose()));
   }
 }
 
@@ -75,8 +90,8 @@ void TrajectoryRecorder::record(const Points& before, const Points& after, const
         if (turn >= 90.0 - 1e-9) ++m.sharpTurns;
       }
       lastDirection_.row(i) = direction.transpose();
-      for (const Box& box : obstacles_) {
-        const double clearance = segmentBoxDistance(a, b, box);
+      for (const Obstacle& o : obstacles_) {
+        const double clearance = segmentObstacleDistance(a, b, o);
         m.minClearance = std::min(m.minClearance, clearance);
         if (clearance <= 1e-9) ++m.obstacleCrossings;
       }

@@ -51,8 +51,8 @@ constexpr Index kJammerScanLimit = 64;
 
 }  // namespace
 
-CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obstacles, const Points& jammers,
-                                double rCollide, CellList& scratch, std::vector<int>* perUav) {
+CollisionCounts countCollisions(const Points& uavs, const Obstacles& obstacles, const Points& jammers, double rCollide,
+                                CellList& scratch, std::vector<int>* perUav) {
   SWARMTRACK_CHECK(rCollide > 0.0, "countCollisions: r_collide must be positive");
   const Index n = static_cast<Index>(uavs.rows());
   if (perUav != nullptr) perUav->resize(static_cast<std::size_t>(n), 0);
@@ -84,12 +84,12 @@ CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obst
   for (Index i = 0; i < n; ++i) {
     const Vec3 p = uavs.row(i).transpose();
     int hits = 0;
-    for (const Box& box : obstacles) {
-      if (box.contains(p)) {
+    obstacles.forEachNear(p, 0.0, [&](const Obstacle& o) {
+      if (o.contains(p)) {
         ++counts.uavObstacle;
         ++hits;
       }
-    }
+    });
     if (jammerCells) {
       jammerList.forEachNear(p, rCollide, [&](Index, double, double, double, double d2) {
         if (d2 < r2) ++hits, ++counts.uavJammer;

@@ -1,9 +1,11 @@
 #include "swarmtrack/world/world.hpp"
 
 #include "swarmtrack/core/streams.hpp"
+#include "swarmtrack/world/geojson.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 namespace swarmtrack {
@@ -11,8 +13,36 @@ namespace swarmtrack {
 std::vector<Box> obstacleBoxes(const config::WorldConfig& world) {
   std::vector<Box> boxes;
   boxes.reserve(world.obstacles.size());
-  for (const auto& box : world.obstacles) boxes.push_back(Box{box.min, box.max});
+  for (const auto& box : world.obstacles) {
+    if (box.kind == config::ObstacleKindName::kBox) boxes.push_back(Box{box.min, box.max});
+  }
   return boxes;
+}
+
+Obstacles worldObstacles(const config::WorldConfig& world) {
+  std::vector<Obstacle> items;
+  items.reserve(world.obstacles.size());
+  for (const auto& o : world.obstacles) {
+    switch (o.kind) {
+      case config::ObstacleKindName::kBox:
+        items.push_back(Obstacle::box(Box{o.min, o.max}));
+        break;
+      case config::ObstacleKindName::kPrism: {
+        std::vector<Vec2> footprint;
+        for (const auto& corner : o.footprint) footprint.emplace_back(corner[0], corner[1]);
+        items.push_back(Obstacle::prism(std::move(footprint), o.base, o.top));
+        break;
+      }
+      case config::ObstacleKindName::kCylinder:
+        items.push_back(Obstacle::cylinder(Vec2(o.centre[0], o.centre[1]), o.radius, o.base, o.top));
+        break;
+    }
+  }
+  if (!world.buildings.geojson.empty()) {
+    std::vector<Obstacle> prisms = loadGeoJsonBuildings(world.buildings);
+    items.insert(items.end(), std::make_move_iterator(prisms.begin()), std::make_move_iterator(prisms.end()));
+  }
+  return Obstacles(std::move(items));
 }
 
 config::WorldConfig scaledWorld(config::WorldConfig world) {

@@ -117,7 +117,8 @@ TEST(Apf, ExactForceBalanceIsDetectedByTheEpsilonTest) {
   s.obstacles = obstacle;
   const auto planner = makePlanner(config);
   auto state = planner->initialState(1);
-  PlanningInput input{&s.start, &s.goals, &s.jammers, &s.obstacles, {}, 0.5, 0.5};
+  const Obstacles sObstacles(s.obstacles);
+  PlanningInput input{&s.start, &s.goals, &s.jammers, &sObstacles, {}, 0.5, 0.5};
   Points next;
   Rng rng(1);
   planner->step(input, *state, next, rng);
@@ -198,7 +199,7 @@ TEST(Apf, HoldsWithinTheHoldRadiusAndUsesTheGivenGains) {
   Points goals(2, 3);
   goals << 0, 5, 0, 1, 30, 0;  // UAV 0 is within 10 m of its goal
   const Points jammers(0, 3);
-  const std::vector<Box> none;
+  const Obstacles none;
   PlanningInput input{&uavs, &goals, &jammers, &none, {}, 0.5, 10.0};
   auto state = planner->initialState(2);
   Points next;
@@ -229,7 +230,8 @@ TEST(Apf, RejectsStateOfAnotherSize) {
   const auto planner = makePlanner(plannerConfig("jssct"));
   auto state = planner->initialState(3);
   const SceneSpec s = balanceScene();
-  PlanningInput input{&s.start, &s.goals, &s.jammers, &s.obstacles, {}, 0.5, 0.5};
+  const Obstacles sObstacles(s.obstacles);
+  PlanningInput input{&s.start, &s.goals, &s.jammers, &sObstacles, {}, 0.5, 0.5};
   Points next;
   Rng rng(1);
   EXPECT_THROW(planner->step(input, *state, next, rng), InternalError);

@@ -82,7 +82,8 @@ TEST_P(Conformance, DeterministicForTheSameSeedAndFromAStateCopy) {
   auto state = planner->initialState(n);
   auto elsewhere = planner->initialState(n);
   Points current = scene.start, next, scratch;
-  PlanningInput input{&current, &scene.goals, &scene.jammers, &scene.obstacles, scene.gains, 0.5, scene.holdRadius};
+  const Obstacles sceneObstacles(scene.obstacles);
+  PlanningInput input{&current, &scene.goals, &scene.jammers, &sceneObstacles, scene.gains, 0.5, scene.holdRadius};
   Rng rng = Rng::stream(5, 0, "planning");
   Rng elsewhereRng = Rng::stream(6, 0, "planning");
   for (int k = 0; k < 20; ++k) {
@@ -121,7 +122,8 @@ class ForeignState final : public PlannerState {
 TEST_P(Conformance, AnotherVariantsStateIsAnInternalError) {
   const auto planner = makePlanner(testing::plannerConfig(GetParam().c_str()));
   const auto scene = swarmScene();
-  PlanningInput input{&scene.start, &scene.goals, &scene.jammers, &scene.obstacles, scene.gains, 0.5, 2.0};
+  const Obstacles sceneObstacles(scene.obstacles);
+  PlanningInput input{&scene.start, &scene.goals, &scene.jammers, &sceneObstacles, scene.gains, 0.5, 2.0};
   ForeignState foreign;
   Points next;
   Rng rng(1);

@@ -24,7 +24,7 @@ Chase chase(config::HoldRule hold, const Vec3& velocity, int steps) {
   Points target = single(Vec3(30, 0, 0));
   const Points velocities = single(velocity);
   const Points jammers(0, 3);
-  const std::vector<Box> none;
+  const Obstacles none;
   PlanningInput input{&uav, &target, &jammers, &none, {}, 0.5, 10.0};
   input.hold = hold;
   input.goalVelocities = &velocities;

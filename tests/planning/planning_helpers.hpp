@@ -39,7 +39,8 @@ inline Flight fly(const Planner& planner, const SceneSpec& scene, int maxSteps, 
   input.uavs = &current;
   input.goals = &scene.goals;
   input.jammers = &scene.jammers;
-  input.obstacles = &scene.obstacles;
+  const Obstacles sceneObstacles(scene.obstacles);
+  input.obstacles = &sceneObstacles;
   input.gains = scene.gains;
   input.stepLength = scene.stepLength;
   input.holdRadius = scene.holdRadius;

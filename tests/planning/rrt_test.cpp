@@ -28,7 +28,8 @@ struct Planned {
 Planned planOnce(const config::PlanningConfig& config, const testing::SceneSpec& scene, std::uint64_t seed) {
   const auto planner = makePlanner(config);
   auto state = planner->initialState(1);
-  PlanningInput input{&scene.start, &scene.goals, &scene.jammers, &scene.obstacles, {}, 0.5, 0.5};
+  const Obstacles sceneObstacles(scene.obstacles);
+  PlanningInput input{&scene.start, &scene.goals, &scene.jammers, &sceneObstacles, {}, 0.5, 0.5};
   Points next;
   Rng rng = Rng::stream(seed, 0, "planning");
   planner->step(input, *state, next, rng);
@@ -116,7 +117,8 @@ TEST(Rrt, AnInvalidStartFailsAndTheUavHolds) {
   s.obstacles = {Box{Vec3(0, 0, 0), Vec3(10, 10, 10)}};  // the start is inside
   const auto planner = makePlanner(plannerConfig("rrt"));
   auto state = planner->initialState(1);
-  PlanningInput input{&s.start, &s.goals, &s.jammers, &s.obstacles, {}, 0.5, 0.5};
+  const Obstacles sObstacles(s.obstacles);
+  PlanningInput input{&s.start, &s.goals, &s.jammers, &sObstacles, {}, 0.5, 0.5};
   Points next;
   Rng rng(1);
   EXPECT_EQ(testing::samplingState(*state).planStatus()[0], planning::PlanStatus::kNone);

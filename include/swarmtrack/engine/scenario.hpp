@@ -3,7 +3,7 @@
 // obstacles). Immutable during a run; the engine steps a WorldState.
 
 #include "swarmtrack/engine/scenario_config.hpp"
-#include "swarmtrack/world/box.hpp"
+#include "swarmtrack/world/obstacle.hpp"
 #include "swarmtrack/world/world.hpp"
 
 #include <vector>
@@ -12,7 +12,7 @@ namespace swarmtrack {
 
 struct Scenario {
   config::ScenarioConfig config;
-  std::vector<Box> obstacles;
+  Obstacles obstacles;  ///< world.obstacles and world.buildings
 
   explicit Scenario(config::ScenarioConfig cfg);
   [[nodiscard]] int uavCount() const { return config.world.uavs; }

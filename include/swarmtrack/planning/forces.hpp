@@ -17,6 +17,7 @@
 
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/world/box.hpp"
+#include "swarmtrack/world/obstacle.hpp"
 
 #include <cmath>
 #include <span>
@@ -120,7 +121,7 @@ class FieldAccumulator {
     if (d2 > params_.d0Uav * params_.d0Uav) return;
     addPoint(delta, d2, params_.kRep, params_.d0Uav, field_.uav, field_.sumBUav);
   }
-  void addObstacle(const Box& box);
+  void addObstacle(const Obstacle& obstacle);
   void addJammer(const Vec3& jammer) {
     if (!params_.jammerTerms) return;
     const Vec3 delta = x_ - jammer;
@@ -143,12 +144,12 @@ class FieldAccumulator {
 
 /// The field at x from `neighbours` (other UAVs), obstacles and jammers.
 Field evaluateField(const FieldParams& params, const Vec3& x, const Vec3& goal, std::span<const Vec3> neighbours,
-                    const std::vector<Box>& obstacles, std::span<const Vec3> jammers);
+                    const Obstacles& obstacles, std::span<const Vec3> jammers);
 
 /// The potentials whose negative gradients evaluateField returns (valid where
 /// no distance is clamped).
 Potential evaluatePotential(const FieldParams& params, const Vec3& x, const Vec3& goal,
-                            std::span<const Vec3> neighbours, const std::vector<Box>& obstacles,
+                            std::span<const Vec3> neighbours, const Obstacles& obstacles,
                             std::span<const Vec3> jammers);
 
 }  // namespace swarmtrack::planning

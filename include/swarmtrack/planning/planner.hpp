@@ -9,6 +9,7 @@
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/planning/config.hpp"
 #include "swarmtrack/world/box.hpp"
+#include "swarmtrack/world/obstacle.hpp"
 
 #include <memory>
 #include <string_view>
@@ -24,10 +25,10 @@ struct PlannerGains {
 
 /// What a planner sees at one step. Spans/refs stay valid for the call only.
 struct PlanningInput {
-  const Points* uavs = nullptr;     ///< N x 3 current positions
-  const Points* goals = nullptr;    ///< N x 3 goal of every UAV (its target, or its estimate of it)
-  const Points* jammers = nullptr;  ///< M x 3 jammer positions
-  const std::vector<Box>* obstacles = nullptr;
+  const Points* uavs = nullptr;          ///< N x 3 current positions
+  const Points* goals = nullptr;         ///< N x 3 goal of every UAV (its target, or its estimate of it)
+  const Points* jammers = nullptr;       ///< M x 3 jammer positions
+  const Obstacles* obstacles = nullptr;  ///< buildings (world/obstacle.hpp)
   PlannerGains gains;
   double stepLength = 0.5;                          ///< L, m
   double holdRadius = 10.0;                         ///< a UAV within this of its goal holds (d_max)

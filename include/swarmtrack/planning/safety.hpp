@@ -18,11 +18,18 @@
 // A UAV that stands inside a ball (a jammer moved into it) backs out by at
 // most the step length. Keeping its current position is always safe for a
 // UAV that stands clear, so every later UAV has a safe choice.
+//
+// Prisms and cylinders (world/obstacle.hpp): after step 1, an end point
+// within clearance / 2 of one, or a move that crosses one, is put at the
+// nearest point of its surface plus `clearance` along the way out (a slide
+// along the wall), a few rounds, the move kept within L; a move that still
+// does not settle stays where it is. Box-only worlds skip this part.
 
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/world/box.hpp"
 #include "swarmtrack/world/cell_list.hpp"
 #include "swarmtrack/world/neighbour_lists.hpp"
+#include "swarmtrack/world/obstacle.hpp"
 
 #include <vector>
 
@@ -49,10 +56,11 @@ struct SafetyScratch {
 /// The end point of the move from `from` (outside every box's clearance
 /// band) towards `to`: stopped `clearance` before the first box it would
 /// reach, sliding along the face, edge or corner it meets.
-Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const std::vector<Box>& boxes, double clearance);
+/// Only the box kind of `boxes` is seen here.
+Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const Obstacles& boxes, double clearance);
 
 /// Makes the proposed moves current -> next safe, rewriting `next` (N x 3).
-SafetyReport applySafety(const Points& current, Points& next, const std::vector<Box>& boxes, const Points& jammers,
+SafetyReport applySafety(const Points& current, Points& next, const Obstacles& boxes, const Points& jammers,
                          const SafetySettings& settings, SafetyScratch& scratch);
 
 }  // namespace swarmtrack::planning

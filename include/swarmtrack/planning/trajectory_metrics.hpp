@@ -16,6 +16,7 @@
 
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/world/box.hpp"
+#include "swarmtrack/world/obstacle.hpp"
 
 #include <limits>
 #include <vector>
@@ -38,10 +39,14 @@ struct TrajectoryMetrics {
 /// Distance from the segment [a, b] to a box (exact up to 1e-12 m: the
 /// distance along a segment is convex, minimised by golden-section search).
 double segmentBoxDistance(const Vec3& a, const Vec3& b, const Box& box);
+/// The same for any obstacle: 0 when the segment meets it; otherwise that
+/// search (exact for a box, a cylinder and a convex prism; for a concave
+/// prism a local minimum, an upper bound).
+double segmentObstacleDistance(const Vec3& a, const Vec3& b, const Obstacle& obstacle);
 
 class TrajectoryRecorder {
  public:
-  TrajectoryRecorder(int uavCount, double reachRadius, std::vector<Box> obstacles = {});
+  TrajectoryRecorder(int uavCount, double reachRadius, Obstacles obstacles = {});
 
   /// Checks the initial positions against the goals (a UAV may start reached).
   void start(const Points& positions, const Points& goals);
@@ -56,7 +61,7 @@ class TrajectoryRecorder {
 
  private:
   double reachRadius_;
-  std::vector<Box> obstacles_;
+  Obstacles obstacles_;
   int recorded_ = 0;
   std::vector<TrajectoryMetrics> metrics_;
   Points lastDirection_;  ///< N x 3 unit direction of the last non-zero move (0: none)

@@ -10,6 +10,7 @@
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/world/box.hpp"
 #include "swarmtrack/world/cell_list.hpp"
+#include "swarmtrack/world/obstacle.hpp"
 
 #include <vector>
 
@@ -35,7 +36,7 @@ struct CollisionCounts {
 /// caller to avoid allocation.
 /// When `perUav` is given (resized to N), perUav[i] += the collisions UAV i is
 /// part of (a UAV pair counts for both UAVs).
-CollisionCounts countCollisions(const Points& uavs, const std::vector<Box>& obstacles, const Points& jammers,
-                                double rCollide, CellList& scratch, std::vector<int>* perUav = nullptr);
+CollisionCounts countCollisions(const Points& uavs, const Obstacles& obstacles, const Points& jammers, double rCollide,
+                                CellList& scratch, std::vector<int>* perUav = nullptr);
 
 }  // namespace swarmtrack

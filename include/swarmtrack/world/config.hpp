@@ -3,6 +3,7 @@
 
 #include "swarmtrack/core/config/archive.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -18,17 +19,55 @@ enum class DeploymentKind { kClustered, kUniform };
 inline constexpr std::array<Named<DeploymentKind>, 2> kDeploymentKindNames{
     {{"clustered", DeploymentKind::kClustered}, {"uniform", DeploymentKind::kUniform}}};
 
-/// An axis-aligned box obstacle; a point obstacle has min == max.
+/// Obstacle kinds (world/obstacle.hpp): box is the original and the default.
+enum class ObstacleKindName { kBox, kPrism, kCylinder };
+inline constexpr std::array<Named<ObstacleKindName>, 3> kObstacleKindNames{
+    {{"box", ObstacleKindName::kBox}, {"prism", ObstacleKindName::kPrism}, {"cylinder", ObstacleKindName::kCylinder}}};
+
+/// Why a footprint ([x, y] pairs) is not a simple polygon: fewer than 3
+/// distinct corners, a pair that is not 2 finite numbers, zero area or two
+/// edges that cross or touch; empty when it is one (src/world/obstacle.cpp).
+std::string footprintProblem(const std::vector<std::vector<double>>& points);
+
+/// One obstacle: an axis-aligned box (min, max; a point obstacle has
+/// min == max), a prism (footprint extruded from base to top) or a vertical
+/// cylinder (centre, radius, base, top).
 struct BoxConfig {
-  Vec3 min = Vec3::Zero();  ///< lower corner, m
-  Vec3 max = Vec3::Zero();  ///< upper corner, m
+  ObstacleKindName kind = ObstacleKindName::kBox;  ///< box | prism | cylinder
+  Vec3 min = Vec3::Zero();                         ///< box: lower corner, m
+  Vec3 max = Vec3::Zero();                         ///< box: upper corner, m
+  std::vector<std::vector<double>> footprint;      ///< prism: [x, y] corners, either winding, m
+  std::vector<double> centre;                      ///< cylinder: [x, y], m
+  double radius = 0.0;                             ///< cylinder: radius, m
+  double base = 0.0;                               ///< prism, cylinder: bottom height, m
+  double top = 0.0;                                ///< prism, cylinder: top height, m
+
+  BoxConfig() = default;
+  /// A box (the original two-corner form).
+  BoxConfig(const Vec3& lower, const Vec3& upper) : min(lower), max(upper) {}
 
   template <class A>
   void visit(A& a) {
-    a.field("min", min, "lower corner [x, y, z], m");
-    a.field("max", max, "upper corner [x, y, z], m");
+    a.choice("kind", kind, kObstacleKindNames, "box | prism | cylinder");
+    a.field("min", min, "box: lower corner [x, y, z], m");
+    a.field("max", max, "box: upper corner [x, y, z], m");
+    a.field("footprint", footprint, "prism: corners [[x, y], ...], either winding, m");
+    a.field("centre", centre, "cylinder: centre [x, y], m");
+    a.field("radius", radius, "cylinder: radius, m", nonNegative());
+    a.field("base", base, "prism, cylinder: bottom height, m");
+    a.field("top", top, "prism, cylinder: top height, m");
   }
   void validate(const Scope& scope) const {
+    if (kind != ObstacleKindName::kBox && base > top) scope.fail("top", top, "below base = " + formatNumber(base));
+    if (kind == ObstacleKindName::kPrism) {
+      const std::string problem = footprintProblem(footprint);
+      if (!problem.empty()) scope.fail("footprint", std::to_string(footprint.size()) + " corners", problem);
+    }
+    if (kind == ObstacleKindName::kCylinder) {
+      if (centre.size() != 2) scope.fail("centre", std::to_string(centre.size()) + " numbers", "must be [x, y]");
+      if (!(radius > 0.0)) scope.fail("radius", radius, "a cylinder needs radius > 0");
+    }
+    if (kind != ObstacleKindName::kBox) return;
     for (int axis = 0; axis < 3; ++axis) {
       if (min[axis] > max[axis]) {
         scope.fail("min", formatValue(min) + " (max " + formatValue(max) + ")",
@@ -37,6 +76,28 @@ struct BoxConfig {
     }
   }
   bool operator==(const BoxConfig&) const = default;
+};
+
+/// Buildings from an OpenStreetMap-style GeoJSON file (world/geojson.hpp):
+/// every Polygon and MultiPolygon footprint becomes a prism.
+struct BuildingsConfig {
+  std::string geojson;               ///< FeatureCollection file, relative to the scenario file; empty: none
+  std::vector<double> origin{0, 0};  ///< [lon, lat] of the local frame's origin, degrees
+  double default_height = 10.0;      ///< height when a feature has neither height nor building:levels, m
+  double level_height = 3.0;         ///< m per building:levels
+
+  template <class A>
+  void visit(A& a) {
+    a.field("geojson", geojson, "GeoJSON FeatureCollection of footprints (relative to the scenario file)");
+    a.field("origin", origin, "[lon, lat] of the local east-north origin, degrees");
+    a.field("default_height", default_height, "height without height or building:levels, m", positive());
+    a.field("level_height", level_height, "m per building:levels", positive());
+  }
+  void validate(const Scope& scope) const {
+    if (origin.size() != 2 || !(std::abs(origin[1]) < 90.0) || !std::isfinite(origin[0]))
+      scope.fail("origin", std::to_string(origin.size()) + " numbers", "must be [lon, lat] with |lat| < 90");
+  }
+  bool operator==(const BuildingsConfig&) const = default;
 };
 
 /// A target given explicitly (overrides the ring when the list is non-empty).
@@ -143,7 +204,8 @@ struct WorldConfig {
   DeploymentConfig deployment;
   TargetsConfig target;
   JammerConfig jammer;
-  std::vector<BoxConfig> obstacles;  ///< K boxes
+  std::vector<BoxConfig> obstacles;  ///< K obstacles (boxes, prisms, cylinders)
+  BuildingsConfig buildings;         ///< more obstacles: prisms from a GeoJSON file
   ScaleConfig scale;                 ///< density kept from N alone (scaledWorld)
 
   template <class A>
@@ -157,7 +219,8 @@ struct WorldConfig {
     a.field("deployment", deployment, "");
     a.field("target", target, "");
     a.field("jammer", jammer, "");
-    a.field("obstacles", obstacles, "axis-aligned boxes (min, max); a point obstacle has min == max");
+    a.field("obstacles", obstacles, "boxes (min, max; a point obstacle has min == max), prisms, cylinders");
+    a.field("buildings", buildings, "");
     a.field("scale", scale, "");
   }
   void validate(const Scope& scope) const {

@@ -6,13 +6,19 @@
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/world/box.hpp"
 #include "swarmtrack/world/config.hpp"
+#include "swarmtrack/world/obstacle.hpp"
 
 #include <vector>
 
 namespace swarmtrack {
 
-/// The obstacles of the world config, as boxes.
+/// The obstacles of the world config, as boxes (the box kind only).
 std::vector<Box> obstacleBoxes(const config::WorldConfig& world);
+
+/// Every obstacle of the world config: world.obstacles of each kind, in
+/// order, then the prisms of world.buildings.geojson (when set). Throws
+/// config::ConfigError for a GeoJSON file that cannot be read or is invalid.
+Obstacles worldObstacles(const config::WorldConfig& world);
 
 /// The world with `scale` applied (config::ScaleConfig): groups = targets =
 /// max(1, round(N / per_group)), launch square and ring times
