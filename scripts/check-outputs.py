@@ -29,6 +29,7 @@ LEGACY_MANIFEST = ROOT / "tests" / "golden" / "legacy-planning.sha256"
 LEGACY_PLANNING = ("safety=none", "hold=stay", "slide_order=as_found", "escape_leave=steps")
 FILES = ("steps.csv", "slots.csv", "summary.json", "trajectories.csv")
 SEEDS = range(1, 6)
+SKIPPED = {"town"}
 
 
 def run_one(cli, scenario, seed, out, legacy):
@@ -48,7 +49,10 @@ def run_one(cli, scenario, seed, out, legacy):
 
 def compute(cli, jobs, legacy):
     # The large-N benchmark scenarios (`repro scale`) take minutes per run: not in the manifest.
-    scenarios = sorted(s for s in (ROOT / "scenarios").glob("*.yaml") if not s.stem.startswith("large-"))
+    # The town (issue 18) is not in the manifest either: its 20-seed acceptance runs are
+    # reported in docs/model.md ("Buildings of any shape").
+    scenarios = sorted(s for s in (ROOT / "scenarios").glob("*.yaml")
+                       if not s.stem.startswith("large-") and s.stem not in SKIPPED)
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(jobs) as pool:
         futures = [pool.submit(run_one, cli, s, seed, pathlib.Path(tmp), legacy) for s in scenarios for seed in SEEDS]
         return [line for future in futures for line in future.result()]
