@@ -4,6 +4,7 @@
 #include "swarmtrack/engine/engine.hpp"
 #include "swarmtrack/engine/frames.hpp"
 #include "swarmtrack/engine/run_output.hpp"
+#include "swarmtrack/io/snapshot.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -38,6 +39,7 @@ int runOnce(const std::string& file, const std::vector<std::string>& sets, std::
   writeRun(directory, result);
   if (frames) frames->write(directory, engine.scenario(), result.summary);
   io::writeFileAtomically(directory / "config.yaml", config::toYaml(engine.scenario().config));
+  io::writeJson(directory / "shapes.json", io::shapesToJson(engine.scenario().obstacles));  // for the plots and viewer
 
   const auto& s = result.summary;
   const auto& cfg = engine.scenario().config;
@@ -55,7 +57,7 @@ int runOnce(const std::string& file, const std::vector<std::string>& sets, std::
             << "  gains           k_rep " << s.finalKRep << ", k_jam " << s.finalKJam << " at the end\n"
             << "  wall time       " << s.wallSeconds << " s\n"
             << "  wrote           " << directory.string()
-            << "/{summary.json, steps.csv, slots.csv, associations.csv, trajectories.csv, targets.csv"
+            << "/{summary.json, steps.csv, slots.csv, associations.csv, trajectories.csv, targets.csv, shapes.json"
             << (frames ? ", frames.bin, frames.json" : "") << "}\n";
   return kExitOk;
 }

@@ -54,6 +54,8 @@ def manifest_for(base, clone):
     """tests/golden/<name>.sha256 for AVX-512, <name>.<clone>.sha256 otherwise."""
     return base if clone == "avx512f" else base.with_name(f"{base.stem}.{clone}{base.suffix}")
 
+SKIPPED = {"town"}
+
 
 def run_one(cli, scenario, seed, out, legacy):
     folder = out / f"{scenario.stem}-seed-{seed}"
@@ -72,7 +74,10 @@ def run_one(cli, scenario, seed, out, legacy):
 
 def compute(cli, jobs, legacy):
     # The large-N benchmark scenarios (`repro scale`) take minutes per run: not in the manifest.
-    scenarios = sorted(s for s in (ROOT / "scenarios").glob("*.yaml") if not s.stem.startswith("large-"))
+    # The town (issue 18) is not in the manifest either: its 20-seed acceptance runs are
+    # reported in docs/model.md ("Buildings of any shape").
+    scenarios = sorted(s for s in (ROOT / "scenarios").glob("*.yaml")
+                       if not s.stem.startswith("large-") and s.stem not in SKIPPED)
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(jobs) as pool:
         futures = [pool.submit(run_one, cli, s, seed, pathlib.Path(tmp), legacy) for s in scenarios for seed in SEEDS]
         return [line for future in futures for line in future.result()]

@@ -2,6 +2,8 @@
 #include "swarmtrack/engine/scenario.hpp"
 #include "swarmtrack/world/world.hpp"
 
+#include <filesystem>
+
 namespace swarmtrack {
 
 namespace {
@@ -14,7 +16,7 @@ config::ScenarioConfig scaled(config::ScenarioConfig cfg) {
 }  // namespace
 
 Scenario::Scenario(config::ScenarioConfig cfg)
-    : config(scaled(std::move(cfg))), obstacles(obstacleBoxes(config.world)) {}
+    : config(scaled(std::move(cfg))), obstacles(worldObstacles(config.world)) {}
 
 }  // namespace swarmtrack
 
@@ -22,7 +24,14 @@ namespace swarmtrack::config {
 
 ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>& overrides,
                             const ExtraChoices& extra) {
-  return loadFile<ScenarioConfig>(file, overrides, extra);
+  ScenarioConfig cfg = loadFile<ScenarioConfig>(file, overrides, extra);
+  // world.buildings.geojson is relative to the scenario file.
+  std::string& geojson = cfg.world.buildings.geojson;
+  if (!geojson.empty() && std::filesystem::path(geojson).is_relative()) {
+    geojson =
+        std::filesystem::absolute(std::filesystem::path(file).parent_path() / geojson).lexically_normal().string();
+  }
+  return cfg;
 }
 
 }  // namespace swarmtrack::config

@@ -2,7 +2,7 @@
 over the one-factor cells (a row per factor, its levels left to right) and over
 the two-factor grid, each cell annotated with its effect.
 
-Usage: /usr/bin/python3 python/plot_study.py OUT  (OUT as written by `swarmtrack repro study`)
+Usage: /usr/bin/python3 python/swarmtrack/plots/plot_study.py OUT  (OUT as written by `swarmtrack repro study`)
 """
 import json
 import sys
