@@ -2,6 +2,7 @@
 
 #include "swarmtrack/core/check.hpp"
 #include "swarmtrack/io/output.hpp"
+#include "swarmtrack/io/snapshot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -201,15 +202,6 @@ std::string FrameRecorder::encode() const {
   return w.take();
 }
 
-nlohmann::json obstaclesToJson(const std::vector<Box>& obstacles) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const Box& b : obstacles) {
-    list.push_back(
-        {{"kind", "box"}, {"lower", {b.min.x(), b.min.y(), b.min.z()}}, {"upper", {b.max.x(), b.max.y(), b.max.z()}}});
-  }
-  return list;
-}
-
 nlohmann::json FrameRecorder::metadata(const Scenario& scenario, const RunSummary& summary) const {
   const config::ChannelConfig& ch = scenario.config.channel;
   return {{"format", "swarmtrack-frames"},
@@ -230,7 +222,7 @@ nlohmann::json FrameRecorder::metadata(const Scenario& scenario, const RunSummar
             {"jammer_power_w", ch.jammer_power},
             {"p_max_w", ch.p_max},
             {"sinr_threshold_db", ch.sinr_threshold_db}}},
-          {"obstacles", obstaclesToJson(scenario.obstacles)}};
+          {"obstacles", io::shapesToJson(scenario.obstacles)}};
 }
 
 void FrameRecorder::write(const std::filesystem::path& directory, const Scenario& scenario,

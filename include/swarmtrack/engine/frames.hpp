@@ -52,7 +52,4 @@ class FrameRecorder {
   bool lastPending_ = false;
 };
 
-/// The obstacles as the viewer's JSON shape list: {"kind":"box","lower":[x,y,z],"upper":[x,y,z]}.
-nlohmann::json obstaclesToJson(const std::vector<Box>& obstacles);
-
 }  // namespace swarmtrack
