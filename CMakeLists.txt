@@ -13,6 +13,9 @@ option(SWARMTRACK_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # `mpirun -n K swarmtrack sweep ...` (docs/cluster.md). On when an MPI library is found.
 option(SWARMTRACK_WITH_MPI "Build the sweep's MPI backend (needs an MPI library, e.g. Debian's libopenmpi-dev)" ON)
 
+# libFuzzer targets (fuzz/, issue 15): a clang tree of its own, `make fuzz` / `make fuzz-smoke`.
+option(SWARMTRACK_FUZZ "Build the libFuzzer targets with ASan+UBSan (clang only; its own build tree)" OFF)
+
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -105,6 +108,20 @@ endif()
 if(SWARMTRACK_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(SWARMTRACK_FUZZ)
+  # Coverage and sanitizers on the input path only (the config screen, reader
+  # and layering, the scenario's validation, the world built from a config;
+  # the fuzz targets and the CLI's flag code in fuzz/): the engine's numerics
+  # are not what these targets run, and instrumenting all of it makes this
+  # tree too slow to build on a small machine.
+  set(SWARMTRACK_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+      -fno-sanitize-recover=undefined)
+  set_source_files_properties(src/core/archive.cpp src/core/layers.cpp src/core/safe_yaml.cpp
+                              src/engine/scenario_config.cpp src/world/world.cpp
+                              PROPERTIES COMPILE_OPTIONS "${SWARMTRACK_FUZZ_FLAGS}")
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(fuzz)
 endif()
 
 # The vector-maths kernels only: fast-math is what makes glibc declare its SIMD log.

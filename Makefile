@@ -1,13 +1,15 @@
 # swarmtrack: the two commands of the README, plus bench and format.
 #   make demo   install missing dependencies, build, run the paper's scenario, write results and plots
 #   make test   install missing dependencies, build Release and ASan+UBSan, run every test in both
+#   make fuzz   build the libFuzzer targets (clang, ASan+UBSan) and run each 10 min; fuzz-smoke: 60 s each
 JOBS    ?= $(shell nproc)
 RELEASE := build/release
 ASAN    := build/asan
+FUZZ    := build/fuzz
 PYTHON  := /usr/bin/python3
 DEMO_OUT ?= results/demo
 
-.PHONY: all deps build build-asan demo test bench format clean
+.PHONY: all deps build build-asan demo test bench format clean build-fuzz fuzz fuzz-smoke
 
 all: build
 
@@ -40,6 +42,18 @@ bench: build
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+
+$(FUZZ)/CMakeCache.txt: | deps
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -gline-tables-only" -DSWARMTRACK_FUZZ=ON -DSWARMTRACK_WERROR=OFF -DSWARMTRACK_BUILD_TESTS=OFF -DSWARMTRACK_BUILD_BENCH=OFF -DSWARMTRACK_WITH_MPI=OFF
+
+build-fuzz: deps $(FUZZ)/CMakeCache.txt
+	cmake --build $(FUZZ) -j $(JOBS) --target fuzz_scenario fuzz_cli
+
+fuzz: build-fuzz
+	@bash scripts/fuzz.sh $(FUZZ) 600
+
+fuzz-smoke: build-fuzz
+	@bash scripts/fuzz.sh $(FUZZ) 60
 
 clean:
 	rm -rf build

@@ -2,7 +2,9 @@
 #include "commands.hpp"
 
 #include "swarmtrack/engine/engine.hpp"
+#include "swarmtrack/engine/memory.hpp"
 #include "swarmtrack/engine/run_output.hpp"
+#include "swarmtrack/engine/watchdog.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -15,6 +17,7 @@ int runOnce(const std::string& file, const std::vector<std::string>& sets, std::
             const std::string& out, bool quiet, bool noTrajectories) {
   Scenario scenario(config::loadScenario(file, parseOverrides(sets)));
   const std::uint64_t seed = seedOption.value_or(scenario.config.seed);
+  checkOutputFolder(out, "--out");
   const Engine engine(std::move(scenario));
   RunOptions options;
   options.seed = seed;
@@ -25,9 +28,19 @@ int runOnce(const std::string& file, const std::vector<std::string>& sets, std::
       std::fflush(stderr);
     };
   }
-  const RunResult result = engine.run(options);
-  if (!quiet) std::fprintf(stderr, "\n");
   const std::filesystem::path directory(out);
+  RunResult result;
+  try {
+    result = engine.run(options);
+  } catch (const NumericalFault& fault) {  // the steps before it are written, marked failed
+    if (!quiet) std::fprintf(stderr, "\n");
+    writeRun(directory, *fault.partial, fault.what());
+    io::writeFileAtomically(directory / "config.yaml", config::toYaml(engine.scenario().config));
+    std::cerr << "error: " << fault.what() << "; the steps before it are in " << directory.string()
+              << " (summary.json: \"status\": \"failed\")\n";
+    return kExitFailure;
+  }
+  if (!quiet) std::fprintf(stderr, "\n");
   writeRun(directory, result);
   io::writeFileAtomically(directory / "config.yaml", config::toYaml(engine.scenario().config));
 
@@ -56,19 +69,25 @@ int runOnce(const std::string& file, const std::vector<std::string>& sets, std::
 void addRunCommand(CLI::App& app, Invocation& invocation) {
   auto* command = app.add_subcommand("run", "Run one scenario with the dynamic collaboration engine");
   auto file = std::make_shared<std::string>();
-  auto seed = std::make_shared<std::optional<std::uint64_t>>();
+  auto seed = std::make_shared<std::optional<std::string>>();
   auto out = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
   auto noTrajectories = std::make_shared<bool>(false);
   auto sets = std::make_shared<std::vector<std::string>>();
+  auto maxMemory = std::make_shared<std::string>();
   command->add_option("file", *file, "scenario YAML file")->required();
   addSetOption(command, *sets);
   command->add_option("--seed", *seed, "seed (default: the file's seed)");
   command->add_option("--out", *out, "output directory")->required();
   command->add_flag("--quiet", *quiet, "no progress line");
   command->add_flag("--no-trajectories", *noTrajectories, "do not record UAV trajectories");
-  command->callback([&invocation, file, sets, seed, out, quiet, noTrajectories] {
-    invocation.run = [=] { return runOnce(*file, *sets, *seed, *out, *quiet, *noTrajectories); };
+  command->add_option("--max-memory", *maxMemory,
+                      "memory limit of the run's estimate (e.g. 8G; default: physical memory, RLIMIT_AS)");
+  command->callback([&invocation, file, sets, seed, out, quiet, noTrajectories, maxMemory] {
+    invocation.run = [=] {
+      if (!maxMemory->empty()) setMemoryLimit(parseMemorySize(*maxMemory, "--max-memory"));
+      return runOnce(*file, *sets, parseSeedOption(*seed, "--seed"), *out, *quiet, *noTrajectories);
+    };
   });
 }
 

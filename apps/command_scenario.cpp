@@ -20,6 +20,7 @@ int runScenario(const std::string& file, const std::vector<std::string>& sets, s
                 const std::string& out) {
   const Scenario scenario(config::loadScenario(file, parseOverrides(sets)));
   const std::uint64_t seed = seedOption.value_or(scenario.config.seed);
+  checkOutputFolder(out, "--out");
   const WorldState state = makeInitialState(scenario, seed, 0);
 
   // Snapshot at the uniform power min(p_max, e0/T), everyone on one label
@@ -73,7 +74,7 @@ int runScenario(const std::string& file, const std::vector<std::string>& sets, s
 void addScenarioCommand(CLI::App& app, Invocation& invocation) {
   auto* command = app.add_subcommand("scenario", "Write a scenario's initial world and one channel snapshot");
   auto file = std::make_shared<std::string>();
-  auto seed = std::make_shared<std::optional<std::uint64_t>>();
+  auto seed = std::make_shared<std::optional<std::string>>();
   auto out = std::make_shared<std::string>();
   auto sets = std::make_shared<std::vector<std::string>>();
   command->add_option("file", *file, "scenario YAML file")->required();
@@ -81,7 +82,9 @@ void addScenarioCommand(CLI::App& app, Invocation& invocation) {
   command->add_option("--seed", *seed, "seed (default: the file's seed)");
   command->add_option("--out", *out, "output directory")->required();
   command->callback([&invocation, file, sets, seed, out] {
-    invocation.run = [file, sets, seed, out] { return runScenario(*file, *sets, *seed, *out); };
+    invocation.run = [file, sets, seed, out] {
+      return runScenario(*file, *sets, parseSeedOption(*seed, "--seed"), *out);
+    };
   });
 }
 

@@ -5,6 +5,7 @@
 #include "sweep_progress.hpp"
 
 #include "swarmtrack/core/config/archive.hpp"
+#include "swarmtrack/engine/memory.hpp"
 #include "swarmtrack/engine/sweep.hpp"
 
 #include <cstdio>
@@ -19,13 +20,9 @@ std::vector<std::uint64_t> parseSeedRange(const std::string& text) {
   const auto dots = text.find("..");
   std::uint64_t first = 0;
   std::uint64_t last = 0;
-  try {  // std::stoull's own exceptions: not a number, or out of range
-    if (dots == std::string::npos) return {std::stoull(text)};
-    first = std::stoull(text.substr(0, dots));
-    last = std::stoull(text.substr(dots + 2));
-  } catch (const std::logic_error&) {
-    throw bad;
-  }
+  if (dots == std::string::npos) return {parseSeed(text, "--seeds")};
+  first = parseSeed(text.substr(0, dots), "--seeds");
+  last = parseSeed(text.substr(dots + 2), "--seeds");
   if (last < first || last - first >= 1000000) throw bad;
   std::vector<std::uint64_t> seeds;
   for (std::uint64_t s = first; s <= last; ++s) seeds.push_back(s);
@@ -67,6 +64,7 @@ std::pair<int, int> parseShard(const std::string& text) {
 
 int runSweepHere(const SweepArguments& arguments, int index, int count) {
   const SweepPlan plan = planFromArguments(arguments);
+  for (const auto& group : plan.groups) checkRunMemory(Scenario(group.config).config);  // before any folder
   prepareSweepFolder(plan, arguments.out);
   const SweepExecutor executor(plan, arguments.out, false);
   const std::vector<std::size_t> runs = shardRuns(plan, index, count);
@@ -93,6 +91,8 @@ int runSweepCommand(const SweepArguments& arguments) {
     return kExitOk;
   }
   const auto [index, count] = parseShard(arguments.shard);
+  if (!arguments.maxMemory.empty()) setMemoryLimit(parseMemorySize(arguments.maxMemory, "--max-memory"));
+  checkOutputFolder(arguments.out, "--out");
 #ifdef SWARMTRACK_HAVE_MPI
   if (launchedProcessCount() > 0) {
     if (count > 1) {
@@ -133,6 +133,8 @@ void addSweepCommand(CLI::App& app, Invocation& invocation) {
                     "print an sbatch array script that runs this sweep in --slurm-tasks shards, and exit");
   command->add_option("--slurm-tasks", arguments->slurmTasks, "array tasks of --slurm-script (default 10)");
   command->add_flag("--quiet", arguments->quiet, "no progress line");
+  command->add_option("--max-memory", arguments->maxMemory,
+                      "memory limit of each run's estimate (e.g. 8G; default: physical memory, RLIMIT_AS)");
   command->callback([&invocation, arguments] { invocation.run = [arguments] { return runSweepCommand(*arguments); }; });
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,20 @@ std::vector<config::Override> parseOverrides(const std::vector<std::string>& tex
 std::vector<std::uint64_t> parseSeedRange(const std::string& text);
 /// `swarmtrack repro <target>`: every reproduction target of SPEC §7.
 void addReproCommand(CLI::App& app, Invocation& invocation);
+
+}  // namespace swarmtrack::cli
+
+namespace swarmtrack::cli {
+
+/// A seed given with `flag`: a decimal integer in [0, 2^64 - 1], nothing
+/// else (no sign, no spaces); config::ConfigError naming the flag otherwise.
+std::uint64_t parseSeed(const std::string& text, const std::string& flag);
+std::optional<std::uint64_t> parseSeedOption(const std::optional<std::string>& text, const std::string& flag);
+/// `out` (given with `flag`) can be an output folder: it is one, or it can be
+/// made in a folder we may write in. Checked before a run starts, so a bad
+/// --out costs nothing and writes nothing. config::ConfigError otherwise.
+void checkOutputFolder(const std::string& out, const std::string& flag);
+/// checkOutputFolder, then makes the folder.
+void createOutputFolder(const std::string& out, const std::string& flag);
 
 }  // namespace swarmtrack::cli

@@ -22,6 +22,7 @@ struct SweepArguments {
   bool quiet = false;
   bool slurmScript = false;
   int slurmTasks = 10;
+  std::string maxMemory;  ///< --max-memory: the memory limit of each run, empty for the machine's
 };
 
 /// The run list of the arguments (files, --set, --grid, --seeds).

@@ -64,3 +64,28 @@ if(NOT SWARMTRACK_SANITIZE)
     set_tests_properties(Sweep.MpiWorkerKilledMidRunThenResumedHasEveryRunOnce PROPERTIES TIMEOUT 600)
   endif()
 endif()
+
+# Hostile input (issue 15, docs/reliability.md). The bad-input catalogue: every
+# case of tests/bad_inputs/cases.txt through the CLI, with its exit code and
+# message, writing nothing. Cheap (a CLI start per case), so in both trees.
+add_test(NAME BadInputs.CatalogueExitsWithItsMessageAndWritesNothing
+         COMMAND ${SWARMTRACK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_catalogue.py $<TARGET_FILE:swarmtrack>)
+# The scenario fuzz target replayed over its seed corpus (scenarios/ and the
+# catalogue's files) without libFuzzer: the smoke of `make fuzz` that fits CI.
+add_executable(fuzz_scenario_replay ${PROJECT_SOURCE_DIR}/fuzz/fuzz_scenario.cpp ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+target_link_libraries(fuzz_scenario_replay PRIVATE swarmtrack_lib swarmtrack_warnings)
+add_test(NAME Fuzz.ScenarioTargetReplaysItsSeedCorpus
+         COMMAND fuzz_scenario_replay ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/files)
+# Crash safety, Release only (paper-scale runs): a short kill loop (the full
+# one is scripts/kill-loop.py, >= 50 kills) and a full disk (a small tmpfs;
+# skipped, with its reason, where mounting is not allowed).
+if(NOT SWARMTRACK_SANITIZE)
+  add_test(NAME CrashSafety.KilledCommandsLeaveOnlyCompleteFiles
+           COMMAND ${SWARMTRACK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/kill-loop.py $<TARGET_FILE:swarmtrack> --kills 6)
+  add_test(NAME CrashSafety.FullDiskGivesAnErrorAndNoPartialFile
+           COMMAND ${SWARMTRACK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/full_disk.py $<TARGET_FILE:swarmtrack>)
+  set_tests_properties(CrashSafety.FullDiskGivesAnErrorAndNoPartialFile PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+# The numerical watchdog: an injected NaN stops run and sweep, named, with complete files (both trees: a small scenario).
+add_test(NAME Watchdog.NanStopsTheRunNamedWithCompleteFiles
+         COMMAND ${SWARMTRACK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/watchdog.py $<TARGET_FILE:swarmtrack>)

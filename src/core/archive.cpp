@@ -211,6 +211,9 @@ void YamlReader::read(const YAML::Node& node, const std::string& path, std::uint
   const std::string& text = node.Scalar();
   std::uint64_t parsed = 0;
   auto [last, ec] = std::from_chars(text.data(), text.data() + text.size(), parsed);
+  if (ec == std::errc::result_out_of_range) {
+    throw errorAtNode(node, path, "integer out of range (at most 18446744073709551615)");
+  }
   if (ec != std::errc() || last != text.data() + text.size()) {
     throw errorAtNode(node, path, "expected a non-negative integer");
   }

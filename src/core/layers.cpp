@@ -1,5 +1,6 @@
 // A config document from layers: `base:` files under a file, overrides over it.
 #include "swarmtrack/core/config/archive.hpp"
+#include "swarmtrack/core/config/safe_yaml.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -62,16 +63,16 @@ YAML::Node overlayNode(const YAML::Node& base, const YAML::Node& overlay, const 
   return merged;
 }
 
+// The file's one document, screened (safe_yaml.hpp). A file with no settings
+// at all is refused: `{}` asks for every default.
 YAML::Node loadDocument(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(file + ": cannot open file");
-  } catch (const YAML::ParserException& error) {
-    throw ConfigError(file + ":" + std::to_string(error.mark.line + 1) + ": YAML syntax error: " + error.msg);
+  const YAML::Node root = parseYaml(readConfigFile(file), file);
+  if (!root.IsDefined() || root.IsNull()) {
+    throw ConfigError(file +
+                      ": the file holds no settings (empty, or only whitespace and comments); write {} "
+                      "for every default");
   }
-  return root.IsNull() ? YAML::Node(YAML::NodeType::Map) : root;
+  return root;
 }
 
 std::string chainText(const std::vector<std::filesystem::path>& chain, const std::filesystem::path& last) {
@@ -124,12 +125,7 @@ bool isName(std::string_view part) {
 
 // The override as a document of its own: {world: {uavs: 20}}.
 YAML::Node overrideDocument(const Override& change) {
-  YAML::Node node;
-  try {
-    node = YAML::Load(change.value);
-  } catch (const YAML::ParserException& error) {
-    throw ConfigError(change.flag + ": " + change.key + " = " + change.value + ": YAML syntax error: " + error.msg);
-  }
+  YAML::Node node = parseYaml(change.value, change.flag + ": " + change.key + " = " + change.value, false);
   std::string rest = change.key;
   for (auto dot = rest.rfind('.');; dot = rest.rfind('.')) {
     YAML::Node parent(YAML::NodeType::Map);

@@ -9,6 +9,7 @@
 
 #include "swarmtrack/core/streams.hpp"
 #include "swarmtrack/engine/memory.hpp"
+#include "swarmtrack/engine/watchdog.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -147,8 +148,15 @@ RunResult Engine::run(const RunOptions& options) const {
     engine_detail::ScopedSeconds timer(result.phases.start);
     engine_detail::startRun(context);
   }
-  for (int slot = 0; state.step < settings.maxSteps && !state.completed; ++slot) {
-    engine_detail::SlotRunner(context, slot).run();
+  try {
+    for (int slot = 0; state.step < settings.maxSteps && !state.completed; ++slot) {
+      engine_detail::SlotRunner(context, slot).run();
+    }
+  } catch (NumericalFault& fault) {  // the run up to the step before goes with the fault
+    engine_detail::summarize(state, settings.maxSteps, settings.uavs, result);
+    result.summary.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    fault.partial = std::make_shared<RunResult>(std::move(result));
+    throw;
   }
   engine_detail::summarize(state, settings.maxSteps, settings.uavs, result);
   result.summary.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();

@@ -6,8 +6,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace swarmtrack {
 
@@ -28,6 +32,11 @@ std::string gigabytes(std::size_t bytes) {
   char text[32];
   std::snprintf(text, sizeof text, "%.2f GB", static_cast<double>(bytes) / 1e9);
   return text;
+}
+
+std::atomic<std::size_t>& memoryLimit() {
+  static std::atomic<std::size_t> limit{0};
+  return limit;
 }
 
 }  // namespace
@@ -64,14 +73,38 @@ std::size_t availableMemory() {
   return available;
 }
 
+void setMemoryLimit(std::size_t bytes) { memoryLimit().store(bytes); }
+
+std::size_t parseMemorySize(const std::string& text, const std::string& flag) {
+  std::uint64_t number = 0;
+  const char* end = text.data() + text.size();
+  auto [last, ec] = std::from_chars(text.data(), end, number);
+  int shift = 0;
+  if (ec == std::errc() && last + 1 == end) {
+    const std::string_view units = "kMGT";
+    const auto unit = units.find(*last == 'K' ? 'k' : *last);
+    shift = unit == std::string_view::npos ? -1 : 10 * static_cast<int>(unit + 1);
+  } else if (ec != std::errc() || last != end) {
+    shift = -1;
+  }
+  if (shift < 0 || number == 0 || number > (std::uint64_t{1} << (60 - shift))) {
+    throw config::ConfigError(flag + " = " + text +
+                              ": expected a size such as 8G, 512M, 64k or bytes (more than 0, "
+                              "at most 1024P)");
+  }
+  return static_cast<std::size_t>(number << shift);
+}
+
 void checkRunMemory(const config::ScenarioConfig& config) {
   const MemoryEstimate estimate = estimateRunMemory(config);
-  const std::size_t available = availableMemory();
+  const std::size_t chosen = memoryLimit().load();
+  const std::size_t available = chosen != 0 ? chosen : availableMemory();
   if (estimate.total <= available) return;
   throw config::ConfigError("world.uavs = " + std::to_string(config.world.uavs) + ": a run needs an estimated " +
                             gigabytes(estimate.total) + " (" + std::to_string(estimate.bytesPerUav) +
                             " B per UAV), more than the " + gigabytes(available) +
-                            " this machine allows (physical memory, RLIMIT_AS)");
+                            (chosen != 0 ? " of --max-memory" : " this machine allows (physical memory, RLIMIT_AS)") +
+                            (chosen != 0 ? "" : "; --max-memory overrides the limit"));
 }
 
 }  // namespace swarmtrack

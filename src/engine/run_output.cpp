@@ -127,7 +127,7 @@ io::CsvTable stepsTable(const RunResult& result) {
 
 }  // namespace
 
-void writeRun(const std::filesystem::path& directory, const RunResult& result) {
+void writeRun(const std::filesystem::path& directory, const RunResult& result, const std::string& failure) {
   const io::CsvTable steps = stepsTable(result);
   io::CsvTable slots({"slot", "channel", "kappa", "iterations", "residual", "mass_error", "converged",
                       "mean_interference_uav_w", "mean_jamming_w", "k_rep_next", "k_jam_next"});
@@ -147,6 +147,10 @@ void writeRun(const std::filesystem::path& directory, const RunResult& result) {
     if (!r.power.note.empty()) slotNotes.push_back({{"slot", r.slot}, {"channel", r.channel}, {"note", r.power.note}});
   }
   summary["slot_notes"] = slotNotes;
+  if (!failure.empty()) {
+    summary["status"] = "failed";
+    summary["error"] = failure;
+  }
 
   steps.write(directory / "steps.csv");
   slots.write(directory / "slots.csv");

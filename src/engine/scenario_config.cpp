@@ -1,4 +1,5 @@
 #include "swarmtrack/engine/scenario_config.hpp"
+#include "swarmtrack/core/config/safe_yaml.hpp"
 #include "swarmtrack/engine/scenario.hpp"
 #include "swarmtrack/world/world.hpp"
 
@@ -20,8 +21,22 @@ Scenario::Scenario(config::ScenarioConfig cfg)
 
 namespace swarmtrack::config {
 
+// The scenario's name names output folders (sweep), so it is never a path:
+// checked here, with the line (or flag) that set it (docs/reliability.md).
 ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>& overrides) {
-  return loadFile<ScenarioConfig>(file, overrides);
+  ReadContext context{file, {}, {}};
+  YAML::Node root = layeredDocument(file, overrides, context);
+  ScenarioConfig value{};
+  YamlReader::readStruct(root, "", context, value);
+  if (!isSafeFileName(value.name)) {
+    const auto mark = context.marks.find("name");
+    const std::string shown = value.name.size() > 120 ? value.name.substr(0, 120) + "..." : value.name;
+    throw ConfigError(context.where("name", mark == context.marks.end() ? YAML::Mark::null_mark() : mark->second) +
+                      ": name = " + shown +
+                      ": names output folders, so it must be 1-100 letters, digits, '.', '_' or '-', not "
+                      "starting with '.'");
+  }
+  return value;
 }
 
 }  // namespace swarmtrack::config

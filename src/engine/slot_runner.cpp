@@ -1,4 +1,5 @@
 #include "slot_runner.hpp"
+#include "watchdog.hpp"
 
 #include "swarmtrack/channel/gain.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
@@ -151,6 +152,8 @@ void SlotRunner::executeStep(int y, SlotTotals& totals) {
     ScopedSeconds timer(t.other);
     checkCompletion(record);  // 7. completion check
   }
+  injectFault(s_);          // only under SWARMTRACK_INJECT_NAN (the watchdog's tests)
+  checkFinite(s_, record);  // the numerical watchdog: no NaN or inf in state or metrics
   ScopedSeconds timer(t.output);
   recordStep(record, totals);
 }

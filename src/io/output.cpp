@@ -3,39 +3,107 @@
 #include "swarmtrack/core/check.hpp"
 #include "swarmtrack/core/config/archive.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
 namespace swarmtrack::io {
 
-void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
-  std::error_code error;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), error);
-  // Where the outputs go is the user's choice (--out), so a path that cannot be
-  // a directory or file there is bad input.
-  if (error) {
-    throw config::ConfigError("cannot create directory " + path.parent_path().string() + ": " + error.message());
+namespace {
+
+// Everything of `content` to `fd`; false (errno set) on a short write.
+bool writeAll(int fd, std::string_view content) {
+  while (!content.empty()) {
+    const ssize_t wrote = ::write(fd, content.data(), content.size());
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote <= 0) return false;
+    content.remove_prefix(static_cast<std::size_t>(wrote));
   }
+  return true;
+}
+
+[[noreturn]] void failWrite(const std::filesystem::path& path, int code) {
+  throw config::ConfigError("cannot write " + path.string() + ": " + std::strerror(code));
+}
+
+// The file is made without a name (O_TMPFILE), filled, and only then linked
+// in: a writer killed at any moment leaves the file complete or absent, with
+// no temporary behind. Where it exists already, a temporary name takes the
+// link and a rename replaces it. False when the filesystem has no O_TMPFILE.
+bool writeUnnamedThenLink(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const int fd = ::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    if (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL) return false;
+    failWrite(path, errno);
+  }
+  const bool wrote = writeAll(fd, content);
+  const int writeError = errno;
+  const std::string self = "/proc/self/fd/" + std::to_string(fd);
+  if (!wrote) {
+    ::close(fd);
+    failWrite(path, writeError);
+  }
+  std::error_code error;
+  const bool exists = std::filesystem::exists(path, error);
+  std::filesystem::path linked = path;
+  if (exists) linked += ".tmp-" + std::to_string(::getpid());
+  const int status = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, linked.c_str(), AT_SYMLINK_FOLLOW);
+  const int linkError = errno;
+  ::close(fd);
+  if (status != 0) {
+    if (linkError == ENOENT) return false;  // no /proc: the named temporary below
+    failWrite(path, linkError);
+  }
+  if (exists) {
+    std::filesystem::rename(linked, path, error);
+    if (error) {
+      std::filesystem::remove(linked, error);
+      throw std::runtime_error("cannot rename " + linked.string() + " to " + path.string());
+    }
+  }
+  return true;
+}
+
+// The same through a named temporary and rename (a temporary can be left
+// behind by a kill between its creation and the rename; never a partial file
+// under the real name).
+void writeNamedThenRename(const std::filesystem::path& path, std::string_view content) {
   std::filesystem::path temporary = path;
   temporary += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw config::ConfigError("cannot write " + temporary.string());
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(temporary, error);
-      throw std::runtime_error("error while writing " + temporary.string());
-    }
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) failWrite(temporary, errno);
+  const bool wrote = writeAll(fd, content);
+  const int writeError = errno;
+  const bool closed = ::close(fd) == 0;
+  std::error_code error;
+  if (!wrote || !closed) {
+    std::filesystem::remove(temporary, error);
+    failWrite(path, wrote ? errno : writeError);
   }
   std::filesystem::rename(temporary, path, error);
   if (error) {
     std::filesystem::remove(temporary, error);
     throw std::runtime_error("cannot rename " + temporary.string() + " to " + path.string());
   }
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
+  std::error_code error;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), error);
+  // Where the outputs go is the user's choice (--out), so a path that cannot be
+  // a directory or file there is bad input; so is a full disk there.
+  if (error) {
+    throw config::ConfigError("cannot create directory " + path.parent_path().string() + ": " + error.message());
+  }
+  if (!writeUnnamedThenLink(path, content)) writeNamedThenRename(path, content);
 }
 
 namespace {

@@ -16,6 +16,8 @@ RunSummary summaryFromJson(const nlohmann::json& json);
 /// recorded, trajectories.csv and targets.csv to `directory`. Everything in
 /// these files is a function of (scenario, seed): wall time goes to
 /// timing.json only, so two runs with the same seed are byte-identical.
-void writeRun(const std::filesystem::path& directory, const RunResult& result);
+/// A run the watchdog stopped passes its error as `failure`: summary.json
+/// then has "status": "failed" and "error" (a finished run has neither).
+void writeRun(const std::filesystem::path& directory, const RunResult& result, const std::string& failure = "");
 
 }  // namespace swarmtrack

@@ -11,8 +11,10 @@
 
 namespace swarmtrack::io {
 
-/// Writes `content` to `path` via `path.tmp-<pid>` and rename. Creates parent
-/// directories. Throws std::runtime_error naming the path on failure.
+/// Writes `content` to `path` as an unnamed file (O_TMPFILE) linked in when
+/// complete, or, where the filesystem has none, via `path.tmp-<pid>` and
+/// rename. Creates parent directories. A write that fails (a full disk)
+/// throws config::ConfigError naming the path and leaves no file.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
 /// JSON text with 2-space indent and a final newline. Non-finite numbers are

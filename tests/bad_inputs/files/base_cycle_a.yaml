@@ -1,0 +1,2 @@
+base: base_cycle_b.yaml
+name: a

@@ -1,0 +1,2 @@
+base: base_cycle_a.yaml
+name: b

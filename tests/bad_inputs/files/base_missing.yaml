@@ -1,0 +1,2 @@
+base: no_such_base.yaml
+name: a

@@ -1,0 +1,2 @@
+base: [a, b]
+name: a

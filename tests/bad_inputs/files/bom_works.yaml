@@ -1,0 +1,5 @@
+﻿name: bom
+world:
+  uavs: 10
+  targets: 2
+  deployment: {groups: 2}

@@ -1,0 +1,4 @@
+name: cross
+world:
+  step_length: 5
+  v_max: 20

@@ -1,0 +1,2 @@
+name: dup
+world: {uavs: 10, uavs: 12}

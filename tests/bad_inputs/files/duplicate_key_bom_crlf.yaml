@@ -1,0 +1,3 @@
+﻿name: dup
+seed: 2
+seed: 3

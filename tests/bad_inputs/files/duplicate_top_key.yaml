@@ -1,0 +1,3 @@
+name: first
+seed: 3
+name: second

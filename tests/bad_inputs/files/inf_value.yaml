@@ -1,0 +1,3 @@
+name: numbers
+channel:
+  p_max: .inf

@@ -1,0 +1,3 @@
+name: numbers
+world:
+  uavs: 99999999999999999999

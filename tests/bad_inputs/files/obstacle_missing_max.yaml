@@ -1,0 +1,4 @@
+name: obs
+world:
+  obstacles:
+    - {min: [0, 0, 0]}

@@ -1,0 +1,2 @@
+name: numbers
+seed: -1

@@ -1,0 +1,4 @@
+name: syntax
+world:
+  uavs: 3
+ targets: 2

@@ -1,0 +1,3 @@
+name: syntax
+world:
+	uavs: 3

@@ -1,0 +1,2 @@
+name: syntax
+world: "unterminated

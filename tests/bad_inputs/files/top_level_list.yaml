@@ -1,0 +1,2 @@
+- name: list
+- seed: 1

@@ -1,0 +1,3 @@
+name: types
+engine:
+  adapt_gains: maybe

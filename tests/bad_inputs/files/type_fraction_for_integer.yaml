@@ -1,0 +1,3 @@
+name: types
+world:
+  uavs: 10.5

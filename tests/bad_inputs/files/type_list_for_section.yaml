@@ -1,0 +1,2 @@
+name: types
+world: [1, 2, 3]

@@ -1,0 +1,3 @@
+name: types
+world:
+  uavs: {a: 1}

@@ -1,0 +1,4 @@
+name: types
+world:
+  deployment:
+    launch_center: [0, 0]

@@ -1,0 +1,3 @@
+name: unknown
+world:
+  uav: 3

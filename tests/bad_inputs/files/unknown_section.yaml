@@ -1,0 +1,3 @@
+name: unknown
+wrld:
+  uavs: 3
