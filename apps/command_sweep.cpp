@@ -65,6 +65,7 @@ std::pair<int, int> parseShard(const std::string& text) {
 int runSweepHere(const SweepArguments& arguments, int index, int count) {
   const SweepPlan plan = planFromArguments(arguments);
   for (const auto& group : plan.groups) checkRunMemory(Scenario(group.config).config);  // before any folder
+  checkOutputFolder(arguments.out, "--out");
   prepareSweepFolder(plan, arguments.out);
   const SweepExecutor executor(plan, arguments.out, false);
   const std::vector<std::size_t> runs = shardRuns(plan, index, count);
@@ -92,7 +93,6 @@ int runSweepCommand(const SweepArguments& arguments) {
   }
   const auto [index, count] = parseShard(arguments.shard);
   if (!arguments.maxMemory.empty()) setMemoryLimit(parseMemorySize(arguments.maxMemory, "--max-memory"));
-  checkOutputFolder(arguments.out, "--out");
 #ifdef SWARMTRACK_HAVE_MPI
   if (launchedProcessCount() > 0) {
     if (count > 1) {

@@ -3,6 +3,7 @@
 // anything is written.
 #include "commands.hpp"
 
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -46,9 +47,12 @@ void checkOutputFolder(const std::string& out, const std::string& flag) {
   if (!fs::is_directory(probe, error)) {
     throw config::ConfigError(flag + " = " + out + ": " + probe.string() + " is not a directory");
   }
-  if (::access(probe.c_str(), W_OK | X_OK) != 0) {
+  // access() lets root pass everywhere; making (and removing) a folder there is the real test.
+  std::string trial = (probe / ".swarmtrack-probe-XXXXXX").string();
+  if (::access(probe.c_str(), W_OK | X_OK) != 0 || ::mkdtemp(trial.data()) == nullptr) {
     throw config::ConfigError(flag + " = " + out + ": cannot write in " + probe.string() + ": " + std::strerror(errno));
   }
+  ::rmdir(trial.c_str());
 }
 
 void createOutputFolder(const std::string& out, const std::string& flag) {

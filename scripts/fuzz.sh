@@ -8,7 +8,7 @@
 # go to BUILD_DIR/fuzz-artifacts/ and should become catalogue cases.
 # Each input must finish within 1 s (-timeout=1): a slower one is a finding.
 set -euo pipefail
-build=${1:?build dir}
+build=$(cd "${1:?build dir}" && pwd)
 seconds=${2:?seconds per target}
 shift 2
 targets=("$@")

@@ -36,7 +36,7 @@ def commands(cli, out):
     return {
         "run": [cli, "run", PAPER, "--seed", "3", "--quiet", "--out", str(out)],
         "sweep": [cli, "sweep", PAPER, FPC, "--seeds", "1..4", "--threads", "2", "--quiet", "--out", str(out)],
-        "repro": [cli, "repro", "table3", "--quick", "--no-plot", "--out", str(out)],
+        "repro": [cli, "repro", "table3", "--runs", "200", "--no-plot", "--out", str(out)],
     }
 
 

@@ -7,6 +7,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -107,8 +108,8 @@ class Screen : public YAML::EventHandler {
 
  private:
   struct Level {
-    bool isMap;
-    YAML::anchor_t anchor;
+    bool isMap = false;
+    YAML::anchor_t anchor = 0;
     std::size_t nodes = 1;
     bool expectKey = true;
     std::map<std::string, int> keys;  // key -> line it was first given on
@@ -152,7 +153,10 @@ class Screen : public YAML::EventHandler {
       throw ConfigError(where_.at(mark.line) + ": nested more than " + std::to_string(limits_.maxDepth) +
                         " mappings or lists deep");
     }
-    stack_.push_back(Level{isMap, anchor});
+    Level level;
+    level.isMap = isMap;
+    level.anchor = anchor;
+    stack_.push_back(std::move(level));
   }
 
   void close() {
@@ -199,13 +203,16 @@ std::string readConfigFile(const std::string& file, const YamlLimits& limits) {
   }
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> stream(std::fopen(file.c_str(), "rb"), &std::fclose);
   if (!stream) throw ConfigError(file + ": cannot open file: " + std::strerror(errno));
-  std::string text(limits.maxBytes + 1, '\0');
-  const std::size_t got = std::fread(text.data(), 1, text.size(), stream.get());
-  if (std::ferror(stream.get()) != 0) throw ConfigError(file + ": cannot read file: " + std::strerror(errno));
-  if (got > limits.maxBytes) {
-    throw ConfigError(file + ": file larger than " + std::to_string(limits.maxBytes) + " bytes (the cap of a config)");
+  std::string text;  // read in pieces: the cap, not the file's claimed size, bounds the memory
+  std::array<char, 65536> piece{};
+  for (std::size_t got = 0; (got = std::fread(piece.data(), 1, piece.size(), stream.get())) > 0;) {
+    text.append(piece.data(), got);
+    if (text.size() > limits.maxBytes) {
+      throw ConfigError(file + ": file larger than " + std::to_string(limits.maxBytes) +
+                        " bytes (the cap of a config)");
+    }
   }
-  text.resize(got);
+  if (std::ferror(stream.get()) != 0) throw ConfigError(file + ": cannot read file: " + std::strerror(errno));
   return text;
 }
 

@@ -30,7 +30,14 @@ ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>
   YamlReader::readStruct(root, "", context, value);
   if (!isSafeFileName(value.name)) {
     const auto mark = context.marks.find("name");
-    const std::string shown = value.name.size() > 120 ? value.name.substr(0, 120) + "..." : value.name;
+    std::string shown;  // printable: a NUL or a newline in the name must not cut or break the message
+    for (const char c : value.name.substr(0, 120)) {
+      const auto byte = static_cast<unsigned char>(c);
+      shown += byte >= 0x20 && byte < 0x7F
+                   ? std::string(1, c)
+                   : "\\x" + std::string(1, "0123456789ABCDEF"[byte >> 4]) + "0123456789ABCDEF"[byte & 15];
+    }
+    if (value.name.size() > 120) shown += "...";
     throw ConfigError(context.where("name", mark == context.marks.end() ? YAML::Mark::null_mark() : mark->second) +
                       ": name = " + shown +
                       ": names output folders, so it must be 1-100 letters, digits, '.', '_' or '-', not "

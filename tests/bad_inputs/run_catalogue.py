@@ -31,15 +31,11 @@ def read_cases(path):
             line = line.rstrip("\n")
             if not line.strip() or line.lstrip().startswith("#"):
                 continue
-            parts = line.split(" :: ")
-            if len(parts) == 3 and line.endswith(" ::"):
-                parts = [parts[0], parts[1], parts[2][: -len(" ::")], ""]
-            if len(parts) == 3:
-                parts.append("")
+            parts = (line + " ").split(" :: ")
             if len(parts) != 4:
                 sys.exit(f"cases.txt:{number}: expected 'name :: exit :: substring :: arguments'")
-            name, code, substring, arguments = (p.strip() if i != 2 else p for i, p in enumerate(parts))
-            cases.append((name, int(code), substring.strip(), arguments))
+            name, code, substring, arguments = (p.strip() for p in parts)
+            cases.append((name, int(code), "" if substring == "-" else substring, arguments))
     return cases
 
 

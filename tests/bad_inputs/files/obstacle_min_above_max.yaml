@@ -1,0 +1,4 @@
+name: obs
+world:
+  obstacles:
+    - {min: [1, 1, 1], max: [0, 0, 0]}

@@ -1,4 +1,0 @@
-name: obs
-world:
-  obstacles:
-    - {min: [0, 0, 0]}
