@@ -76,12 +76,11 @@ add_executable(fuzz_scenario_replay ${PROJECT_SOURCE_DIR}/fuzz/fuzz_scenario.cpp
 target_link_libraries(fuzz_scenario_replay PRIVATE swarmtrack_lib swarmtrack_warnings)
 add_test(NAME Fuzz.ScenarioTargetReplaysItsSeedCorpus
          COMMAND fuzz_scenario_replay ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/files)
-# Crash safety, Release only (paper-scale runs): a short kill loop (the full
-# one is scripts/kill-loop.py, >= 50 kills) and a full disk (a small tmpfs;
-# skipped, with its reason, where mounting is not allowed).
+# Crash safety, Release only (paper-scale runs): a full disk (a small tmpfs;
+# skipped, with its reason, where mounting is not allowed). The kill loop is
+# scripts/kill-loop.py (>= 50 kills, minutes: not in ctest; the sweep's kill
+# and resume is Sweep.KilledMidRunThenResumedHasEveryRunOnce above).
 if(NOT SWARMTRACK_SANITIZE)
-  add_test(NAME CrashSafety.KilledCommandsLeaveOnlyCompleteFiles
-           COMMAND ${SWARMTRACK_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/kill-loop.py $<TARGET_FILE:swarmtrack> --kills 6)
   add_test(NAME CrashSafety.FullDiskGivesAnErrorAndNoPartialFile
            COMMAND ${SWARMTRACK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/full_disk.py $<TARGET_FILE:swarmtrack>)
   set_tests_properties(CrashSafety.FullDiskGivesAnErrorAndNoPartialFile PROPERTIES SKIP_RETURN_CODE 77)
