@@ -32,10 +32,11 @@ TEST(SafeYaml, DepthCapIsExact) {
 }
 
 TEST(SafeYaml, AliasesCountWithWhatTheyStandFor) {
-  // a: 3 nodes (list + 2 scalars); b: list + 2 aliases of a = 1 + 6; root map + 2 keys.
+  // The root mapping 1, keys a and b 2, a's list and its two items 3, b's
+  // list 1 and two aliases of a's list, 3 nodes each: 13.
   const std::string text = "a: &a [x, y]\nb: [*a, *a]\n";
-  EXPECT_EQ(errorOf(text, YamlLimits{.maxNodes = 12}), "");
-  EXPECT_NE(errorOf(text, YamlLimits{.maxNodes = 11}).find("aliases expanded"), std::string::npos);
+  EXPECT_EQ(errorOf(text, YamlLimits{.maxNodes = 13}), "");
+  EXPECT_NE(errorOf(text, YamlLimits{.maxNodes = 12}).find("aliases expanded"), std::string::npos);
 }
 
 TEST(SafeYaml, SizeCapIsExact) {
