@@ -61,7 +61,10 @@ def main():
             status = pathlib.Path(f"/proc/{process.pid}/status").read_text()
         except OSError:
             break
-        rss = int(re.search(r"VmRSS:\s+(\d+)", status).group(1))
+        found = re.search(r"VmRSS:\s+(\d+)", status)
+        if found is None:  # exiting: no memory left to read
+            break
+        rss = int(found.group(1))
         now = time.monotonic()
         per_step = (now - last[0]) / (step[0] - last[1]) if step[0] > last[1] else float("nan")
         samples.append((now - start, step[0], rss, per_step))

@@ -182,7 +182,7 @@ TEST(SweepBackends, BadOverridesAndGridsAreBadInputNamingTheFlag) {
         Case{"--grid planning.k_att=1,,2", "--grid planning.k_att=1,,2: an empty value"},
         Case{"--grid seed=1,2", "the seeds of a sweep are --seeds"},
         Case{"--set planning.k_att=2 --grid planning.k_att=1,2", "is also a --grid key"},
-        Case{"--set name=../escape", "a scenario name names its folder"},
+        Case{"--set name=../escape", "name = ../escape: names output folders"},
         Case{"--shard 4/3", "--shard = 4/3: expected I/K"}}) {
     const auto result = runCli(sweep(dir / "o", c.flags), dir);
     EXPECT_EQ(result.exitCode, 2) << c.flags;
@@ -197,7 +197,9 @@ TEST(SweepBackends, AFailedRunIsRecordedAndTheOthersComplete) {
                                  "' --seeds 1..3 --threads 2 --quiet --out " + quoted(dir / "o"),
                              dir);
   EXPECT_EQ(result.exitCode, 3) << result.err;  // finished, some runs failed
-  EXPECT_NE(result.out.find("failed: small-overflow/seed-2: the run's"), std::string::npos) << result.out;
+  // The numerical watchdog stops the overflowing run at its first non-finite state (issue 15).
+  EXPECT_NE(result.out.find("failed: small-overflow/seed-2: numerical watchdog: step "), std::string::npos)
+      << result.out;
   for (const char* seed : {"seed-1", "seed-2", "seed-3"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "o" / "small" / seed / "summary.json"));
     EXPECT_TRUE(std::filesystem::exists(dir / "o" / "small-overflow" / seed / "failure.json"));
@@ -209,7 +211,7 @@ TEST(SweepBackends, AFailedRunIsRecordedAndTheOthersComplete) {
   EXPECT_EQ(aggregate[1]["runs"], 0);
   EXPECT_EQ(aggregate[1]["failed"], 3);
   EXPECT_EQ(aggregate[1]["failed_runs"][0]["seed"], 1);
-  EXPECT_NE(aggregate[1]["failed_runs"][0]["error"].get<std::string>().find("not finite"), std::string::npos);
+  EXPECT_NE(aggregate[1]["failed_runs"][0]["error"].get<std::string>().find("is NaN"), std::string::npos);
   EXPECT_NE(readText(dir / "o" / "runs.csv").find("\nsmall-overflow,3,,,,,,,,,,,,failed\n"), std::string::npos);
   EXPECT_NE(readText(dir / "o" / "aggregate.md").find("- small-overflow seed 3: "), std::string::npos);
   // A rerun resumes the finished runs and tries the failed ones again.
