@@ -12,6 +12,9 @@ packages=(
   python3 python3-numpy python3-scipy python3-sklearn python3-matplotlib
   # MPI for `mpirun -n K swarmtrack sweep` (docs/cluster.md); the tests run mpirun.
   libopenmpi-dev openmpi-bin
+  # `make fuzz` / `make fuzz-smoke` (fuzz/, docs/reliability.md): clang 14's libFuzzer and
+  # sanitizer runtimes, and its OpenMP (the fuzz tree builds the library with clang).
+  clang libclang-rt-14-dev libomp-14-dev
 )
 
 missing=()
