@@ -14,6 +14,9 @@ packages=(
   pybind11-dev python3-dev python3-pytest python3-pandas python3-yaml
   # MPI for `mpirun -n K swarmtrack sweep` (docs/cluster.md); the tests run mpirun.
   libopenmpi-dev openmpi-bin
+  # `make fuzz` / `make fuzz-smoke` (fuzz/, docs/reliability.md): clang 14's libFuzzer and
+  # sanitizer runtimes, and its OpenMP (the fuzz tree builds the library with clang).
+  clang libclang-rt-14-dev libomp-14-dev
 )
 
 missing=()

@@ -8,7 +8,9 @@
 #include "slot_runner.hpp"
 
 #include "swarmtrack/core/streams.hpp"
+#include "swarmtrack/engine/memory.hpp"
 #include "swarmtrack/engine/simulation.hpp"
+#include "swarmtrack/engine/watchdog.hpp"
 
 #include <algorithm>
 

@@ -138,7 +138,7 @@ nlohmann::json runSummaryJson(const RunResult& result) {
   return summary;
 }
 
-void writeRun(const std::filesystem::path& directory, const RunResult& result) {
+void writeRun(const std::filesystem::path& directory, const RunResult& result, const std::string& failure) {
   const io::CsvTable steps = stepsTable(result);
   io::CsvTable slots({"slot", "channel", "kappa", "iterations", "residual", "mass_error", "converged",
                       "mean_interference_uav_w", "mean_jamming_w", "k_rep_next", "k_jam_next"});
@@ -151,7 +151,11 @@ void writeRun(const std::filesystem::path& directory, const RunResult& result) {
   for (const auto& e : result.associations) {
     associations.row({static_cast<double>(e.step), static_cast<double>(e.switches), e.initial ? 1.0 : 0.0});
   }
-  const nlohmann::json summary = runSummaryJson(result);
+  nlohmann::json summary = runSummaryJson(result);
+  if (!failure.empty()) {
+    summary["status"] = "failed";
+    summary["error"] = failure;
+  }
 
   steps.write(directory / "steps.csv");
   slots.write(directory / "slots.csv");

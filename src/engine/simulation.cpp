@@ -7,6 +7,7 @@
 #include "slot_runner.hpp"
 
 #include "swarmtrack/engine/memory.hpp"
+#include "swarmtrack/engine/watchdog.hpp"
 
 namespace swarmtrack {
 
@@ -100,7 +101,13 @@ RunSummary Simulation::summary() const {
 const RunResult& Simulation::result() const { return impl_->result; }
 
 RunResult Simulation::finish() {
-  run();
+  try {
+    run();
+  } catch (NumericalFault& fault) {  // the run up to the step before goes with the fault
+    (void)summary();
+    fault.partial = std::make_shared<RunResult>(std::move(impl_->result));
+    throw;
+  }
   (void)summary();
   return std::move(impl_->result);
 }
