@@ -36,6 +36,10 @@ void addSweepCommand(CLI::App& app, Invocation& invocation);
 /// `swarmtrack merge DIR...`: the aggregate of a sweep run in shards.
 void addMergeCommand(CLI::App& app, Invocation& invocation);
 
+/// Every command that reads user input (all but `repro` and `view`), with the
+/// app's help flags: main() and the CLI fuzz target build the same tree.
+void addInputCommands(CLI::App& app, Invocation& invocation);
+
 /// Adds the repeatable `--set key=value` option, read into `texts`.
 void addSetOption(CLI::App* command, std::vector<std::string>& texts);
 /// The `--set` texts as overrides, checked for form (their keys and values

@@ -7,15 +7,8 @@
 int main(int argc, char** argv) {
   using namespace swarmtrack;
   CLI::App app{"swarmtrack: UAV swarms tracking moving targets under jamming (simulator and paper reproduction)"};
-  app.require_subcommand(1);
-  app.set_help_all_flag("--help-all", "Print help for every command");
   cli::Invocation invocation;
-  cli::addConfigCommand(app, invocation);
-  cli::addScenarioCommand(app, invocation);
-  cli::addListCommand(app, invocation);
-  cli::addRunCommand(app, invocation);
-  cli::addSweepCommand(app, invocation);
-  cli::addMergeCommand(app, invocation);
+  cli::addInputCommands(app, invocation);
   cli::addReproCommand(app, invocation);
   cli::addViewCommand(app, invocation);
   try {

@@ -45,15 +45,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace swarmtrack;
   const std::vector<std::string> arguments = splitArguments(data, size);
   CLI::App app{"swarmtrack"};
-  app.require_subcommand(1);
-  app.set_help_all_flag("--help-all", "Print help for every command");
   cli::Invocation invocation;
-  cli::addConfigCommand(app, invocation);
-  cli::addScenarioCommand(app, invocation);
-  cli::addListCommand(app, invocation);
-  cli::addRunCommand(app, invocation);
-  cli::addSweepCommand(app, invocation);
-  cli::addMergeCommand(app, invocation);
+  cli::addInputCommands(app, invocation);
   std::vector<const char*> argv;
   for (const auto& argument : arguments) argv.push_back(argument.c_str());
   try {
