@@ -15,7 +15,7 @@ option(SWARMTRACK_BUILD_VIEWER "Build the browser viewer for `swarmtrack view` (
 # `mpirun -n K swarmtrack sweep ...` (docs/cluster.md). On when an MPI library is found.
 option(SWARMTRACK_WITH_MPI "Build the sweep's MPI backend (needs an MPI library, e.g. Debian's libopenmpi-dev)" ON)
 
-# libFuzzer targets (fuzz/, issue 15): a clang tree of its own, `make fuzz` / `make fuzz-smoke`.
+# libFuzzer targets (fuzz/): a clang tree of its own, `make fuzz` / `make fuzz-smoke`.
 option(SWARMTRACK_FUZZ "Build the libFuzzer targets with ASan+UBSan (clang only; its own build tree)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE)

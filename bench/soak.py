@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Soak benchmark (issue 15): one long run of the paper scenario, RSS and
+"""Soak benchmark: one long run of the paper scenario, RSS and
 time per step sampled as it goes.
 
   bench/soak.py SWARMTRACK [--steps 1000000] [--every 5] [--csv bench/results/soak.csv]

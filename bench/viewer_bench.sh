@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Viewer benchmark (issue 16; reported in docs/viewer.md, never asserted):
+# Viewer benchmark (reported in docs/viewer.md, never asserted):
 # view pages of 100, 10^4 and 10^5 UAVs, then load time, size and fps in
 # headless chromium. Usage: bench/viewer_bench.sh BUILD_DIR [OUT_DIR]
 set -euo pipefail

@@ -35,7 +35,7 @@ constexpr std::array<TargetSpec, 7> kTargets = {{{"table3", "table3.md", false, 
                                                  {"fig3", "report.md", true, 0},
                                                  {"fig4", "report.md", true, 0},
                                                  {"fig10-11", "report.md", true, 0}}};
-// --with-study: issue 17's designed experiment, after the reproduction.
+// --with-study: the designed experiment of docs/study.md, after the reproduction.
 constexpr TargetSpec kStudy{"study", "report.md", true, 0};
 
 std::string selfPath() {

@@ -1,5 +1,5 @@
 #pragma once
-// `repro study` (issue 17): where each of the paper's claims holds. One
+// `repro study`: where each of the paper's claims holds. One
 // factor at a time around the paper's point (density, channel plan, jammer
 // power, jammer offset, target motion, jammer motion, information, N,
 // representative gain), then a two-factor grid over the two factors that

@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 15; docs/reliability.md): built only with
+# libFuzzer targets (docs/reliability.md): built only with
 # -DSWARMTRACK_FUZZ=ON and clang, in their own tree (`make fuzz`, `make fuzz-smoke`).
 add_executable(fuzz_scenario fuzz_scenario.cpp)
 target_link_libraries(fuzz_scenario PRIVATE swarmtrack_lib)

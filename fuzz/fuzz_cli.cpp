@@ -1,4 +1,4 @@
-// libFuzzer target: CLI argv -> parsed command (issue 15).
+// libFuzzer target: CLI argv -> parsed command.
 // The input is split at newlines into at most 24 arguments and parsed by the
 // CLI's own command tree (every subcommand and flag as in apps/main.cpp,
 // but `repro`, whose subcommands are the experiment drivers);

@@ -1,4 +1,4 @@
-// libFuzzer target: YAML text -> resolved scenario (issue 15).
+// libFuzzer target: YAML text -> resolved scenario.
 // The input is written to a file and read by config::loadScenario, the path
 // every CLI command takes: the screen of safe_yaml.hpp, the layering, the
 // reader and every validate(). A config that reads must build its Scenario

@@ -74,7 +74,7 @@ def run_one(cli, scenario, seed, out, legacy):
 
 def compute(cli, jobs, legacy):
     # The large-N benchmark scenarios (`repro scale`) take minutes per run: not in the manifest.
-    # The town (issue 18) is not in the manifest either: its 20-seed acceptance runs are
+    # The town is not in the manifest either: its 20-seed acceptance runs are
     # reported in docs/model.md ("Buildings of any shape").
     scenarios = sorted(s for s in (ROOT / "scenarios").glob("*.yaml")
                        if not s.stem.startswith("large-") and s.stem not in SKIPPED)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Kill loop (issue 15): SIGKILL `run`, `sweep` and `repro` at random moments
+"""Kill loop: SIGKILL `run`, `sweep` and `repro` at random moments
 and check that every output file left is complete (or absent).
 
   scripts/kill-loop.py SWARMTRACK [--kills 50] [--seed 1] [--work DIR]

@@ -74,7 +74,7 @@ if(SWARMTRACK_HAVE_PYTHON)
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SWARMTRACK_CLI=$<TARGET_FILE:swarmtrack>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endif()
 
-# The browser viewer (issue 16, docs/viewer.md): a small run, its `view` page
+# The browser viewer (docs/viewer.md): a small run, its `view` page
 # and a `--compare` page, driven in Debian's chromium (software WebGL) by
 # playwright-core from the build tree's node_modules; screenshots go to
 # viewer-test/screenshots in the build folder. Release only (about 15 s).
@@ -85,7 +85,7 @@ if(SWARMTRACK_BUILD_VIEWER AND NOT SWARMTRACK_SANITIZE)
   set_tests_properties(Viewer.HeadlessChromiumAcceptance PROPERTIES TIMEOUT 120)
 endif()
 
-# Hostile input (issue 15, docs/reliability.md). The bad-input catalogue: every
+# Hostile input (docs/reliability.md). The bad-input catalogue: every
 # case of tests/bad_inputs/cases.txt through the CLI, with its exit code and
 # message, writing nothing. Cheap (a CLI start per case), so in both trees.
 add_test(NAME BadInputs.CatalogueExitsWithItsMessageAndWritesNothing

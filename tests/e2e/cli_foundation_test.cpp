@@ -156,7 +156,7 @@ TEST(CliBadInput, BadFlagsAndAnOutputThatIsAFileAreBadInput) {
                                      "sweep '" + small + "' --seeds 1..1 --quiet --out '" + taken.string() + "'"}) {
     result = runCli(command, dir);
     EXPECT_EQ(result.exitCode, 2) << command << "\n" << result.err;
-    // Checked before the run starts (issue 15), not when the first file is written.
+    // Checked before the run starts, not when the first file is written.
     EXPECT_NE(result.err.find("--out = " + taken.string() + ": exists and is not a directory"), std::string::npos)
         << result.err;
     EXPECT_EQ(readText(taken), "a file, not a folder\n");

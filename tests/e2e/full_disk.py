@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A full disk gives a clear error and no partial file (issue 15).
+"""A full disk gives a clear error and no partial file.
 
   full_disk.py SWARMTRACK
 

@@ -197,7 +197,7 @@ TEST(SweepBackends, AFailedRunIsRecordedAndTheOthersComplete) {
                                  "' --seeds 1..3 --threads 2 --quiet --out " + quoted(dir / "o"),
                              dir);
   EXPECT_EQ(result.exitCode, 3) << result.err;  // finished, some runs failed
-  // The numerical watchdog stops the overflowing run at its first non-finite state (issue 15).
+  // The numerical watchdog stops the overflowing run at its first non-finite state.
   EXPECT_NE(result.out.find("failed: small-overflow/seed-2: numerical watchdog: step "), std::string::npos)
       << result.out;
   for (const char* seed : {"seed-1", "seed-2", "seed-3"}) {

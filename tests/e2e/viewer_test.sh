@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Browser test of `swarmtrack view` (issue 16): a small demo run and a second
+# Browser test of `swarmtrack view`: a small demo run and a second
 # run of the same scenario with another power policy, their pages, then
 # headless chromium through playwright-core (viewer/test/browser_test.cjs).
 # Usage: viewer_test.sh SWARMTRACK SOURCE_DIR WORK_DIR NODE_MODULES

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The numerical watchdog (issue 15): a NaN stops the run naming the step,
+"""The numerical watchdog: a NaN stops the run naming the step,
 the quantity and the UAV; the files written are complete and summary.json
 says "status": "failed"; a sweep records the failure per run.
 
