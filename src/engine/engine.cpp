@@ -8,9 +8,7 @@
 #include "slot_runner.hpp"
 
 #include "swarmtrack/core/streams.hpp"
-#include "swarmtrack/engine/memory.hpp"
 #include "swarmtrack/engine/simulation.hpp"
-#include "swarmtrack/engine/watchdog.hpp"
 
 #include <algorithm>
 

@@ -3,6 +3,8 @@
 // the nearest UAV, horizontally, at its speed, and keeps that heading once clear.
 #include "swarmtrack/world/motion.hpp"
 
+#include "swarmtrack/world/cell_list.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -15,7 +17,11 @@ class Evasive final : public TargetMotion {
   Evasive(double radius, double speed) : radius_(radius), speed_(speed) {}
   [[nodiscard]] std::unique_ptr<TargetMotion> clone() const override { return std::make_unique<Evasive>(*this); }
   void step(Points& targets, Points& velocities, const MotionView& view, double dt) override {
-    if (view.uavs != nullptr && view.uavs->rows() > 0) {
+    if (view.uavs != nullptr && view.uavs->rows() > 0 && radius_ > 0.0) {
+      // Horizontal distance: the UAVs' cell list is built on the ground plane.
+      flat_ = *view.uavs;
+      flat_.col(2).setZero();
+      cells_.build(flat_, radius_);
       for (Eigen::Index k = 0; k < targets.rows(); ++k) flee(targets, velocities, *view.uavs, k);
     }
     targets += velocities * dt;
@@ -24,16 +30,15 @@ class Evasive final : public TargetMotion {
  private:
   void flee(const Points& targets, Points& velocities, const Points& uavs, Eigen::Index k) const {
     double nearest = std::numeric_limits<double>::infinity();
-    Eigen::Index who = 0;
-    for (Eigen::Index i = 0; i < uavs.rows(); ++i) {
-      const double dx = targets(k, 0) - uavs(i, 0);
-      const double dy = targets(k, 1) - uavs(i, 1);
-      const double d2 = dx * dx + dy * dy;
-      if (d2 < nearest) {
-        nearest = d2;
-        who = i;
-      }
-    }
+    Index who = 0;
+    // Only UAVs within the radius can make it flee; the nearest, the lowest index on a tie.
+    cells_.forEachNear(Vec3(targets(k, 0), targets(k, 1), 0.0), radius_,
+                       [&](Index i, double, double, double, double d2) {
+                         if (d2 < nearest || (d2 == nearest && i < who)) {
+                           nearest = d2;
+                           who = i;
+                         }
+                       });
     if (nearest > radius_ * radius_ || nearest < 1e-18) return;
     const double d = std::sqrt(nearest);
     velocities(k, 0) = speed_ * (targets(k, 0) - uavs(who, 0)) / d;
@@ -43,6 +48,8 @@ class Evasive final : public TargetMotion {
 
   double radius_;
   double speed_;
+  Points flat_;     ///< the UAVs on the ground plane, reused every step
+  CellList cells_;  ///< over flat_, cells of side radius_
 };
 
 std::unique_ptr<TargetMotion> make(const config::WorldConfig& world, Points& /*targets*/, Points& /*velocities*/,
