@@ -5,6 +5,7 @@ Writes RUN_DIR/timeseries.png, RUN_DIR/trajectories.png and RUN_DIR/summary.md.
 """
 import csv
 import json
+import os
 import sys
 
 import matplotlib
@@ -13,6 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(__file__))  # the sibling module shapes, also when imported as a package
 from shapes import boxes_as_shapes, draw_top, load_shapes  # noqa: E402
 
 

@@ -4,6 +4,7 @@ Usage: /usr/bin/python3 python/swarmtrack/plots/plot_scenario.py DIR OUT.png
 DIR holds world.json and shapes.json as written by `swarmtrack scenario`.
 """
 import json
+import os
 import sys
 
 import matplotlib
@@ -12,6 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(__file__))  # the sibling module shapes, also when imported as a package
 from shapes import boxes_as_shapes, draw_side, draw_top, load_shapes  # noqa: E402
 
 
