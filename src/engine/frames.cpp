@@ -24,7 +24,8 @@ void copyPoints(const Points& points, std::vector<float>& out) {
   }
 }
 
-double median(std::vector<double> values) {
+// The median of `values`, which it reorders.
+double median(std::vector<double>& values) {
   if (values.empty()) return 0.0;
   const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
   std::nth_element(values.begin(), middle, values.end());
@@ -136,7 +137,7 @@ void encodeFrame(const FrameRecorder::Frame& f, const Ranges& r, bool wideIndex,
 FrameRecorder::FrameRecorder(int every) : every_(std::max(every, 1)) {}
 
 void FrameRecorder::record(const StepView& view) {
-  Frame f;
+  Frame& f = last_;  // filled in place: a step that is not kept reuses its buffers
   f.step = view.step;
   f.kRep = view.kRep;
   copyPoints(*view.uavs, f.uavs);
@@ -148,23 +149,18 @@ void FrameRecorder::record(const StepView& view) {
   f.sinrDb.resize(n);
   f.power.resize(n);
   f.energy.resize(n);
-  std::vector<double> interference;
+  interference_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const bool live = (*view.receiver)[i] != kNoIndex && (*view.power)[i] > 0.0 && (*view.sinr)[i] > 0.0;
     f.sinrDb[i] =
         live ? static_cast<float>(10.0 * std::log10((*view.sinr)[i])) : std::numeric_limits<float>::quiet_NaN();
     f.power[i] = static_cast<float>((*view.power)[i]);
     f.energy[i] = static_cast<float>((*view.energy)[i]);
-    if ((*view.receiver)[i] != kNoIndex) interference.push_back((*view.interference)[i]);
+    if ((*view.receiver)[i] != kNoIndex) interference_.push_back((*view.interference)[i]);
   }
-  f.medianInterference = median(std::move(interference));
-  if (view.step % every_ == 0) {
-    kept_.push_back(std::move(f));
-    lastPending_ = false;
-  } else {
-    last_ = std::move(f);
-    lastPending_ = true;
-  }
+  f.medianInterference = median(interference_);
+  lastPending_ = view.step % every_ != 0;
+  if (!lastPending_) kept_.push_back(f);
 }
 
 std::vector<const FrameRecorder::Frame*> FrameRecorder::frames() const {

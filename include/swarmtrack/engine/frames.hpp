@@ -48,7 +48,8 @@ class FrameRecorder {
   [[nodiscard]] std::vector<const Frame*> frames() const;
   int every_;
   std::vector<Frame> kept_;
-  Frame last_;
+  Frame last_;                        ///< the latest step's frame (kept or not)
+  std::vector<double> interference_;  ///< scratch of record()
   bool lastPending_ = false;
 };
 
