@@ -70,29 +70,38 @@ std::pair<double, double> reduction(const Metric& m) {
 
 // H: holds when every reduction is significantly positive and its interval
 // reaches the paper's figure; fails when one interval lies below it. The
-// effect is the smallest margin (reduction minus the paper's), in points. A
-// metric uniform never shows (no switch in any run) has no reduction: it
-// cannot hold, and that metric alone does not make it fail.
+// effect is the margin (reduction minus the paper's, in points) of the metric
+// that decides: when it fails, the one whose interval lies farthest below the
+// paper's figure; otherwise the smallest margin. A metric uniform never shows
+// (no switch in any run) has no reduction: it cannot hold, and that metric
+// alone does not make it fail.
 ClaimCell headline(const CellResult& cell) {
   const Metric* metrics[] = {&cell.interference, &cell.steps, &cell.switches};
   bool holds = true;
-  bool fails = false;
-  double effect = std::numeric_limits<double>::infinity(), effectSe = 0.0;
+  double smallest = std::numeric_limits<double>::infinity(), smallestSe = 0.0;
+  double lowestHigh = 0.0, failing = 0.0, failingSe = 0.0;  // the failing metric: margin + kZ s < 0
   for (std::size_t k = 0; k < 3; ++k) {
     if (metrics[k]->mean[3] == 0.0) {  // uniform has none of it (no switch): no reduction to measure
       holds = false;
       continue;
     }
     const auto [r, s] = reduction(*metrics[k]);
-    holds = holds && r - kZ * s > 0.0 && r + kZ * s >= kPaperReductions[k];
-    fails = fails || r + kZ * s < kPaperReductions[k];
-    if (r - kPaperReductions[k] < effect) {
-      effect = r - kPaperReductions[k];
-      effectSe = s;
+    const double margin = r - kPaperReductions[k];
+    holds = holds && r - kZ * s > 0.0 && margin + kZ * s >= 0.0;
+    if (margin + kZ * s < lowestHigh) {
+      lowestHigh = margin + kZ * s;
+      failing = margin;
+      failingSe = s;
+    }
+    if (margin < smallest) {
+      smallest = margin;
+      smallestSe = s;
     }
   }
-  if (!std::isfinite(effect)) effect = 0.0;  // nothing measurable
-  return fromInterval(effect, effectSe, holds, fails);
+  const bool fails = lowestHigh < 0.0;
+  if (fails) return fromInterval(failing, failingSe, false, true);
+  if (!std::isfinite(smallest)) smallest = 0.0;  // nothing measurable
+  return fromInterval(smallest, smallestSe, holds, false);
 }
 
 }  // namespace
@@ -106,7 +115,8 @@ std::vector<std::string> claimNames() {
 std::vector<std::string> claimEffects() {
   return {"weakest consecutive gap, steps", "weakest consecutive gap, switches per UAV",
           "weakest consecutive gap, interference W", "lower of the two mean SINRs minus 3 dB, dB",
-          "smallest reduction minus the paper's, percentage points"};
+          "reduction minus the paper's, percentage points, of the deciding metric (the one farthest below when it "
+          "fails, else the smallest)"};
 }
 
 ClaimCell judgeClaim(std::size_t claim, const CellResult& cell) {

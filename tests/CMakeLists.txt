@@ -108,3 +108,6 @@ endif()
 # The numerical watchdog: an injected NaN stops run and sweep, named, with complete files (both trees: a small scenario).
 add_test(NAME Watchdog.NanStopsTheRunNamedWithCompleteFiles
          COMMAND ${SWARMTRACK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/watchdog.py $<TARGET_FILE:swarmtrack>)
+
+# The experiments' own rules (the study's verdicts) are tested against the experiments library.
+target_link_libraries(test_experiments PRIVATE swarmtrack_experiments)
