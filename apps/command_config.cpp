@@ -18,11 +18,11 @@ void addConfigCommand(CLI::App& app, Invocation& invocation) {
   command->add_flag("--defaults", *defaults, "print the built-in defaults instead of a file");
   addSetOption(command, *sets);
   command->callback([&invocation, file, defaults, sets] {
-    invocation.run = [file, defaults, sets] {
+    invocation.run = [file, defaults, sets, extra = extraChoices(invocation)] {
       if (!*defaults && file->empty()) throw config::ConfigError("config: give a scenario FILE or --defaults");
       if (*defaults && !sets->empty()) throw config::ConfigError("config: --set applies to a FILE, not --defaults");
       const config::ScenarioConfig scenario =
-          *defaults ? config::ScenarioConfig{} : config::loadScenario(*file, parseOverrides(*sets));
+          *defaults ? config::ScenarioConfig{} : config::loadScenario(*file, parseOverrides(*sets), extra);
       std::cout << config::toYaml(scenario);
       return kExitOk;
     };

@@ -16,11 +16,13 @@ namespace swarmtrack::cli {
 namespace {
 
 int runOnce(const std::string& file, const std::vector<std::string>& sets, std::optional<std::uint64_t> seedOption,
-            const std::string& out, bool quiet, bool noTrajectories, int frameEvery) {
-  Scenario scenario(config::loadScenario(file, parseOverrides(sets)));
+            const std::string& out, bool quiet, bool noTrajectories, int frameEvery,
+            const std::shared_ptr<const UserVariants>& variants) {
+  Scenario scenario(
+      config::loadScenario(file, parseOverrides(sets), variants ? variants->choices() : config::ExtraChoices{}));
   const std::uint64_t seed = seedOption.value_or(scenario.config.seed);
   checkOutputFolder(out, "--out");
-  const Engine engine(std::move(scenario));
+  const Engine engine(std::move(scenario), variants);
   RunOptions options;
   options.seed = seed;
   options.recordTrajectories = !noTrajectories;
@@ -101,10 +103,10 @@ void addRunCommand(CLI::App& app, Invocation& invocation) {
   command->add_option("--max-memory", *maxMemory,
                       "memory limit of the run's estimate (e.g. 8G; default: physical memory, RLIMIT_AS)");
   command->callback([&invocation, file, sets, seed, out, quiet, noTrajectories, recordFrames, frameEvery, maxMemory] {
-    invocation.run = [=] {
+    invocation.run = [=, variants = invocation.variants] {
       if (!maxMemory->empty()) setMemoryLimit(parseMemorySize(*maxMemory, "--max-memory"));
       return runOnce(*file, *sets, parseSeedOption(*seed, "--seed"), *out, *quiet, *noTrajectories,
-                     *recordFrames ? *frameEvery : 0);
+                     *recordFrames ? *frameEvery : 0, variants);
     };
   });
 }

@@ -32,7 +32,8 @@ std::vector<std::uint64_t> parseSeedRange(const std::string& text) {
 SweepPlan planFromArguments(const SweepArguments& arguments) {
   std::vector<GridAxis> grid;
   for (const auto& text : arguments.grids) grid.push_back(parseGridAxis(text));
-  return planSweep(arguments.files, parseOverrides(arguments.sets), grid, parseSeedRange(arguments.seeds));
+  return planSweep(arguments.files, parseOverrides(arguments.sets), grid, parseSeedRange(arguments.seeds),
+                   arguments.variants ? arguments.variants->choices() : config::ExtraChoices{});
 }
 
 int launchedProcessCount() {
@@ -67,7 +68,7 @@ int runSweepHere(const SweepArguments& arguments, int index, int count) {
   for (const auto& group : plan.groups) checkRunMemory(Scenario(group.config).config);  // before any folder
   checkOutputFolder(arguments.out, "--out");
   prepareSweepFolder(plan, arguments.out);
-  const SweepExecutor executor(plan, arguments.out, false);
+  const SweepExecutor executor(plan, arguments.out, false, arguments.variants);
   const std::vector<std::size_t> runs = shardRuns(plan, index, count);
   SweepProgress progress(runs.size(), 1, arguments.threads, arguments.quiet);
   int resumed = 0;
@@ -135,7 +136,10 @@ void addSweepCommand(CLI::App& app, Invocation& invocation) {
   command->add_flag("--quiet", arguments->quiet, "no progress line");
   command->add_option("--max-memory", arguments->maxMemory,
                       "memory limit of each run's estimate (e.g. 8G; default: physical memory, RLIMIT_AS)");
-  command->callback([&invocation, arguments] { invocation.run = [arguments] { return runSweepCommand(*arguments); }; });
+  command->callback([&invocation, arguments] {
+    arguments->variants = invocation.variants;
+    invocation.run = [arguments] { return runSweepCommand(*arguments); };
+  });
 }
 
 }  // namespace swarmtrack::cli

@@ -2,7 +2,13 @@
 // the order `--help` lists them: shared by main() and the CLI fuzz target.
 #include "commands.hpp"
 
+#include "swarmtrack/engine/engine.hpp"
+
 namespace swarmtrack::cli {
+
+config::ExtraChoices extraChoices(const Invocation& invocation) {
+  return invocation.variants ? invocation.variants->choices() : config::ExtraChoices{};
+}
 
 void addInputCommands(CLI::App& app, Invocation& invocation) {
   app.require_subcommand(1);

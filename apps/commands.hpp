@@ -8,9 +8,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace swarmtrack {
+struct UserVariants;  // engine/engine.hpp
+}  // namespace swarmtrack
 
 namespace swarmtrack::cli {
 
@@ -26,7 +31,12 @@ inline constexpr int kExitRunsFailed = 3;
 /// What a command's parse step leaves for main to run.
 struct Invocation {
   std::function<int()> run;
+  /// User variants the scenarios may name (the Python module's `cli()`; null in the binary).
+  std::shared_ptr<const UserVariants> variants;
 };
+
+/// The config reader's extra names for `invocation.variants` (none when null).
+config::ExtraChoices extraChoices(const Invocation& invocation);
 
 void addConfigCommand(CLI::App& app, Invocation& invocation);
 void addScenarioCommand(CLI::App& app, Invocation& invocation);

@@ -23,6 +23,7 @@ struct SweepArguments {
   bool slurmScript = false;
   int slurmTasks = 10;
   std::string maxMemory;  ///< --max-memory: the memory limit of each run, empty for the machine's
+  std::shared_ptr<const UserVariants> variants;  ///< Invocation::variants (null in the binary)
 };
 
 /// The run list of the arguments (files, --set, --grid, --seeds).

@@ -16,11 +16,17 @@ foreach(entry ${SWARMTRACK_PYTHON_FILES})
 endforeach()
 
 file(GLOB SWARMTRACK_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp)
-pybind11_add_module(swarmtrack_python MODULE NO_EXTRAS ${SWARMTRACK_BINDING_SOURCES})
+# The CLI's command tree for swarmtrack.cli() (bindings/cli.cpp): apps/ as the
+# fuzz target takes it, without main(), MPI and `repro` (the experiment drivers).
+file(GLOB SWARMTRACK_PYTHON_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
+list(REMOVE_ITEM SWARMTRACK_PYTHON_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/main.cpp
+     ${PROJECT_SOURCE_DIR}/apps/sweep_mpi.cpp ${PROJECT_SOURCE_DIR}/apps/command_repro.cpp)
+pybind11_add_module(swarmtrack_python MODULE NO_EXTRAS ${SWARMTRACK_BINDING_SOURCES} ${SWARMTRACK_PYTHON_APP_SOURCES})
+target_include_directories(swarmtrack_python PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 set_target_properties(swarmtrack_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${SWARMTRACK_PYTHON_PACKAGE}
   CXX_VISIBILITY_PRESET hidden)
-target_link_libraries(swarmtrack_python PRIVATE swarmtrack_lib swarmtrack_warnings)
+target_link_libraries(swarmtrack_python PRIVATE swarmtrack_lib CLI11::CLI11 swarmtrack_warnings)
 # `swarmtrack` (the CLI) builds the module too, so that `make` and the tests have it.
 add_dependencies(swarmtrack swarmtrack_python)

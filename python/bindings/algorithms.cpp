@@ -6,6 +6,9 @@
 #include "swarmtrack/association/matching.hpp"
 #include "swarmtrack/channel/channel.hpp"
 #include "swarmtrack/core/streams.hpp"
+#include "swarmtrack/engine/scenario.hpp"
+#include "swarmtrack/planning/planner.hpp"
+#include "swarmtrack/planning/safety.hpp"
 #include "swarmtrack/power/power_policy.hpp"
 
 #include <pybind11/stl.h>
@@ -152,9 +155,61 @@ py::array_t<double> powersOf(const SolvedSlot& s, int subslot, const py::array_t
   return out;
 }
 
+// One planner step as the engine takes it (engine.cpp, EngineSettings; the
+// planner stream of (seed, run 0), so the first step of a run): the planner
+// named `planner` (empty: the scenario's; a user planner of `variants` first),
+// then the safety layer when `planning.safety: project`.
+py::tuple planStep(const Dense& positions, const Dense& goals, const Dense& jammers, double kRep, double kJam,
+                   const std::string& planner, std::uint64_t seed, const config::ScenarioConfig& cfg,
+                   const PyVariants& variants) {
+  const Points u = pointsOf(positions, "positions");
+  const Points g = pointsOf(goals, "goals");
+  const Points j = pointsOf(jammers, "jammers");
+  if (g.rows() != u.rows()) throw py::value_error("goals: expected shape (" + std::to_string(u.rows()) + ", 3)");
+  config::PlanningConfig planning = cfg.planning;
+  if (!planner.empty()) planning.planner = planner;
+  const auto user = variants.variants->planners.find(planning.planner);
+  if (user == variants.variants->planners.end() && plannerRegistry().find(planning.planner) == nullptr) {
+    throw py::value_error("planner '" + planning.planner + "': not a planner (swarmtrack list)");
+  }
+  const std::unique_ptr<Planner> method =
+      user != variants.variants->planners.end() ? user->second(planning) : makePlanner(planning);
+  const Scenario scenario(cfg);
+  const Points goalVelocities = Points::Zero(u.rows(), 3);
+  PlanningInput input;
+  input.uavs = &u;
+  input.goals = &g;
+  input.jammers = &j;
+  input.obstacles = &scenario.obstacles;
+  input.gains = PlannerGains{kRep, kJam};
+  input.stepLength = cfg.world.step_length;
+  input.holdRadius = cfg.world.d_max;
+  input.hold = cfg.planning.hold;
+  input.goalVelocities = &goalVelocities;
+  input.stepDuration = cfg.time.stepDuration();
+  input.maxSpeed = cfg.world.v_max;
+  input.followRadius = cfg.planning.follow_radius * cfg.world.d_max;
+  const std::unique_ptr<PlannerState> state = method->initialState(static_cast<int>(u.rows()));
+  Rng rng = Rng::stream(seed, 0, streams::kPlanner);
+  Points next;
+  {
+    const py::gil_scoped_release release;  // a Python planner takes it back
+    method->step(input, *state, next, rng);
+  }
+  int changed = 0;
+  if (cfg.planning.safety == config::Safety::kProject) {
+    const planning::SafetySettings safety{cfg.world.r_collide, cfg.planning.safety_clearance, cfg.world.step_length};
+    planning::SafetyScratch scratch;
+    changed = planning::applySafety(u, next, scenario.obstacles, j, safety, scratch).changed;
+  }
+  return py::make_tuple(arrayOf(next), changed);
+}
+
 }  // namespace
 
 void bindAlgorithms(py::module_& m) {
+  m.def("plan_step", &planStep, py::arg("positions"), py::arg("goals"), py::arg("jammers"), py::arg("k_rep"),
+        py::arg("k_jam"), py::arg("planner"), py::arg("seed"), py::arg("config"), py::arg("variants"));
   m.def("cluster", &cluster, py::arg("points"), py::arg("groups"), py::arg("clusterer"), py::arg("seed"),
         py::arg("config"));
   m.def("associate", &associateAll, py::arg("uavs"), py::arg("targets"), py::arg("clusterer"), py::arg("seed"),
@@ -162,15 +217,23 @@ void bindAlgorithms(py::module_& m) {
   m.def("match", &match, py::arg("cost"), py::arg("nearest"));
   m.def("evaluate_channel", &evaluate, py::arg("positions"), py::arg("powers"), py::arg("jammers"), py::arg("config"),
         py::arg("seed"));
-  py::class_<SolvedSlot>(m, "SolvedSlot")
-      .def_property_readonly("kappa", [](const SolvedSlot& s) { return s.report.kappa; })
-      .def_property_readonly("iterations", [](const SolvedSlot& s) { return s.report.iterations; })
-      .def_property_readonly("residual", [](const SolvedSlot& s) { return s.report.residual; })
-      .def_property_readonly("mass_error", [](const SolvedSlot& s) { return s.report.massError; })
-      .def_property_readonly("converged", [](const SolvedSlot& s) { return s.report.converged; })
-      .def_property_readonly("note", [](const SolvedSlot& s) { return s.report.note; })
+  py::class_<SolvedSlot>(m, "SolvedSlot", "One slot solved by a power policy (swarmtrack.power.solve_slot).")
+      .def_property_readonly(
+          "kappa", [](const SolvedSlot& s) { return s.report.kappa; }, "the solver's kappa")
+      .def_property_readonly(
+          "iterations", [](const SolvedSlot& s) { return s.report.iterations; }, "iterations the solver took")
+      .def_property_readonly(
+          "residual", [](const SolvedSlot& s) { return s.report.residual; }, "the solver's final residual")
+      .def_property_readonly(
+          "mass_error", [](const SolvedSlot& s) { return s.report.massError; }, "the density's mass error")
+      .def_property_readonly(
+          "converged", [](const SolvedSlot& s) { return s.report.converged; }, "True when the solver converged")
+      .def_property_readonly(
+          "note", [](const SolvedSlot& s) { return s.report.note; }, "the solver's note (empty: none)")
       .def("powers", &powersOf, py::arg("subslot"), py::arg("energy"), py::arg("link_gain"),
-           py::arg("interference_uav"), py::arg("jamming"));
+           py::arg("interference_uav"), py::arg("jamming"),
+           "The powers, W, of UAVs with these energies and measurements at sub-slot `subslot` (arrays of one "
+           "length).");
   m.def("solve_slot", &solveSlot, py::arg("link_gain"), py::arg("mean_gain_uav"), py::arg("mean_gain_jammer"),
         py::arg("energies"), py::arg("jammers"), py::arg("config"));
 }

@@ -31,6 +31,8 @@ void bindSimulation(py::module_& m);
 void bindAlgorithms(py::module_& m);
 /// swarmtrack._core.Variants (variants.cpp).
 void bindVariants(py::module_& m);
+/// swarmtrack._core.cli, the CLI's command tree in this process (cli.cpp).
+void bindCli(py::module_& m);
 
 /// A read-only array over `data` kept alive by `owner` (no copy).
 template <class T>

@@ -54,6 +54,10 @@ void bindScenario(py::module_& m) {
       .def_property_readonly("p_max", [](const config::ScenarioConfig& c) { return c.channel.p_max; })
       .def_property_readonly("step_duration", [](const config::ScenarioConfig& c) { return c.time.stepDuration(); })
       .def_property_readonly("seed", [](const config::ScenarioConfig& c) { return c.seed; })
+      .def_property_readonly("planner", [](const config::ScenarioConfig& c) { return c.planning.planner; })
+      .def_property_readonly("clusterer", [](const config::ScenarioConfig& c) { return c.association.clusterer; })
+      .def_property_readonly("k_rep", [](const config::ScenarioConfig& c) { return c.planning.k_rep; })
+      .def_property_readonly("k_jam", [](const config::ScenarioConfig& c) { return c.planning.k_jam; })
       .def_property_readonly("d_max", [](const config::ScenarioConfig& c) { return c.world.d_max; })
       .def_property_readonly("step_length", [](const config::ScenarioConfig& c) { return c.world.step_length; })
       .def_property_readonly("energy_max", [](const config::ScenarioConfig& c) { return c.power.energy_max; })
@@ -114,4 +118,5 @@ PYBIND11_MODULE(_core, m) {
   python::bindScenario(m);
   python::bindSimulation(m);
   python::bindAlgorithms(m);
+  python::bindCli(m);
 }

@@ -4,12 +4,16 @@
 // keeps no global list (engine.hpp, UserVariants).
 #include "bindings.hpp"
 
+#include "swarmtrack/association/clusterer.hpp"
+#include "swarmtrack/planning/planner.hpp"
 #include "swarmtrack/power/power_policy.hpp"
 
 #include <pybind11/stl.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <sstream>
 
 namespace swarmtrack::python {
 
@@ -112,6 +116,186 @@ class PythonPowerPolicy final : public PowerPolicy {
   std::shared_ptr<py::object> namespace_;  ///< types.SimpleNamespace
 };
 
+std::string shapeText(const py::array& a) {
+  std::ostringstream text;
+  text << "(";
+  for (py::ssize_t k = 0; k < a.ndim(); ++k) text << (k > 0 ? ", " : "") << a.shape(k);
+  text << (a.ndim() == 1 ? ",)" : ")");
+  return text.str();
+}
+
+py::array_t<double> pointsArray(const Points& points) {
+  py::array_t<double> out({static_cast<py::ssize_t>(points.rows()), py::ssize_t{3}});
+  auto view = out.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    for (int k = 0; k < 3; ++k) view(i, k) = points(i, k);
+  }
+  return out;
+}
+
+// `value` as an array of `rows` x `columns` (columns 0: 1-d) of dtype kind `kinds`
+// ("fiu": real, "iu": integer); ValueError / TypeError naming `what` and the expected shape.
+py::array checkedAnswer(const py::object& value, const std::string& what, py::ssize_t rows, py::ssize_t columns,
+                        const char* kinds) {
+  const std::string expected =
+      "(" + std::to_string(rows) + (columns == 0 ? std::string(",)") : ", " + std::to_string(columns) + ")");
+  const py::array raw = py::array::ensure(value);
+  if (!raw) throw py::type_error(what + ": expected an array of shape " + expected);
+  if (std::string(kinds).find(raw.dtype().kind()) == std::string::npos) {
+    throw py::type_error(what + ": expected a" + std::string(kinds[0] == 'i' ? "n integer" : " real-valued") +
+                         " array, got dtype " + py::str(raw.dtype()).cast<std::string>());
+  }
+  const bool ok = columns == 0 ? raw.ndim() == 1 && raw.shape(0) == rows
+                               : raw.ndim() == 2 && raw.shape(0) == rows && raw.shape(1) == columns;
+  if (!ok) throw py::value_error(what + ": expected shape " + expected + ", got " + shapeText(raw));
+  return raw;
+}
+
+py::object simpleNamespace(py::dict fields) { return py::module_::import("types").attr("SimpleNamespace")(**fields); }
+
+/// A Python planner keeps nothing between steps on the engine's side.
+class PythonPlannerState final : public PlannerState {
+ public:
+  [[nodiscard]] std::unique_ptr<PlannerState> clone() const override { return std::make_unique<PythonPlannerState>(); }
+  void assign(const PlannerState& /*other*/) override {}
+};
+
+// The obstacles' bounding boxes, (K, 6): min x y z, max x y z.
+py::array_t<double> obstacleBounds(const Obstacles* obstacles) {
+  const auto count = static_cast<py::ssize_t>(obstacles != nullptr ? obstacles->size() : 0);
+  py::array_t<double> out({count, py::ssize_t{6}});
+  auto view = out.mutable_unchecked<2>();
+  for (py::ssize_t k = 0; k < count; ++k) {
+    const Box& box = (*obstacles)[static_cast<std::size_t>(k)].bounds();
+    for (int a = 0; a < 3; ++a) {
+      view(k, a) = box.min[a];
+      view(k, 3 + a) = box.max[a];
+    }
+  }
+  return out;
+}
+
+/// A planner that calls `fn(step)` once per planner step (docs/python.md);
+/// `fn` returns the UAVs' next positions, (N, 3); a move longer than L is
+/// shortened to L.
+class PythonPlanner final : public Planner {
+ public:
+  PythonPlanner(std::string name, std::shared_ptr<py::object> fn) : name_(std::move(name)), fn_(std::move(fn)) {}
+  [[nodiscard]] std::string_view name() const override { return name_; }
+  [[nodiscard]] std::unique_ptr<PlannerState> initialState(int /*uavCount*/) const override {
+    return std::make_unique<PythonPlannerState>();
+  }
+
+  void step(const PlanningInput& input, PlannerState& /*state*/, Points& next, Rng& /*rng*/) const override {
+    py::gil_scoped_acquire gil;
+    const Points& uavs = *input.uavs;
+    const auto n = static_cast<py::ssize_t>(uavs.rows());
+    py::dict fields;
+    fields["positions"] = pointsArray(uavs);
+    fields["goals"] = pointsArray(*input.goals);
+    fields["jammers"] = pointsArray(*input.jammers);
+    fields["obstacles"] = obstacleBounds(input.obstacles);
+    fields["k_rep"] = input.gains.kRep;
+    fields["k_jam"] = input.gains.kJam;
+    fields["step_length"] = input.stepLength;
+    fields["hold_radius"] = input.holdRadius;
+    fields["step_duration"] = input.stepDuration;
+    fields["max_speed"] = input.maxSpeed;
+    const py::object answer = (*fn_)(simpleNamespace(fields));
+    const auto positions = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+        checkedAnswer(answer, "planner '" + name_ + "'", n, 3, "fiu"));
+    const double* p = positions.data();
+    next.resize(uavs.rows(), 3);
+    for (Eigen::Index i = 0; i < uavs.rows(); ++i) {
+      const Vec3 to(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+      if (!to.allFinite())
+        throw py::value_error("planner '" + name_ + "': non-finite position of UAV " + std::to_string(i));
+      const Vec3 from = uavs.row(i).transpose();
+      const double length = (to - from).norm();
+      next.row(i) =
+          (length > input.stepLength ? Vec3(from + (to - from) * (input.stepLength / length)) : to).transpose();
+    }
+  }
+
+ private:
+  std::string name_;
+  std::shared_ptr<py::object> fn_;
+};
+
+/// A clusterer that calls `fn(points, M)` (docs/python.md): labels (K,) int,
+/// or (labels, centres (M, 3)).
+class PythonClusterer final : public Clusterer {
+ public:
+  PythonClusterer(std::string name, std::shared_ptr<py::object> fn) : name_(std::move(name)), fn_(std::move(fn)) {}
+  [[nodiscard]] std::string_view name() const override { return name_; }
+
+  [[nodiscard]] Clustering cluster(const Points& uavs, int groups, Rng& /*rng*/) const override {
+    py::gil_scoped_acquire gil;
+    const auto k = static_cast<py::ssize_t>(uavs.rows());
+    const py::object answer = (*fn_)(pointsArray(uavs), groups);
+    const bool pair = py::isinstance<py::tuple>(answer) && py::len(answer) == 2;
+    const std::string what = "clusterer '" + name_ + "'";
+    const auto labels = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(
+        checkedAnswer(pair ? py::object(answer.cast<py::tuple>()[0]) : answer, what + " labels", k, 0, "iu"));
+    Clustering c;
+    c.labels.resize(static_cast<std::size_t>(k));
+    for (py::ssize_t i = 0; i < k; ++i) {
+      const std::int64_t label = labels.data()[i];
+      if (label < 0 || label >= groups) {
+        throw py::value_error(what + ": label " + std::to_string(label) + " of point " + std::to_string(i) +
+                              " is not in [0, " + std::to_string(groups) + ")");
+      }
+      c.labels[static_cast<std::size_t>(i)] = static_cast<int>(label);
+    }
+    c.iterations = 1;
+    c.centres = Points::Zero(groups, 3);
+    if (pair) {
+      const auto centres = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+          checkedAnswer(answer.cast<py::tuple>()[1], what + " centres", groups, 3, "fiu"));
+      for (Eigen::Index m = 0; m < groups; ++m) {
+        for (int a = 0; a < 3; ++a) c.centres(m, a) = centres.data()[3 * m + a];
+      }
+    } else {
+      std::vector<int> sizes(static_cast<std::size_t>(groups), 0);
+      for (Eigen::Index i = 0; i < uavs.rows(); ++i) {
+        const int m = c.labels[static_cast<std::size_t>(i)];
+        c.centres.row(m) += uavs.row(i);
+        ++sizes[static_cast<std::size_t>(m)];
+      }
+      for (int m = 0; m < groups; ++m) {
+        if (sizes[static_cast<std::size_t>(m)] > 0) c.centres.row(m) /= sizes[static_cast<std::size_t>(m)];
+      }
+    }
+    return c;
+  }
+
+ private:
+  std::string name_;
+  std::shared_ptr<py::object> fn_;
+};
+
+void checkRegistration(const char* call, const std::string& name, const py::object& fn, bool builtIn,
+                       const char* family) {
+  if (!PyCallable_Check(fn.ptr())) throw py::type_error(std::string(call) + ": fn must be callable");
+  if (builtIn) throw py::value_error(std::string(call) + ": '" + name + "' is a built-in " + family);
+}
+
+void registerPlanner(PyVariants& v, const std::string& name, py::object fn) {
+  checkRegistration("register_planner", name, fn, plannerRegistry().find(name) != nullptr, "planner");
+  auto function = shared(std::move(fn));
+  v.variants->planners[name] = [name, function](const config::PlanningConfig&) {
+    return std::make_unique<PythonPlanner>(name, function);
+  };
+}
+
+void registerClusterer(PyVariants& v, const std::string& name, py::object fn) {
+  checkRegistration("register_clusterer", name, fn, clustererRegistry().find(name) != nullptr, "clusterer");
+  auto function = shared(std::move(fn));
+  v.variants->clusterers[name] = [name, function](const config::AssociationConfig&) {
+    return std::make_unique<PythonClusterer>(name, function);
+  };
+}
+
 void registerPowerPolicy(PyVariants& v, const std::string& name, py::object fn) {
   if (!PyCallable_Check(fn.ptr())) throw py::type_error("register_power_policy: fn must be callable");
   if (powerPolicyRegistry().find(name) != nullptr) {
@@ -140,6 +324,13 @@ double timePowerPolicy(const PyVariants& v, const std::string& name, int subslot
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+template <class Map>
+std::vector<std::string> namesOf(const Map& family) {
+  std::vector<std::string> names;
+  for (const auto& entry : family) names.push_back(entry.first);
+  return names;
+}
+
 }  // namespace
 
 void bindVariants(py::module_& m) {
@@ -148,11 +339,11 @@ void bindVariants(py::module_& m) {
   py::class_<PyVariants>(m, "Variants", "User algorithms by name (swarmtrack.Variants wraps it).")
       .def(py::init<>())
       .def("register_power_policy", &registerPowerPolicy, py::arg("name"), py::arg("fn"))
-      .def("power_policies", [](const PyVariants& v) {
-        std::vector<std::string> names;
-        for (const auto& entry : v.variants->powerPolicies) names.push_back(entry.first);
-        return names;
-      });
+      .def("register_planner", &registerPlanner, py::arg("name"), py::arg("fn"))
+      .def("register_clusterer", &registerClusterer, py::arg("name"), py::arg("fn"))
+      .def("power_policies", [](const PyVariants& v) { return namesOf(v.variants->powerPolicies); })
+      .def("planners", [](const PyVariants& v) { return namesOf(v.variants->planners); })
+      .def("clusterers", [](const PyVariants& v) { return namesOf(v.variants->clusterers); });
 }
 
 }  // namespace swarmtrack::python

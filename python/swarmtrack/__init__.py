@@ -19,8 +19,10 @@ from ._core import ConfigError, InternalError  # noqa: F401
 from .scenario import Scenario, load_scenario  # noqa: F401
 from .simulation import Simulation  # noqa: F401
 from .results import read_run, sweep  # noqa: F401
-from .variants import Variants, register_power_policy, registered_power_policies  # noqa: F401
-from . import association, channel, env, power, spaces  # noqa: F401
+from .variants import (Variants, register_clusterer, register_planner, register_power_policy,  # noqa: F401
+                       registered_clusterers, registered_planners, registered_power_policies)
+from .commandline import cli  # noqa: F401
+from . import association, channel, env, planning, power, spaces  # noqa: F401
 
 __all__ = [
     "ConfigError",
@@ -32,10 +34,16 @@ __all__ = [
     "sweep",
     "Variants",
     "register_power_policy",
+    "register_planner",
+    "register_clusterer",
     "registered_power_policies",
+    "registered_planners",
+    "registered_clusterers",
+    "cli",
     "association",
     "channel",
     "env",
+    "planning",
     "power",
     "spaces",
 ]

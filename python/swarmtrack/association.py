@@ -3,6 +3,8 @@
 Each call takes numpy arrays and returns numpy arrays in dataclasses; the
 tunables come from a scenario (default: the built-in defaults).
 """
+
+__all__ = ["Clustering", "Matching", "Association", "cluster", "ceta", "kmeans", "fcm", "match", "associate"]
 from dataclasses import dataclass
 
 import numpy as np

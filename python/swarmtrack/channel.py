@@ -1,4 +1,6 @@
 """The channel on its own (SPEC §2): eq. (1) gains, fading, receivers, SINR."""
+
+__all__ = ["Links", "evaluate"]
 from dataclasses import dataclass
 
 import numpy as np

@@ -25,6 +25,8 @@ Reward of UAV i per step:
 Termination: every UAV within d_max of its target (the run completes);
 truncation: max_steps reached first. The episode ends for all agents at once.
 """
+
+__all__ = ["ArrayEnv", "ParallelEnv"]
 import numpy as np
 
 from .scenario import Scenario, load_scenario
@@ -187,10 +189,12 @@ class ParallelEnv:
 
     @property
     def num_agents(self):
+        """The live agents' count (0 before reset and after the episode)."""
         return len(self.agents)
 
     @property
     def max_num_agents(self):
+        """N, every possible agent."""
         return len(self.possible_agents)
 
     def observation_space(self, agent):
@@ -207,6 +211,7 @@ class ParallelEnv:
         return self._action_spaces[agent]
 
     def reset(self, seed=None, options=None):
+        """A new episode: ``(observations, infos)``, dicts by agent (every agent live)."""
         obs, info = self._env.reset(seed=seed, options=options)
         self.agents = list(self.possible_agents)
         return self._split(obs), {agent: dict(info) for agent in self.agents}
@@ -229,10 +234,12 @@ class ParallelEnv:
         return {agent: obs[self._index[agent]] for agent in self.agents}
 
     def state(self):
+        """The global state (see :meth:`ArrayEnv.state`), shape ``state_space.shape``."""
         return self._env.state()
 
     def render(self):
+        """Nothing to render (``render_mode`` None); the viewer replays run folders."""
         return None
 
     def close(self):
-        pass
+        """Nothing to release."""

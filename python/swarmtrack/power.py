@@ -1,8 +1,13 @@
 """Power control on its own (SPEC §5): one slot of a power policy."""
+
+__all__ = ["SolvedSlot", "solve_slot"]
 import numpy as np
 
 from . import _core
 from .scenario import Scenario
+
+
+SolvedSlot = _core.SolvedSlot
 
 
 def solve_slot(geometry, energies, scenario=None):

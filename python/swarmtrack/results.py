@@ -1,4 +1,6 @@
 """Sweeps into a pandas DataFrame, and run folders read back."""
+
+__all__ = ["sweep", "read_run"]
 import concurrent.futures
 import json
 import os

@@ -4,6 +4,8 @@ Every check is the CLI's: a bad field raises ``ValueError`` (precisely
 ``swarmtrack.ConfigError``, a subclass) whose message ends with the CLI's
 ``field.path = value: reason``.
 """
+
+__all__ = ["Scenario", "load_scenario"]
 import json
 
 from . import _core

@@ -1,4 +1,6 @@
 """A run of the engine, one step at a time, with its state as numpy arrays."""
+
+__all__ = ["Simulation"]
 import os
 import sys
 

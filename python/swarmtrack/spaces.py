@@ -1,6 +1,8 @@
 """``Box`` and ``Discrete`` spaces: gymnasium's when ``import gymnasium``
 works, else these small ones with the same constructor, ``sample``,
 ``contains``, ``seed``, ``shape``, ``dtype`` (and ``low``/``high``, ``n``)."""
+
+__all__ = ["Box", "Discrete", "GYMNASIUM"]
 import numpy as np
 
 try:  # pragma: no cover - gymnasium is not installable on the project's machines
@@ -41,6 +43,7 @@ except ImportError:
             return self.np_random.uniform(self.low, self.high, size=self.shape).astype(self.dtype)
 
         def contains(self, x):
+            """True when ``x`` has the shape, a castable dtype and lies within the bounds."""
             x = np.asarray(x)
             return bool(x.shape == self.shape and np.can_cast(x.dtype, self.dtype, casting="same_kind")
                         and np.all(x >= self.low) and np.all(x <= self.high))
@@ -61,9 +64,11 @@ except ImportError:
             self.start = int(start)
 
         def sample(self):
+            """A uniform integer of the space."""
             return np.int64(self.start + self.np_random.integers(self.n))
 
         def contains(self, x):
+            """True for an integer (or 0-d integer array) in [start, start + n)."""
             if isinstance(x, (int, np.integer)) or (isinstance(x, np.ndarray) and x.shape == () and
                                                    np.issubdtype(x.dtype, np.integer)):
                 return self.start <= int(x) < self.start + self.n

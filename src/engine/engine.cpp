@@ -18,15 +18,36 @@ using engine_detail::EngineSettings;
 using engine_detail::RunContext;
 using engine_detail::RunStreams;
 
+namespace {
+
+// A user variant of the config's name (`variants` may be null), else the registry's.
+template <class T, class Factories, class Config, class Make>
+std::unique_ptr<T> userOrBuiltIn(const UserVariants* variants, Factories UserVariants::*family, const std::string& name,
+                                 const Config& config, Make make) {
+  if (variants != nullptr) {
+    const auto user = (variants->*family).find(name);
+    if (user != (variants->*family).end()) return user->second(config);
+  }
+  return make(config);
+}
+
+}  // namespace
+
+// `variants` is read before it is moved into variants_ (members initialise in declaration order).
 Engine::Engine(Scenario scenario, std::shared_ptr<const UserVariants> variants)
     : scenario_(std::move(scenario)),
-      clusterer_(makeClusterer(scenario_.config.association)),
-      planner_(makePlanner(scenario_.config.planning)),
+      clusterer_(userOrBuiltIn<Clusterer>(variants.get(), &UserVariants::clusterers,
+                                          scenario_.config.association.clusterer, scenario_.config.association,
+                                          makeClusterer)),
+      planner_(userOrBuiltIn<Planner>(variants.get(), &UserVariants::planners, scenario_.config.planning.planner,
+                                      scenario_.config.planning, makePlanner)),
       variants_(std::move(variants)) {}
 
 config::ExtraChoices UserVariants::choices() const {
   config::ExtraChoices extra;
   for (const auto& entry : powerPolicies) extra["power.policy"].push_back(entry.first);
+  for (const auto& entry : planners) extra["planning.planner"].push_back(entry.first);
+  for (const auto& entry : clusterers) extra["association.clusterer"].push_back(entry.first);
   return extra;
 }
 

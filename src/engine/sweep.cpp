@@ -76,10 +76,11 @@ void publish(const std::filesystem::path& temporary, const std::filesystem::path
 
 }  // namespace
 
-SweepExecutor::SweepExecutor(const SweepPlan& plan, std::filesystem::path out, bool recordTrajectories)
+SweepExecutor::SweepExecutor(const SweepPlan& plan, std::filesystem::path out, bool recordTrajectories,
+                             std::shared_ptr<const UserVariants> variants)
     : plan_(plan), out_(std::move(out)), recordTrajectories_(recordTrajectories) {
   engines_.reserve(plan_.groups.size());
-  for (const auto& group : plan_.groups) engines_.emplace_back(Scenario(group.config));
+  for (const auto& group : plan_.groups) engines_.emplace_back(Scenario(group.config), variants);
 }
 
 RunReport SweepExecutor::execute(std::size_t run) const {

@@ -121,7 +121,8 @@ std::filesystem::path SweepPlan::runFolder(std::size_t run) const {
 }
 
 SweepPlan planSweep(const std::vector<std::string>& files, const std::vector<config::Override>& sets,
-                    const std::vector<GridAxis>& grid, const std::vector<std::uint64_t>& seeds) {
+                    const std::vector<GridAxis>& grid, const std::vector<std::uint64_t>& seeds,
+                    const config::ExtraChoices& extra) {
   checkSeeds(seeds);
   SweepPlan plan;
   for (const auto& axis : grid) {
@@ -138,7 +139,7 @@ SweepPlan planSweep(const std::vector<std::string>& files, const std::vector<con
     for (const auto& point : points) {
       std::vector<config::Override> overrides = sets;
       for (const auto& [key, value] : point) overrides.push_back({key, value, "--grid " + key + "=" + value});
-      SweepGroup group{config::loadScenario(file, overrides), point, {}};
+      SweepGroup group{config::loadScenario(file, overrides, extra), point, {}};
       group.folder = point.empty() ? std::filesystem::path(group.config.name)
                                    : std::filesystem::path(gridFolderName(point)) / group.config.name;
       plan.groups.push_back(std::move(group));

@@ -164,8 +164,15 @@ struct UserVariants {
   using PowerPolicyFactory =
       std::function<std::unique_ptr<PowerPolicy>(const config::PowerConfig&, const config::ChannelConfig&)>;
   std::map<std::string, PowerPolicyFactory, std::less<>> powerPolicies;
+  /// Planners (`planning.planner`) and clusterers (`association.clusterer`):
+  /// one instance per Engine, shared by its runs (so const and thread-safe).
+  using PlannerFactory = std::function<std::unique_ptr<Planner>(const config::PlanningConfig&)>;
+  using ClustererFactory = std::function<std::unique_ptr<Clusterer>(const config::AssociationConfig&)>;
+  std::map<std::string, PlannerFactory, std::less<>> planners;
+  std::map<std::string, ClustererFactory, std::less<>> clusterers;
 
-  /// The names for the config reader (`power.policy`: the power policies').
+  /// The names for the config reader (`power.policy`, `planning.planner`,
+  /// `association.clusterer`: the registered ones of each family).
   [[nodiscard]] config::ExtraChoices choices() const;
 };
 

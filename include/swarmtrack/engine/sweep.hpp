@@ -66,9 +66,10 @@ struct SweepPlan {
 
 /// Every file at every grid point (the cartesian product of `grid`), each
 /// loaded with `sets` and then the point's overrides. ConfigError for a bad
-/// file, override, name or seed list.
+/// file, override, name or seed list. `extra`: user variants' names (UserVariants::choices).
 SweepPlan planSweep(const std::vector<std::string>& files, const std::vector<config::Override>& sets,
-                    const std::vector<GridAxis>& grid, const std::vector<std::uint64_t>& seeds);
+                    const std::vector<GridAxis>& grid, const std::vector<std::uint64_t>& seeds,
+                    const config::ExtraChoices& extra = {});
 /// Scenarios given as configs, no grid.
 SweepPlan planSweep(const std::vector<config::ScenarioConfig>& scenarios, const std::vector<std::uint64_t>& seeds);
 
@@ -99,7 +100,9 @@ struct RunReport {
 /// several threads and processes at once for distinct runs.
 class SweepExecutor {
  public:
-  SweepExecutor(const SweepPlan& plan, std::filesystem::path out, bool recordTrajectories);
+  /// `variants`: the user variants the plan's configs may name (engine.hpp).
+  SweepExecutor(const SweepPlan& plan, std::filesystem::path out, bool recordTrajectories,
+                std::shared_ptr<const UserVariants> variants = nullptr);
   /// Runs `run` unless its folder holds a finished run. A run that throws or
   /// yields a non-finite result is written as failed (failure.json with the
   /// error); only a failure to write throws.
