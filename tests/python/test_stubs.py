@@ -15,7 +15,8 @@ MODULES = ["swarmtrack"] + [f"swarmtrack.{name}" for name in (
 
 
 def stub_of(module):
-    """{top-level name: set of member names} of the module's .pyi beside its .py."""
+    """{top-level name: set of member names} of the module's .pyi beside its .py
+    (None for a name the stub imports: its own module's stub has the members)."""
     path = pathlib.Path(module.__file__).with_suffix(".pyi")
     assert path.exists(), f"no stub {path}"
     names = {}
@@ -33,7 +34,7 @@ def stub_of(module):
         elif isinstance(node, ast.Assign):
             names.update({t.id: set() for t in node.targets if isinstance(t, ast.Name)})
         elif isinstance(node, ast.ImportFrom):
-            names.update({(alias.asname or alias.name): set() for alias in node.names})
+            names.update({(alias.asname or alias.name): None for alias in node.names})
     return names
 
 
@@ -56,7 +57,7 @@ def test_every_public_name_has_a_docstring_and_a_stub(module_name):
         if not (callable(value) or inspect.ismodule(value)):
             continue
         assert inspect.getdoc(value), f"{module_name}.{name} has no docstring"
-        if inspect.isclass(value) and value.__module__.startswith("swarmtrack"):
+        if inspect.isclass(value) and value.__module__.startswith("swarmtrack") and stub[name] is not None:
             for member, attribute in own_members(value):
                 doc = attribute.__func__.__doc__ if isinstance(attribute, classmethod) else attribute.__doc__
                 assert doc and doc.strip(), f"{module_name}.{name}.{member} has no docstring"

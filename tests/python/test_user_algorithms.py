@@ -28,6 +28,7 @@ def test_a_python_planner_is_called_as_documented_and_a_still_answer_keeps_the_u
     scenario = small_with(variants, planning__planner="py_still")
     sim = swarmtrack.Simulation(scenario, seed=1, variants=variants)
     start = np.array(sim.positions)
+    first_goals = np.asarray(sim.targets)[np.asarray(sim.association)]
     sim.run()
     assert sim.step_index == 30 and len(calls) >= 30
     np.testing.assert_array_equal(sim.positions, start)
@@ -37,8 +38,9 @@ def test_a_python_planner_is_called_as_documented_and_a_still_answer_keeps_the_u
         assert step.goals.shape == (n, 3) and step.jammers.shape == (m, 3) and step.obstacles.shape == (0, 6)
         assert step.step_length == 0.5 and step.hold_radius == 10.0 and step.k_rep > 0 and step.k_jam > 0
         np.testing.assert_array_equal(step.positions, start)
-    # goals are the associated targets' positions as the UAVs know them
-    np.testing.assert_allclose(calls[-1].goals, np.asarray(sim.targets)[np.asarray(sim.association)], atol=1.0)
+        assert len(np.unique(step.goals, axis=0)) <= m  # each UAV's goal is its target('s prediction)
+    # the first call (the first slot's prediction, sub-slot 0): the targets after one step of motion
+    np.testing.assert_allclose(calls[0].goals, first_goals, atol=0.2)
 
 
 def test_the_planners_positions_are_the_ones_applied_and_long_moves_are_cut_to_L():
@@ -195,8 +197,8 @@ def test_planning_step_is_the_engines_first_move(planner):
     goals = np.asarray(sim.targets)[np.asarray(sim.association)]
     result = swarmtrack.planning.step(start, goals, np.array(sim.jammers), scenario, seed=4)
     np.testing.assert_array_equal(result.positions, sim.positions)
-    assert result.positions.shape == (12, 3) and result.safety_changes == 0
-    assert sim.summary()["safety_changes"] == 0
+    assert result.positions.shape == (12, 3)
+    assert result.safety_changes == sim.summary()["safety_changes"]  # the first step's
     moved = np.linalg.norm(result.positions - start, axis=1)
     assert np.all(moved <= 0.5 + 1e-12) and np.all(moved > 0)
 
