@@ -18,6 +18,9 @@ option(SWARMTRACK_WITH_MPI "Build the sweep's MPI backend (needs an MPI library,
 # libFuzzer targets (fuzz/): a clang tree of its own, `make fuzz` / `make fuzz-smoke`.
 option(SWARMTRACK_FUZZ "Build the libFuzzer targets with ASan+UBSan (clang only; its own build tree)" OFF)
 
+# ThreadSanitizer of the threaded paths (tsan/, `make tsan`): clang with LLVM's libomp, its own tree.
+option(SWARMTRACK_TSAN "Build tsan_threads with ThreadSanitizer (clang and libomp-14-dev; its own build tree)" OFF)
+
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -57,6 +60,11 @@ if(SWARMTRACK_SANITIZE)
   # Lets the longest end-to-end reproductions skip themselves under the sanitizers
   # (they run in the Release build; every unit test runs in both).
   add_compile_definitions(SWARMTRACK_SANITIZED=1)
+endif()
+
+if(SWARMTRACK_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # One library; each module is a folder. CONFIGURE_DEPENDS picks up a new variant's file.
@@ -132,13 +140,19 @@ if(SWARMTRACK_FUZZ)
   # the fuzz targets and the CLI's flag code in fuzz/): the engine's numerics
   # are not what these targets run, and instrumenting all of it makes this
   # tree too slow to build on a small machine.
-  set(SWARMTRACK_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-      -fno-sanitize-recover=undefined)
+  # The tree is configured at -O0 (make build-fuzz): the uninstrumented rest
+  # compiles fastest so; the input path gets -O1 here.
+  set(SWARMTRACK_FUZZ_FLAGS -O1 -gline-tables-only -fsanitize=fuzzer-no-link,address,undefined
+      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   set_source_files_properties(src/core/archive.cpp src/core/layers.cpp src/core/safe_yaml.cpp
                               src/engine/scenario_config.cpp src/world/world.cpp
                               PROPERTIES COMPILE_OPTIONS "${SWARMTRACK_FUZZ_FLAGS}")
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(fuzz)
+endif()
+
+if(SWARMTRACK_TSAN)
+  add_subdirectory(tsan)
 endif()
 
 # The vector-maths kernels only: fast-math is what makes glibc declare its SIMD log.

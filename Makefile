@@ -2,14 +2,17 @@
 #   make demo   install missing dependencies, build, run the paper's scenario, write results and plots
 #   make test   install missing dependencies, build Release and ASan+UBSan, run every test in both
 #   make fuzz   build the libFuzzer targets (clang, ASan+UBSan) and run each 10 min; fuzz-smoke: 60 s each
+#   make tsan   ThreadSanitizer build of the threaded paths (sweep threads, the tree's OpenMP step), run once
 JOBS    ?= $(shell nproc)
 RELEASE := build/release
 ASAN    := build/asan
 FUZZ    := build/fuzz
 PYTHON  := /usr/bin/python3
+# ccache for the fuzz and TSan trees where it is installed (scripts/install-deps.sh)
+CCACHE_LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 DEMO_OUT ?= results/demo
 
-.PHONY: all deps build build-asan demo test bench bench-viewer format clean build-fuzz fuzz fuzz-smoke
+.PHONY: all deps build build-asan demo test bench bench-viewer format clean build-fuzz fuzz fuzz-smoke tsan
 
 all: build
 
@@ -48,7 +51,7 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 $(FUZZ)/CMakeCache.txt: | deps
-	CC=clang CXX=clang++ cmake -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -gline-tables-only" -DSWARMTRACK_FUZZ=ON -DSWARMTRACK_WERROR=OFF -DSWARMTRACK_BUILD_TESTS=OFF -DSWARMTRACK_BUILD_BENCH=OFF -DSWARMTRACK_WITH_MPI=OFF
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O0" $(CCACHE_LAUNCHER) -DSWARMTRACK_FUZZ=ON -DSWARMTRACK_WERROR=OFF -DSWARMTRACK_BUILD_TESTS=OFF -DSWARMTRACK_BUILD_BENCH=OFF -DSWARMTRACK_WITH_MPI=OFF
 
 build-fuzz: deps $(FUZZ)/CMakeCache.txt
 	cmake --build $(FUZZ) -j $(JOBS) --target fuzz_scenario fuzz_cli
@@ -58,6 +61,16 @@ fuzz: build-fuzz
 
 fuzz-smoke: build-fuzz
 	@bash scripts/fuzz.sh $(FUZZ) 60
+
+# ThreadSanitizer (docs/reliability.md): the sweep's worker threads and the
+# interference tree's OpenMP step, clang + LLVM's libomp with Archer.
+TSAN := build/tsan
+$(TSAN)/CMakeCache.txt: | deps
+	CC=clang CXX=clang++ cmake -S . -B $(TSAN) -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g" $(CCACHE_LAUNCHER) -DSWARMTRACK_TSAN=ON -DSWARMTRACK_WERROR=OFF -DSWARMTRACK_BUILD_TESTS=OFF -DSWARMTRACK_BUILD_BENCH=OFF -DSWARMTRACK_BUILD_PYTHON=OFF -DSWARMTRACK_BUILD_VIEWER=OFF -DSWARMTRACK_WITH_MPI=OFF
+
+tsan: deps $(TSAN)/CMakeCache.txt
+	cmake --build $(TSAN) -j $(JOBS) --target tsan_threads
+	@bash scripts/tsan.sh $(TSAN)
 
 clean:
 	rm -rf build

@@ -37,19 +37,22 @@ int runOnce(const std::string& file, const std::vector<std::string>& sets, std::
     options.onStep = [&frames](const StepView& view) { frames->record(view); };
   }
   const std::filesystem::path directory(out);
+  // The per-step files are written as the run goes (flat memory however many steps), published at the end.
+  StreamedRun records(directory, engine.scenario().config.planning.safety == config::Safety::kProject);
+  options.records = &records;
   RunResult result;
   try {
     result = engine.run(options);
   } catch (const NumericalFault& fault) {  // the steps before it are written, marked failed
     if (!quiet) std::fprintf(stderr, "\n");
-    writeRun(directory, *fault.partial, fault.what());
+    records.publish(*fault.partial, fault.what());
     io::writeFileAtomically(directory / "config.yaml", config::toYaml(engine.scenario().config));
     std::cerr << "error: " << fault.what() << "; the steps before it are in " << directory.string()
               << " (summary.json: \"status\": \"failed\")\n";
     return kExitFailure;
   }
   if (!quiet) std::fprintf(stderr, "\n");
-  writeRun(directory, result);
+  records.publish(result);
   if (frames) frames->write(directory, engine.scenario(), result.summary);
   io::writeFileAtomically(directory / "config.yaml", config::toYaml(engine.scenario().config));
   io::writeJson(directory / "shapes.json", io::shapesToJson(engine.scenario().obstacles));  // for the plots and viewer

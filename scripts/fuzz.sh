@@ -7,6 +7,8 @@
 # corpus that grows while fuzzing stays in BUILD_DIR (never committed); findings
 # go to BUILD_DIR/fuzz-artifacts/ and should become catalogue cases.
 # Each input must finish within 1 s (-timeout=1): a slower one is a finding.
+# TIMEOUT=N relaxes that on a machine too loaded for wall time to mean
+# anything (the slowest input is still reported: stat::slowest_unit_time_sec).
 set -euo pipefail
 build=$(cd "${1:?build dir}" && pwd)
 seconds=${2:?seconds per target}
@@ -54,11 +56,11 @@ for target in "${targets[@]}"; do
   set +e
   (cd "$build" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-     "./fuzz/$target" "$corpus" "$seeds" -dict="$dict" "${limit[@]}" -timeout=1 -rss_limit_mb=2048 \
+     "./fuzz/$target" "$corpus" "$seeds" -dict="$dict" "${limit[@]}" -timeout="${TIMEOUT:-1}" -rss_limit_mb=2048 \
      -max_len=16384 -print_final_stats=1 -artifact_prefix="$artifacts/$target-") >"$log" 2>&1
   rc=$?
   set -e
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb|Done [0-9]+ runs" "$log" || true
+  grep -E "stat::number_of_executed_units|stat::slowest_unit_time_sec|stat::peak_rss_mb|Done [0-9]+ runs" "$log" || true
   if [ $rc -ne 0 ]; then
     echo "$target: FAILED (exit $rc); the last lines of $log:"; tail -30 "$log"; status=1
   fi

@@ -17,6 +17,8 @@ packages=(
   # `make fuzz` / `make fuzz-smoke` (fuzz/, docs/reliability.md): clang 14's libFuzzer and
   # sanitizer runtimes, and its OpenMP (the fuzz tree builds the library with clang).
   clang libclang-rt-14-dev libomp-14-dev
+  # The fuzz and TSan trees (make build-fuzz, make tsan) compile through ccache when present.
+  ccache
 )
 
 missing=()

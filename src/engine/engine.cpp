@@ -99,7 +99,7 @@ void startRun(const RunContext& c) {
   RunState& s = c.state;
   s.world = makeInitialState(c.scenario, c.options.seed, c.options.run);
   s.association = associate(c.clusterer, cfg.association, s.world.uavs, s.world.targets, c.streams.association);
-  c.result.associations.push_back({0, 0, true});
+  keepAssociation(c, {0, 0, true});
   s.channel = channelLabels(c.settings.channel, s.association.subswarm, n, &s.world.uavs);
   s.energy.emplace(cfg.power, drawEnergyBudgets(n, cfg.power.energy_max, c.streams.energy));
   s.power.assign(n, 0.0);
@@ -122,27 +122,14 @@ void summarize(const RunState& s, int maxSteps, int uavs, RunResult& result) {
   summary.steps = s.step;
   if (!s.completed) summary.completionStep = maxSteps;
   summary.averageSwitches = static_cast<double>(s.totalSwitches) / uavs;
-  double interference = 0.0;
-  double jamming = 0.0;
-  double sinrDb = 0.0;
-  int sinrSteps = 0;
-  double outage = 0.0;
-  for (const auto& record : result.steps) {
-    interference += record.channel.meanInterference;
-    jamming += record.channel.meanJamming;
-    if (record.channel.transmitting > 0) {
-      sinrDb += record.channel.meanSinrDb;
-      ++sinrSteps;
-    }
-    outage += record.channel.outageFraction;
-  }
-  const double count = static_cast<double>(std::max<std::size_t>(result.steps.size(), 1));
-  summary.meanInterference = interference / count;
+  const RunState::StepTotals& totals = s.stepTotals;  // summed in step order (recordStep)
+  const double count = static_cast<double>(std::max<std::size_t>(totals.count, 1));
+  summary.meanInterference = totals.interference / count;
   summary.meanInterferenceDbm = wattsToDbm(summary.meanInterference);
-  summary.meanJamming = jamming / count;
+  summary.meanJamming = totals.jamming / count;
   summary.meanJammingDbm = wattsToDbm(summary.meanJamming);
-  summary.meanSinrDb = sinrSteps > 0 ? sinrDb / sinrSteps : 0.0;
-  summary.meanOutage = outage / count;
+  summary.meanSinrDb = totals.sinrSteps > 0 ? totals.sinrDb / totals.sinrSteps : 0.0;
+  summary.meanOutage = totals.outage / count;
   summary.finalKRep = s.gains.kRep;
   summary.finalKJam = s.gains.kJam;
 }

@@ -81,6 +81,15 @@ struct RunState {
   std::vector<unsigned char> received;  ///< scratch (stale_on_outage): received a packet this step
   int step = 0;
   int totalSwitches = 0;
+  /// Running sums over the recorded steps, in step order (the summary's means; records may be streamed away).
+  struct StepTotals {
+    double interference = 0.0;
+    double jamming = 0.0;
+    double sinrDb = 0.0;  ///< over the steps where some link transmits
+    int sinrSteps = 0;
+    double outage = 0.0;
+    std::size_t count = 0;
+  } stepTotals;
   bool completed = false;
   const StepOverride* stepOverride = nullptr;  ///< the caller's decisions for this step (Simulation::step)
 };

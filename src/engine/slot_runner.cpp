@@ -31,12 +31,30 @@ bool solvable(const SlotGeometry& geometry) {
 void recordTrajectory(const RunContext& c, int step) {
   if (!c.options.recordTrajectories) return;
   const RunState& s = c.state;
+  RecordSink* sink = c.options.records;
   for (int i = 0; i < c.settings.uavs; i += c.settings.trajectoryUavStride) {
-    c.result.trajectories.push_back({step, i, s.world.uavs.row(i).transpose(), s.association.targetOfUav[i]});
+    const TrajectorySample sample{step, i, s.world.uavs.row(i).transpose(), s.association.targetOfUav[i]};
+    if (sink != nullptr) {
+      sink->trajectory(sample);
+    } else {
+      c.result.trajectories.push_back(sample);
+    }
   }
   for (Eigen::Index k = 0; k < s.world.targets.rows(); ++k) {
-    c.result.targetTrack.push_back(
-        {step, static_cast<int>(k), s.world.targets.row(k).transpose(), static_cast<int>(k)});
+    const TrajectorySample sample{step, static_cast<int>(k), s.world.targets.row(k).transpose(), static_cast<int>(k)};
+    if (sink != nullptr) {
+      sink->target(sample);
+    } else {
+      c.result.targetTrack.push_back(sample);
+    }
+  }
+}
+
+void keepAssociation(const RunContext& c, const AssociationEvent& event) {
+  if (c.options.records != nullptr) {
+    c.options.records->association(event);
+  } else {
+    c.result.associations.push_back(event);
   }
 }
 
@@ -323,7 +341,7 @@ void SlotRunner::reassociateIfNeeded(StepRecord& record) {
   s_.channel = channelLabels(c_.settings.channel, s_.association.subswarm, static_cast<std::size_t>(c_.settings.uavs),
                              &s_.world.uavs);
   ++c_.result.summary.reassociations;
-  c_.result.associations.push_back({s_.step, record.switches, false});
+  keepAssociation(c_, {s_.step, record.switches, false});
 }
 
 // Every UAV within d_max of its (true) target.
@@ -354,7 +372,20 @@ void SlotRunner::recordStep(const StepRecord& record, SlotTotals& totals) {
   summary.collisionsUavObstacle += record.collisionsUavObstacle;
   summary.collisionsUavJammer += record.collisionsUavJammer;
   summary.safetyChanges += record.safetyChanges;
-  c_.result.steps.push_back(record);
+  RunState::StepTotals& run = s_.stepTotals;  // the summary's sums, in step order
+  run.interference += record.channel.meanInterference;
+  run.jamming += record.channel.meanJamming;
+  if (record.channel.transmitting > 0) {
+    run.sinrDb += record.channel.meanSinrDb;
+    ++run.sinrSteps;
+  }
+  run.outage += record.channel.outageFraction;
+  ++run.count;
+  if (c_.options.records != nullptr) {
+    c_.options.records->step(record);
+  } else {
+    c_.result.steps.push_back(record);
+  }
   const int step = s_.step;
   if (step % c_.settings.trajectoryDecimation == 0 || s_.completed || step == c_.settings.maxSteps) {
     recordTrajectory(c_, step);
@@ -369,12 +400,18 @@ void SlotRunner::adaptGains(const SlotTotals& totals, std::vector<SlotRecord>& r
   if (c_.settings.adaptGains) {
     s_.gains = swarmtrack::adaptGains(s_.gains, averageUav, averageJam, c_.scenario.config.engine);
   }
+  std::vector<SlotRecord>& kept = c_.result.slots;
+  if (c_.options.records != nullptr) {  // streamed: keep only the slots with a note (summary.json) and this one
+    kept.erase(std::remove_if(kept.begin(), kept.end(), [](const SlotRecord& r) { return r.power.note.empty(); }),
+               kept.end());
+  }
   for (auto& record : records) {
     record.meanInterferenceUav = averageUav;
     record.meanJamming = averageJam;
     record.kRepNext = s_.gains.kRep;
     record.kJamNext = s_.gains.kJam;
-    c_.result.slots.push_back(record);
+    if (c_.options.records != nullptr) c_.options.records->slot(record);
+    kept.push_back(record);
   }
 }
 

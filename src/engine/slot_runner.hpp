@@ -89,6 +89,8 @@ class SlotRunner {
 void reportStep(const RunContext& c);
 /// Records the UAVs' and targets' positions at `step` (when the run records trajectories).
 void recordTrajectory(const RunContext& c, int step);
+/// A re-association event to `options.records`, else into the result.
+void keepAssociation(const RunContext& c, const AssociationEvent& event);
 
 /// Algorithm 4 step 1: the initial association, energies, planner state and
 /// the jamming measured before anyone transmits (engine.cpp).

@@ -95,9 +95,13 @@ RunReport SweepExecutor::execute(std::size_t run) const {
     RunOptions options;
     options.seed = plan_.seedOf(run);
     options.recordTrajectories = recordTrajectories_;
-    const RunResult result = engines_[run / plan_.seeds.size()].run(options);
+    const Engine& engine = engines_[run / plan_.seeds.size()];
+    // steps.csv and the other per-step files are written as the run goes (flat memory), published at its end
+    StreamedRun records(temporary, engine.scenario().config.planning.safety == config::Safety::kProject);
+    options.records = &records;
+    const RunResult result = engine.run(options);
     checkFinite(result.summary);
-    writeRun(temporary, result);
+    records.publish(result);
   } catch (...) {
     failure = std::current_exception();
   }

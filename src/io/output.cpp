@@ -127,6 +127,81 @@ void writeJson(const std::filesystem::path& path, const nlohmann::json& value) {
   writeFileAtomically(path, toJsonText(value));
 }
 
+StreamedFile::StreamedFile(std::filesystem::path path) : path_(std::move(path)) {}
+
+StreamedFile::~StreamedFile() {
+  if (fd_ >= 0) ::close(fd_);
+  std::error_code error;
+  if (!temporary_.empty()) std::filesystem::remove(temporary_, error);
+}
+
+void StreamedFile::open() {
+  std::error_code error;
+  if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path(), error);
+  if (error) {
+    throw config::ConfigError("cannot create directory " + path_.parent_path().string() + ": " + error.message());
+  }
+  const std::filesystem::path folder = path_.has_parent_path() ? path_.parent_path() : std::filesystem::path(".");
+  // The unnamed file is linked in through /proc/self/fd: without /proc, the named temporary.
+  if (std::filesystem::exists("/proc/self/fd", error)) {
+    fd_ = ::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+    if (fd_ >= 0) return;
+    if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) failWrite(path_, errno);
+  }
+  temporary_ = path_;
+  temporary_ += ".tmp-" + std::to_string(::getpid());
+  fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
+    const int code = errno;
+    temporary_.clear();
+    failWrite(path_, code);
+  }
+}
+
+void StreamedFile::flush() {
+  if (fd_ < 0) open();
+  if (!writeAll(fd_, buffer_)) failWrite(path_, errno);
+  buffer_.clear();
+}
+
+void StreamedFile::append(std::string_view text) {
+  buffer_ += text;
+  if (buffer_.size() >= 65536) flush();
+}
+
+void StreamedFile::publish() {
+  flush();
+  if (!temporary_.empty()) {  // the named temporary: close, then rename over the name
+    const int code = ::close(fd_) == 0 ? 0 : errno;
+    fd_ = -1;
+    if (code != 0) failWrite(path_, code);
+    std::error_code error;
+    std::filesystem::rename(temporary_, path_, error);
+    if (error) throw std::runtime_error("cannot rename " + temporary_.string() + " to " + path_.string());
+    temporary_.clear();
+    return;
+  }
+  // The unnamed file: linked in under the name (through a temporary name and a
+  // rename where a file of that name exists already).
+  std::error_code error;
+  const bool exists = std::filesystem::exists(path_, error);
+  std::filesystem::path linked = path_;
+  if (exists) linked += ".tmp-" + std::to_string(::getpid());
+  const std::string self = "/proc/self/fd/" + std::to_string(fd_);
+  const int status = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, linked.c_str(), AT_SYMLINK_FOLLOW);
+  const int linkError = errno;
+  ::close(fd_);
+  fd_ = -1;
+  if (status != 0) failWrite(path_, linkError);
+  if (exists) {
+    std::filesystem::rename(linked, path_, error);
+    if (error) {
+      std::filesystem::remove(linked, error);
+      throw std::runtime_error("cannot rename " + linked.string() + " to " + path_.string());
+    }
+  }
+}
+
 std::string formatCell(double value) { return config::formatNumber(value); }
 
 CsvTable::CsvTable(std::vector<std::string> header) : columns_(header.size()) { rowText(header); }

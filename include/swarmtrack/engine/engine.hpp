@@ -137,6 +137,21 @@ struct StepView {
   double kRep = 0.0;
 };
 
+/// Takes a run's records as they are made, in place of RunResult's vectors
+/// (steps, associations, trajectories, target track; slots but the last
+/// slot's and those with a note): a long run then keeps none in memory
+/// (`run` streams them to its files, run_output.hpp). The summary is kept
+/// from running totals either way.
+class RecordSink {
+ public:
+  virtual ~RecordSink() = default;
+  virtual void step(const StepRecord& record) = 0;
+  virtual void slot(const SlotRecord& record) = 0;
+  virtual void association(const AssociationEvent& event) = 0;
+  virtual void trajectory(const TrajectorySample& sample) = 0;
+  virtual void target(const TrajectorySample& sample) = 0;
+};
+
 struct RunOptions {
   std::uint64_t seed = 1;
   std::uint64_t run = 0;
@@ -153,6 +168,8 @@ struct RunOptions {
   std::function<void(int, int, const SlotGeometry&, const std::vector<double>&, const SlotReport&)> onSlotPlanned;
   /// Called after the start (step 0) and after every step; reads only.
   std::function<void(const StepView&)> onStep;
+  /// Where the records go; none: kept in the RunResult (the caller owns the sink).
+  RecordSink* records = nullptr;
 };
 
 class Simulation;

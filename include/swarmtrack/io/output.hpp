@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace swarmtrack::io {
@@ -31,11 +32,40 @@ class CsvTable {
   /// A row of preformatted cells.
   CsvTable& rowText(const std::vector<std::string>& cells);
   [[nodiscard]] std::string text() const { return text_; }
+  /// The text so far, handed over (the table is then empty; a streamed file appends it).
+  [[nodiscard]] std::string take() { return std::exchange(text_, std::string()); }
   void write(const std::filesystem::path& path) const;
 
  private:
   std::size_t columns_;
   std::string text_;
+};
+
+/// A file written piece by piece as a run goes and published atomically: an
+/// unnamed file (O_TMPFILE) in the destination's folder, or `path.tmp-<pid>`
+/// where the filesystem has none, linked in by publish(). Nothing is made
+/// before the first append (then the folder is created). Destroyed
+/// unpublished, it leaves no file (the named temporary is removed). Appends
+/// are buffered (64 kB); a write that fails (a full disk) throws
+/// config::ConfigError naming the path, as writeFileAtomically does.
+class StreamedFile {
+ public:
+  explicit StreamedFile(std::filesystem::path path);
+  ~StreamedFile();
+  StreamedFile(const StreamedFile&) = delete;
+  StreamedFile& operator=(const StreamedFile&) = delete;
+  void append(std::string_view text);
+  /// Flushes and links the file in under its name (an empty file if nothing was appended).
+  void publish();
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  void open();
+  void flush();
+  std::filesystem::path path_;
+  std::filesystem::path temporary_;  ///< the named temporary (empty: unnamed, or not open)
+  int fd_ = -1;
+  std::string buffer_;
 };
 
 /// Shortest round-trip decimal form of a number (same as the config dump).
