@@ -64,6 +64,13 @@ class StreamedRunTest : public ::testing::Test {
     EXPECT_TRUE(streamed.associations.empty());
     EXPECT_TRUE(streamed.trajectories.empty());
     EXPECT_EQ(kept.summary.meanInterference, streamed.summary.meanInterference);
+    // Of the slots, only the last slot's records and those with a note stay (slotReports, slot_notes).
+    std::size_t expectedSlots = 0;
+    for (const SlotRecord& r : kept.slots) {
+      if (!r.power.note.empty() || r.slot == kept.slots.back().slot) ++expectedSlots;
+    }
+    EXPECT_EQ(streamed.slots.size(), expectedSlots);
+    EXPECT_GT(kept.slots.size(), 0U);
     return streamed;
   }
 
@@ -79,9 +86,8 @@ config::ScenarioConfig paper(int steps) {
 }  // namespace
 
 TEST_F(StreamedRunTest, DefaultsWithTrajectoriesAreByteIdentical) {
-  const RunResult streamed = compareBothWays(paper(350), true);
+  (void)compareBothWays(paper(350), true);
   EXPECT_NE(readFile(scratch_ / "streamed" / "steps.csv").find("safety_changes"), std::string::npos);
-  EXPECT_LE(streamed.slots.size(), 2U);  // the last slot's records (and any with a note), not every slot
 }
 
 TEST_F(StreamedRunTest, WithoutTheSafetyLayerColumnIsByteIdentical) {
