@@ -114,6 +114,9 @@ void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Po
   params.kJam = input.gains.kJam;
   next.resize(n, 3);
   if (n > 1) state.neighbours_.build(uavs, params.d0Uav);
+  if (params.jammerTerms && jammers.rows() > ApfState::kJammerCellsAbove) {
+    state.jammerCells_.build(jammers, params.d0Jammer);
+  }
 
   for (Index i = 0; i < n; ++i) {
     const auto slot = static_cast<std::size_t>(i);
@@ -133,7 +136,8 @@ void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Po
     }
     obstacles.forEachNear(x, params.d0Obstacle, [&](const Obstacle& o) { accumulator.addObstacle(o); });
     if (params.jammerTerms) {
-      for (Index m = 0; m < static_cast<Index>(jammers.rows()); ++m) accumulator.addJammer(jammers.row(m).transpose());
+      state.forEachJammerNear(jammers, x, params.d0Jammer,
+                              [&](Index m) { accumulator.addJammer(jammers.row(m).transpose()); });
     }
     const Field& field = accumulator.field();
     Vec3 force = field.total();  // eq. (13)
@@ -253,12 +257,12 @@ Vec3 ApfPlanner::slide(Index i, const Vec3& x, const Vec3& direction, const Vec3
   };
   const auto jammersAndUavs = [&](int pass) {
     if (params.jammerTerms && input.jammers != nullptr) {
-      for (Index m = 0; m < static_cast<Index>(input.jammers->rows()); ++m) {
+      state.forEachJammerNear(*input.jammers, x, params.d0Jammer, [&](Index m) {
         const Vec3 delta = x - input.jammers->row(m).transpose();
         const double d = delta.norm();
-        if (d > params.d0Jammer || d == 0.0) continue;
+        if (d > params.d0Jammer || d == 0.0) return;
         project(delta / d, pass);
-      }
+      });
     }
     if (input.uavs->rows() > 1) {
       state.neighbours_.forEachNeighbour(i, [&](Index, double dx, double dy, double dz, double d2) {

@@ -6,8 +6,10 @@
 
 #include "swarmtrack/core/types.hpp"
 #include "swarmtrack/planning/planner.hpp"
+#include "swarmtrack/world/cell_list.hpp"
 #include "swarmtrack/world/neighbour_lists.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -59,6 +61,27 @@ class ApfState final : public PlannerState {
     return recent_[i][static_cast<std::size_t>(recentHead_[i])];
   }
 
+  /// Up to this many jammers every one is visited; beyond, the cell list built
+  /// by the step (M = N / 20 in the large scenarios: an all-jammer loop per UAV
+  /// is O(N^2)).
+  static constexpr Index kJammerCellsAbove = 64;
+  /// Calls f(m) for every jammer m that may lie within `radius` of x, in index
+  /// order: all of them up to kJammerCellsAbove, else the cell list's
+  /// candidates (a superset, the caller keeps its exact test), sorted, so the
+  /// caller's sums run in the order of the full scan and give the same bits.
+  template <class F>
+  void forEachJammerNear(const Points& jammers, const Vec3& x, double radius, F&& f) const {
+    if (jammers.rows() <= kJammerCellsAbove) {
+      for (Index m = 0; m < static_cast<Index>(jammers.rows()); ++m) f(m);
+      return;
+    }
+    jammerHits_.clear();
+    jammerCells_.forEachNear(x, radius * (1.0 + 1e-9) + 1e-9,
+                             [&](Index m, double, double, double, double) { jammerHits_.push_back(m); });
+    std::sort(jammerHits_.begin(), jammerHits_.end());
+    for (Index m : jammerHits_) f(m);
+  }
+
   Points previousDirection_;
   std::vector<std::vector<Vec3>> recent_;  ///< per UAV: last W positions while moving, a ring once full
   std::vector<int> recentHead_;            ///< per UAV: index of the ring's oldest entry once full
@@ -66,8 +89,10 @@ class ApfState final : public PlannerState {
   std::vector<int> escapeRemaining_;
   std::vector<int> escapeTaken_;  ///< per UAV: steps of the current escape so far
   Points escapeDirection_;
-  int window_ = 1;             ///< W: capacity of each ring
-  NeighbourLists neighbours_;  ///< scratch: UAV neighbours within d0, kept to avoid re-allocation
+  int window_ = 1;                         ///< W: capacity of each ring
+  NeighbourLists neighbours_;              ///< scratch: UAV neighbours within d0, kept to avoid re-allocation
+  CellList jammerCells_;                   ///< scratch: jammers by cell above kJammerCellsAbove (rebuilt every step)
+  mutable std::vector<Index> jammerHits_;  ///< scratch: one query's jammers, sorted into index order
 };
 
 }  // namespace swarmtrack::planning
