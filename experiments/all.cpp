@@ -159,7 +159,16 @@ void write(const Result& result, const std::filesystem::path& report) {
       std::filesystem::copy_file(png, figures / png.filename(), std::filesystem::copy_options::overwrite_existing);
     }
   }
-  io::writeFileAtomically(report, markdown(result));
+  // `repro scale --report` writes its section into the report; a rewrite keeps it.
+  std::string text = markdown(result);
+  if (std::filesystem::exists(report)) {
+    std::ifstream in(report);
+    std::stringstream old;
+    old << in.rdbuf();
+    const std::string scale = report::markedSection(old.str(), "scale");
+    if (!scale.empty()) text = report::replaceMarkedSection(text, "scale", scale, "## Run time per target");
+  }
+  io::writeFileAtomically(report, text);
 }
 
 namespace {

@@ -59,6 +59,39 @@ std::string image(std::string_view alt, std::string_view file) {
   return "![" + std::string(alt) + "](" + std::string(file) + ")";
 }
 
+namespace {
+
+std::string beginMarker(std::string_view name) { return "<!-- " + std::string(name) + ":begin -->\n"; }
+std::string endMarker(std::string_view name) { return "<!-- " + std::string(name) + ":end -->\n"; }
+
+}  // namespace
+
+std::string replaceMarkedSection(const std::string& text, std::string_view name, const std::string& block,
+                                 std::string_view before) {
+  std::string body = block;
+  if (!body.empty() && body.back() != '\n') body += '\n';
+  const std::string marked = beginMarker(name) + body + endMarker(name);
+  const std::size_t begin = text.find(beginMarker(name));
+  const std::size_t end = begin == std::string::npos ? std::string::npos : text.find(endMarker(name), begin);
+  if (end != std::string::npos) {
+    return text.substr(0, begin) + marked + text.substr(end + endMarker(name).size());
+  }
+  std::size_t at = text.rfind(std::string(before), 0) == 0 ? 0 : text.find("\n" + std::string(before));
+  if (before.empty() || at == std::string::npos) {
+    return text + (text.empty() || text.back() == '\n' ? "" : "\n") + marked;
+  }
+  if (at > 0) ++at;  // after the newline
+  return text.substr(0, at) + marked + "\n" + text.substr(at);
+}
+
+std::string markedSection(const std::string& text, std::string_view name) {
+  const std::size_t begin = text.find(beginMarker(name));
+  if (begin == std::string::npos) return "";
+  const std::size_t from = begin + beginMarker(name).size();
+  const std::size_t end = text.find(endMarker(name), from);
+  return end == std::string::npos ? "" : text.substr(from, end - from);
+}
+
 }  // namespace report
 
 }  // namespace swarmtrack::experiments

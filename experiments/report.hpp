@@ -48,6 +48,15 @@ std::string image(std::string_view alt, std::string_view file);
 
 inline const char* yesNo(bool value) { return value ? "yes" : "no"; }
 
+/// A generated section that another command writes into a report: `block`
+/// between the lines "<!-- NAME:begin -->" and "<!-- NAME:end -->". Replaces
+/// the marked section of `text` when it has one, else inserts it before the
+/// first line that starts with `before` (or at the end when none does).
+std::string replaceMarkedSection(const std::string& text, std::string_view name, const std::string& block,
+                                 std::string_view before);
+/// The marked section NAME of `text` without its markers ("" when there is none).
+std::string markedSection(const std::string& text, std::string_view name);
+
 }  // namespace report
 
 }  // namespace swarmtrack::experiments

@@ -29,6 +29,10 @@ struct Options {
   int fullRunUavs = 10000;  ///< one run to completion at this N (0: none)
   std::uint64_t seed = 1;
   bool noPlot = false;
+  /// --report: also write the "Scale" section into this report (docs/results.md), between the
+  /// markers <!-- scale:begin/end --> (replaced when present, else before "## Run time per target");
+  /// the plot goes to results/scale/ beside it. `repro all` keeps that section when it rewrites the report.
+  std::string report;
 };
 
 struct Timing {
@@ -68,6 +72,11 @@ Checks judge(const Result& result);
 std::string markdown(const Result& result, const Checks& checks);
 /// scale.md, scale_timings.csv, scale_accuracy.csv, scale.png (log-log).
 void write(const Result& result, const Checks& checks, const std::filesystem::path& out);
+/// The "Scale" section of the report: a heading, markdown(), the plot linked under results/scale/.
+std::string reportSection(const Result& result, const Checks& checks);
+/// Puts reportSection into the report at `report` (created when missing), copies scale.png from `out`.
+void writeReportSection(const Result& result, const Checks& checks, const std::filesystem::path& out,
+                        const std::filesystem::path& report);
 
 Target target();
 

@@ -75,3 +75,31 @@ TEST(ScaleCli, TheExactSumAtLargeNIsRefusedBeforeAllocating) {
   EXPECT_EQ(WEXITSTATUS(status), 2) << readText(dir / "err");
   EXPECT_NE(readText(dir / "err").find("estimated"), std::string::npos) << readText(dir / "err");
 }
+
+TEST(ScaleCli, ReportOptionReplacesOnlyTheScaleSectionOfTheReport) {
+  const auto dir = scratchDirectory("scale-report");
+  const std::string before = "# swarmtrack: reproduction report\n\n## F3: a section\n\ntext of F3\n\n";
+  const std::string after = "## Run time per target\n\n| target | wall time (s) |\n";
+  writeText(dir / "results.md", before + after);
+  const auto scale = [&](const char* seed) {
+    return runCli("repro scale --sizes 100 --threads 1 --steps 3 --accuracy-sizes 100 --full-run 0 --no-plot --seed " +
+                      std::string(seed) + " --out '" + (dir / "s").string() + "' --report '" +
+                      (dir / "results.md").string() + "'",
+                  dir);
+  };
+  for (const char* seed : {"1", "2"}) {  // the second run replaces the first one's section
+    const auto result = scale(seed);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+  }
+  const std::string text = readText(dir / "results.md");
+  EXPECT_EQ(text.rfind(before, 0), 0u) << text;  // what came before is untouched
+  EXPECT_EQ(text.substr(text.size() - after.size()), after) << text;
+  const std::size_t begin = text.find("<!-- scale:begin -->");
+  ASSERT_NE(begin, std::string::npos) << text;
+  EXPECT_EQ(text.find("<!-- scale:begin -->", begin + 1), std::string::npos) << "one Scale section only";
+  EXPECT_LT(begin, text.find("<!-- scale:end -->"));
+  EXPECT_NE(text.find("## Scale: large swarms"), std::string::npos);
+  EXPECT_NE(text.find("seed 2"), std::string::npos);
+  EXPECT_EQ(text.find("seed 1)"), std::string::npos) << "the first run's section is gone";
+  EXPECT_NE(text.find("| 100 | 1 |"), std::string::npos) << "the timing row of N = 100";
+}
