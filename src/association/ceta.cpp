@@ -201,6 +201,57 @@ void forNeighbours(const CellGrid& grid, std::int64_t cell, Visit&& visit) {
   }
 }
 
+// Calls visit(j) for every point j in the cells at Chebyshev distance exactly
+// s from cell (ix, iy, iz) (s = 0: the cell itself).
+template <class Visit>
+void forShell(const CellGrid& grid, const std::array<std::int64_t, 3>& c, std::int64_t s, Visit&& visit) {
+  const auto clampedRun = [&](std::int64_t ax, std::int64_t ay, std::int64_t zlo, std::int64_t zhi) {
+    zlo = std::max<std::int64_t>(zlo, 0);
+    zhi = std::min<std::int64_t>(zhi, grid.dims[2] - 1);
+    if (zlo > zhi) return;
+    const auto begin = static_cast<std::size_t>(grid.cellStart[static_cast<std::size_t>(grid.cellIndex(ax, ay, zlo))]);
+    const auto end =
+        static_cast<std::size_t>(grid.cellStart[static_cast<std::size_t>(grid.cellIndex(ax, ay, zhi)) + 1]);
+    for (std::size_t k = begin; k < end; ++k) visit(grid.members[k]);
+  };
+  for (std::int64_t ax = std::max<std::int64_t>(c[0] - s, 0); ax <= std::min<std::int64_t>(c[0] + s, grid.dims[0] - 1);
+       ++ax) {
+    for (std::int64_t ay = std::max<std::int64_t>(c[1] - s, 0);
+         ay <= std::min<std::int64_t>(c[1] + s, grid.dims[1] - 1); ++ay) {
+      if (std::abs(ax - c[0]) == s || std::abs(ay - c[1]) == s) {
+        clampedRun(ax, ay, c[2] - s, c[2] + s);  // a whole face row of the shell
+      } else if (s > 0) {
+        clampedRun(ax, ay, c[2] - s, c[2] - s);  // its two z caps
+        clampedRun(ax, ay, c[2] + s, c[2] + s);
+      }
+    }
+  }
+}
+
+// delta of point i when no denser point lies in its 27 cells (a local maximum
+// at the cell scale): shells of cells around its cell, growing until the best
+// squared distance is below (s h)^2, the least distance of any point beyond
+// shell s. The same distances as deltaByScan's scan of the denser prefix, and a
+// minimum does not depend on the order: the same value, in O(local) instead
+// of O(N) per maximum (one per cluster: O(N M) in all before).
+double deltaByShells(const CellGrid& grid, const DensityOrder& order, const double* x, const double* y, const double* z,
+                     Eigen::Index i, Index denser) {
+  const std::int64_t cell = grid.cellOfPoint[static_cast<std::size_t>(i)];
+  const std::array<std::int64_t, 3> c{cell / (grid.dims[2] * grid.dims[1]), (cell / grid.dims[2]) % grid.dims[1],
+                                      cell % grid.dims[2]};
+  std::int64_t maxShell = 0;
+  for (std::size_t a = 0; a < 3; ++a) maxShell = std::max({maxShell, c[a], grid.dims[a] - 1 - c[a]});
+  double best = std::numeric_limits<double>::infinity();
+  for (std::int64_t s = 0; s <= maxShell; ++s) {
+    forShell(grid, c, s, [&](Index j) {
+      if (order.rankOf[static_cast<std::size_t>(j)] < denser) best = std::min(best, squaredDistance(x, y, z, i, j));
+    });
+    const double bound = static_cast<double>(s) * grid.h;
+    if (best < bound * bound * (1.0 - 1e-9)) break;
+  }
+  return std::sqrt(best);
+}
+
 void cellListPeaks(const Points& points, double dc, double threshold, TieRule ties, DensityPeaks& out) {
   const Eigen::Index n = points.rows();
   const double* x = points.col(0).data();
@@ -230,7 +281,12 @@ void cellListPeaks(const Points& points, double dc, double threshold, TieRule ti
         }
       });
     }
-    out.delta[static_cast<std::size_t>(i)] = best < reach ? std::sqrt(best) : deltaByScan(order, r);
+    if (best < reach) {
+      out.delta[static_cast<std::size_t>(i)] = std::sqrt(best);
+    } else {
+      out.delta[static_cast<std::size_t>(i)] =
+          denserCount > 0 ? deltaByShells(grid, order, x, y, z, i, denserCount) : deltaByScan(order, r);
+    }
   }
 }
 

@@ -135,6 +135,9 @@ TEST(Ceta, CellListEqualsBruteForce) {
   Points flat = test::uniformPoints(1500, 30.0, rng);
   flat.col(2).setConstant(40.0);  // a plane: one cell thick
   sets.push_back(flat);
+  // Many small far-apart groups (the large scenarios' layout): one local
+  // maximum per group whose nearest denser point lies several cells away.
+  sets.push_back(test::blobs(200, 10, 1.0, 60.0, rng));
   for (std::size_t s = 0; s < sets.size(); ++s) {
     Rng quantileRng(1);
     const double dc = cutoffDistance(sets[s], 0.02, 3000, 200000, quantileRng);
