@@ -49,6 +49,11 @@ void addMergeCommand(CLI::App& app, Invocation& invocation);
 /// Every command that reads user input (all but `repro` and `view`), with the
 /// app's help flags: main() and the CLI fuzz target build the same tree.
 void addInputCommands(CLI::App& app, Invocation& invocation);
+/// Parses `argc`/`argv` (argv[0] the program name) into the commands added to
+/// `app`: nullopt when a command is ready in `invocation.run`, else the exit
+/// code to stop with (0 after --help, kExitBadInput after a parse error, both
+/// printed by CLI11).
+std::optional<int> parseCommandLine(CLI::App& app, const Invocation& invocation, int argc, char** argv);
 
 /// Adds the repeatable `--set key=value` option, read into `texts`.
 void addSetOption(CLI::App* command, std::vector<std::string>& texts);

@@ -11,16 +11,6 @@ int main(int argc, char** argv) {
   cli::addInputCommands(app, invocation);
   cli::addReproCommand(app, invocation);
   cli::addViewCommand(app, invocation);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return cli::kExitBadInput;
-  }
-  if (!invocation.run) return cli::kExitBadInput;
+  if (const auto stop = cli::parseCommandLine(app, invocation, argc, argv)) return *stop;
   return cli::runGuarded(invocation.run, std::cerr);
 }

@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 
 #include <memory>
+#include <sstream>
 #include <string>
 
 namespace swarmtrack::python {
@@ -33,6 +34,15 @@ void bindAlgorithms(py::module_& m);
 void bindVariants(py::module_& m);
 /// swarmtrack._core.cli, the CLI's command tree in this process (cli.cpp).
 void bindCli(py::module_& m);
+
+/// An array's shape as Python prints it: "(3,)", "(12, 3)".
+inline std::string shapeText(const py::array& a) {
+  std::ostringstream text;
+  text << "(";
+  for (py::ssize_t k = 0; k < a.ndim(); ++k) text << (k > 0 ? ", " : "") << a.shape(k);
+  text << (a.ndim() == 1 ? ",)" : ")");
+  return text.str();
+}
 
 /// A read-only array over `data` kept alive by `owner` (no copy).
 template <class T>

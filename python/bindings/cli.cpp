@@ -27,17 +27,9 @@ int runCli(const std::vector<std::string>& argv, const PyVariants& variants) {
   words.insert(words.end(), argv.begin(), argv.end());
   std::vector<char*> pointers;
   for (auto& word : words) pointers.push_back(word.data());
-  try {
-    app.parse(static_cast<int>(pointers.size()), pointers.data());
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return cli::kExitBadInput;
+  if (const auto stop = cli::parseCommandLine(app, invocation, static_cast<int>(pointers.size()), pointers.data())) {
+    return *stop;
   }
-  if (!invocation.run) return cli::kExitBadInput;
   std::exception_ptr pythonError;
   int code = 0;
   {

@@ -36,14 +36,6 @@ std::unique_ptr<PySimulation> makeSimulation(const config::ScenarioConfig& cfg, 
   return sim;
 }
 
-std::string shapeText(const py::array& a) {
-  std::ostringstream text;
-  text << "(";
-  for (py::ssize_t k = 0; k < a.ndim(); ++k) text << (k > 0 ? ", " : "") << a.shape(k);
-  text << (a.ndim() == 1 ? ",)" : ")");
-  return text.str();
-}
-
 // A real-valued array of exactly `shape` (columns 0: any rows), as float64.
 py::array_t<double, py::array::f_style | py::array::forcecast> checked(const py::object& value, const char* name,
                                                                        std::vector<py::ssize_t> shape) {

@@ -116,14 +116,6 @@ class PythonPowerPolicy final : public PowerPolicy {
   std::shared_ptr<py::object> namespace_;  ///< types.SimpleNamespace
 };
 
-std::string shapeText(const py::array& a) {
-  std::ostringstream text;
-  text << "(";
-  for (py::ssize_t k = 0; k < a.ndim(); ++k) text << (k > 0 ? ", " : "") << a.shape(k);
-  text << (a.ndim() == 1 ? ",)" : ")");
-  return text.str();
-}
-
 py::array_t<double> pointsArray(const Points& points) {
   py::array_t<double> out({static_cast<py::ssize_t>(points.rows()), py::ssize_t{3}});
   auto view = out.mutable_unchecked<2>();
