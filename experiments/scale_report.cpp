@@ -42,14 +42,21 @@ Check stepGoal(const Result& r, int uavs, double goalSeconds, double rssGoal) {
   return c;
 }
 
+// The fitted exponents (0 from fitExponent: fewer than two sizes in 10^4..10^6).
+std::string exponentText(const Result& r) {
+  const auto one = [](double e) {
+    return e == 0.0 ? std::string("not fitted (fewer than two sizes)") : formatNumber(e, 2);
+  };
+  return one(r.exponent1) + " (1 thread), " + one(r.exponent2) + " (2 threads)";
+}
+
 }  // namespace
 
 Checks judge(const Result& r) {
   Checks checks{stepGoal(r, 10000, 0.010, 0.0), stepGoal(r, 100000, 0.100, 0.0), stepGoal(r, 1000000, 1.5, 4e9)};
   const double exponent = std::max(r.exponent1, r.exponent2);
-  checks.push_back(
-      {"growth exponent <= 1.15 over 10^4..10^6", exponent > 0.0 && exponent <= 1.15 ? "met" : "not met",
-       "fitted " + formatNumber(r.exponent1, 2) + " (1 thread), " + formatNumber(r.exponent2, 2) + " (2 threads)"});
+  checks.push_back({"growth exponent <= 1.15 over 10^4..10^6",
+                    exponent == 0.0 ? "not measured" : (exponent <= 1.15 ? "met" : "not met"), exponentText(r)});
   for (const Accuracy& a : r.accuracy) {
     if (a.theta != 0.5 || a.nearCells != 2) continue;  // the defaults
     const bool holds = a.relMedian <= 1e-3 && a.relP99 <= 1e-2 && std::abs(a.outageTree - a.outageExact) <= 0.005;
@@ -113,8 +120,7 @@ std::string markdown(const Result& r, const Checks& checks) {
   report::Table goals({"goal", "verdict", "measured"});
   for (const Check& c : checks) goals.row({c.name, c.verdict, c.evidence});
   md << goals.text() << "\n" << timingTable(r) << "\n";
-  md << "Growth exponent of the step time over 10^4..10^6: " << formatNumber(r.exponent1, 2) << " (1 thread), "
-     << formatNumber(r.exponent2, 2) << " (2 threads).\n\n";
+  md << "Growth exponent of the step time over the sizes run in 10^4..10^6: " << exponentText(r) << ".\n\n";
   md << "Accuracy against the exact sum on the initial deployment (powers uniform in [0, p_max]); every link up to N = "
      << r.options.accuracyLimit << ", " << r.options.accuracySamples
      << " evenly spaced links beyond. Relative error and SINR error without fading; outage also with Nakagami fading "
