@@ -35,14 +35,7 @@ py::array_t<T> arrayOf(const std::vector<T>& values) {
   return out;
 }
 
-py::array_t<double> arrayOf(const Points& points) {
-  py::array_t<double> out({static_cast<py::ssize_t>(points.rows()), py::ssize_t{3}});
-  auto view = out.mutable_unchecked<2>();
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    for (int k = 0; k < 3; ++k) view(i, k) = points(i, k);
-  }
-  return out;
-}
+py::array_t<double> arrayOf(const Points& points) { return pointsArray(points); }
 
 config::AssociationConfig associationWith(const config::ScenarioConfig& cfg, const std::string& clusterer) {
   if (clustererRegistry().find(clusterer) == nullptr) {

@@ -2,6 +2,7 @@
 // Shared by the binding files of swarmtrack._core.
 
 #include "swarmtrack/core/check.hpp"
+#include "swarmtrack/core/types.hpp"
 #include "swarmtrack/engine/engine.hpp"
 #include "swarmtrack/engine/scenario_config.hpp"
 
@@ -42,6 +43,16 @@ inline std::string shapeText(const py::array& a) {
   for (py::ssize_t k = 0; k < a.ndim(); ++k) text << (k > 0 ? ", " : "") << a.shape(k);
   text << (a.ndim() == 1 ? ",)" : ")");
   return text.str();
+}
+
+/// A copy of `points` as an (N, 3) float64 array.
+inline py::array_t<double> pointsArray(const Points& points) {
+  py::array_t<double> out({static_cast<py::ssize_t>(points.rows()), py::ssize_t{3}});
+  auto view = out.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    for (int k = 0; k < 3; ++k) view(i, k) = points(i, k);
+  }
+  return out;
 }
 
 /// A read-only array over `data` kept alive by `owner` (no copy).

@@ -116,15 +116,6 @@ class PythonPowerPolicy final : public PowerPolicy {
   std::shared_ptr<py::object> namespace_;  ///< types.SimpleNamespace
 };
 
-py::array_t<double> pointsArray(const Points& points) {
-  py::array_t<double> out({static_cast<py::ssize_t>(points.rows()), py::ssize_t{3}});
-  auto view = out.mutable_unchecked<2>();
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    for (int k = 0; k < 3; ++k) view(i, k) = points(i, k);
-  }
-  return out;
-}
-
 // `value` as an array of `rows` x `columns` (columns 0: 1-d) of dtype kind `kinds`
 // ("fiu": real, "iu": integer); ValueError / TypeError naming `what` and the expected shape.
 py::array checkedAnswer(const py::object& value, const std::string& what, py::ssize_t rows, py::ssize_t columns,
