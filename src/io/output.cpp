@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 namespace swarmtrack::io {
 
@@ -31,6 +32,33 @@ bool writeAll(int fd, std::string_view content) {
   throw config::ConfigError("cannot write " + path.string() + ": " + std::strerror(code));
 }
 
+// Renames `temporary` over `path`; removes it and throws when that fails.
+void renameOver(const std::filesystem::path& temporary, const std::filesystem::path& path) {
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw std::runtime_error("cannot rename " + temporary.string() + " to " + path.string());
+  }
+}
+
+// Links the unnamed file `fd` in under `path`, through a temporary name and a
+// rename where a file of that name exists already, and closes `fd`. 0, or
+// linkat's errno.
+int linkUnder(int fd, const std::filesystem::path& path) {
+  std::error_code error;
+  const bool exists = std::filesystem::exists(path, error);
+  std::filesystem::path linked = path;
+  if (exists) linked += ".tmp-" + std::to_string(::getpid());
+  const std::string self = "/proc/self/fd/" + std::to_string(fd);
+  const int status = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, linked.c_str(), AT_SYMLINK_FOLLOW);
+  const int linkError = errno;
+  ::close(fd);
+  if (status != 0) return linkError;
+  if (exists) renameOver(linked, path);
+  return 0;
+}
+
 // The file is made without a name (O_TMPFILE), filled, and only then linked
 // in: a writer killed at any moment leaves the file complete or absent, with
 // no temporary behind. Where it exists already, a temporary name takes the
@@ -44,29 +72,13 @@ bool writeUnnamedThenLink(const std::filesystem::path& path, std::string_view co
   }
   const bool wrote = writeAll(fd, content);
   const int writeError = errno;
-  const std::string self = "/proc/self/fd/" + std::to_string(fd);
   if (!wrote) {
     ::close(fd);
     failWrite(path, writeError);
   }
-  std::error_code error;
-  const bool exists = std::filesystem::exists(path, error);
-  std::filesystem::path linked = path;
-  if (exists) linked += ".tmp-" + std::to_string(::getpid());
-  const int status = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, linked.c_str(), AT_SYMLINK_FOLLOW);
-  const int linkError = errno;
-  ::close(fd);
-  if (status != 0) {
-    if (linkError == ENOENT) return false;  // no /proc: the named temporary below
-    failWrite(path, linkError);
-  }
-  if (exists) {
-    std::filesystem::rename(linked, path, error);
-    if (error) {
-      std::filesystem::remove(linked, error);
-      throw std::runtime_error("cannot rename " + linked.string() + " to " + path.string());
-    }
-  }
+  const int linkError = linkUnder(fd, path);
+  if (linkError == ENOENT) return false;  // no /proc: the named temporary below
+  if (linkError != 0) failWrite(path, linkError);
   return true;
 }
 
@@ -86,11 +98,7 @@ void writeNamedThenRename(const std::filesystem::path& path, std::string_view co
     std::filesystem::remove(temporary, error);
     failWrite(path, wrote ? errno : writeError);
   }
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + path.string());
-  }
+  renameOver(temporary, path);
 }
 
 }  // namespace
@@ -175,31 +183,13 @@ void StreamedFile::publish() {
     const int code = ::close(fd_) == 0 ? 0 : errno;
     fd_ = -1;
     if (code != 0) failWrite(path_, code);
-    std::error_code error;
-    std::filesystem::rename(temporary_, path_, error);
-    if (error) throw std::runtime_error("cannot rename " + temporary_.string() + " to " + path_.string());
+    renameOver(temporary_, path_);
     temporary_.clear();
     return;
   }
-  // The unnamed file: linked in under the name (through a temporary name and a
-  // rename where a file of that name exists already).
-  std::error_code error;
-  const bool exists = std::filesystem::exists(path_, error);
-  std::filesystem::path linked = path_;
-  if (exists) linked += ".tmp-" + std::to_string(::getpid());
-  const std::string self = "/proc/self/fd/" + std::to_string(fd_);
-  const int status = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, linked.c_str(), AT_SYMLINK_FOLLOW);
-  const int linkError = errno;
-  ::close(fd_);
-  fd_ = -1;
-  if (status != 0) failWrite(path_, linkError);
-  if (exists) {
-    std::filesystem::rename(linked, path_, error);
-    if (error) {
-      std::filesystem::remove(linked, error);
-      throw std::runtime_error("cannot rename " + linked.string() + " to " + path_.string());
-    }
-  }
+  // The unnamed file: linked in under the name.
+  const int linkError = linkUnder(std::exchange(fd_, -1), path_);
+  if (linkError != 0) failWrite(path_, linkError);
 }
 
 std::string formatCell(double value) { return config::formatNumber(value); }
