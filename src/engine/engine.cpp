@@ -43,6 +43,22 @@ Engine::Engine(Scenario scenario, std::shared_ptr<const UserVariants> variants)
                                       scenario_.config.planning, makePlanner)),
       variants_(std::move(variants)) {}
 
+void SlotNotes::add(int slot, int channel, const std::string& note) {
+  // Notes repeat from slot to slot: a match among the latest few texts keeps
+  // the lookup O(1) however many distinct texts a long run collects.
+  constexpr std::size_t kRecent = 16;
+  const std::size_t first = texts.size() > kRecent ? texts.size() - kRecent : 0;
+  std::size_t text = texts.size();
+  for (std::size_t k = texts.size(); k > first; --k) {
+    if (texts[k - 1] == note) {
+      text = k - 1;
+      break;
+    }
+  }
+  if (text == texts.size()) texts.push_back(note);
+  entries.push_back({slot, channel, static_cast<int>(text)});
+}
+
 config::ExtraChoices UserVariants::choices() const {
   config::ExtraChoices extra;
   for (const auto& entry : powerPolicies) extra["power.policy"].push_back(entry.first);

@@ -169,8 +169,8 @@ nlohmann::json runSummaryJson(const RunResult& result) {
   nlohmann::json summary = summaryToJson(result.summary);
   if (result.safetyLayer) summary["safety_changes"] = result.summary.safetyChanges;
   nlohmann::json slotNotes = nlohmann::json::array();
-  for (const auto& r : result.slots) {
-    if (!r.power.note.empty()) slotNotes.push_back({{"slot", r.slot}, {"channel", r.channel}, {"note", r.power.note}});
+  for (const auto& e : result.notes.entries) {
+    slotNotes.push_back({{"slot", e.slot}, {"channel", e.channel}, {"note", result.notes.texts[e.text]}});
   }
   summary["slot_notes"] = slotNotes;
   return summary;

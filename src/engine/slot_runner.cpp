@@ -401,16 +401,14 @@ void SlotRunner::adaptGains(const SlotTotals& totals, std::vector<SlotRecord>& r
     s_.gains = swarmtrack::adaptGains(s_.gains, averageUav, averageJam, c_.scenario.config.engine);
   }
   std::vector<SlotRecord>& kept = c_.result.slots;
-  if (c_.options.records != nullptr) {  // streamed: keep only the slots with a note (summary.json) and this one
-    kept.erase(std::remove_if(kept.begin(), kept.end(), [](const SlotRecord& r) { return r.power.note.empty(); }),
-               kept.end());
-  }
+  if (c_.options.records != nullptr) kept.clear();  // streamed: only this slot's records stay (slotReports)
   for (auto& record : records) {
     record.meanInterferenceUav = averageUav;
     record.meanJamming = averageJam;
     record.kRepNext = s_.gains.kRep;
     record.kJamNext = s_.gains.kJam;
     if (c_.options.records != nullptr) c_.options.records->slot(record);
+    if (!record.power.note.empty()) c_.result.notes.add(record.slot, record.channel, record.power.note);
     kept.push_back(record);
   }
 }

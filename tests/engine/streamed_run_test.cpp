@@ -64,13 +64,18 @@ class StreamedRunTest : public ::testing::Test {
     EXPECT_TRUE(streamed.associations.empty());
     EXPECT_TRUE(streamed.trajectories.empty());
     EXPECT_EQ(kept.summary.meanInterference, streamed.summary.meanInterference);
-    // Of the slots, only the last slot's records and those with a note stay (slotReports, slot_notes).
-    std::size_t expectedSlots = 0;
+    // Of the slots, only the last slot's records stay (slotReports); every note stays (slot_notes).
+    std::size_t lastSlot = 0;
+    std::size_t noted = 0;
     for (const SlotRecord& r : kept.slots) {
-      if (!r.power.note.empty() || r.slot == kept.slots.back().slot) ++expectedSlots;
+      if (r.slot == kept.slots.back().slot) ++lastSlot;
+      if (!r.power.note.empty()) ++noted;
     }
-    EXPECT_EQ(streamed.slots.size(), expectedSlots);
+    EXPECT_EQ(streamed.slots.size(), lastSlot);
     EXPECT_GT(kept.slots.size(), 0U);
+    EXPECT_EQ(streamed.notes.entries.size(), noted);
+    EXPECT_EQ(kept.notes.entries.size(), noted);
+    EXPECT_LE(streamed.notes.texts.size(), noted);
     return streamed;
   }
 

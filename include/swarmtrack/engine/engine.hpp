@@ -108,8 +108,25 @@ struct PhaseSeconds {
   double other = 0.0;             ///< targets, knowledge, energies, completion
 };
 
+/// The solver's notes of a run's slots (summary.json's slot_notes), kept
+/// apart from the slot records so that a streamed run keeps only these: each
+/// distinct text once, and per noted slot its index (12 bytes a slot).
+struct SlotNotes {
+  struct Entry {
+    int slot = 0;
+    int channel = 0;
+    int text = 0;  ///< index into texts
+  };
+  std::vector<std::string> texts;
+  std::vector<Entry> entries;
+
+  /// Appends (slot, channel, note); the text is shared with an earlier equal one.
+  void add(int slot, int channel, const std::string& note);
+};
+
 struct RunResult {
   RunSummary summary;
+  SlotNotes notes;  ///< every slot's note, in slot and channel order (streamed or not)
   std::vector<StepRecord> steps;
   std::vector<SlotRecord> slots;
   std::vector<AssociationEvent> associations;
@@ -139,7 +156,7 @@ struct StepView {
 
 /// Takes a run's records as they are made, in place of RunResult's vectors
 /// (steps, associations, trajectories, target track; slots but the last
-/// slot's and those with a note): a long run then keeps none in memory
+/// slot's, whose notes stay in RunResult::notes): a long run then keeps none in memory
 /// (`run` streams them to its files, run_output.hpp). The summary is kept
 /// from running totals either way.
 class RecordSink {
