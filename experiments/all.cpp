@@ -5,6 +5,7 @@
 #include "swarmtrack/io/output.hpp"
 
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <array>
 #include <chrono>

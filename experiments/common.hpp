@@ -7,8 +7,6 @@
 #include "swarmtrack/engine/scenario_config.hpp"
 #include "swarmtrack/engine/sweep.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <filesystem>
 #include <functional>

@@ -10,6 +10,7 @@
 #include "swarmtrack/planning/sampling_state.hpp"
 #include "swarmtrack/world/collisions.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <iomanip>

@@ -3,6 +3,7 @@
 
 #include "process.hpp"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 

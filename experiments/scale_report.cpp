@@ -4,6 +4,7 @@
 
 #include "swarmtrack/io/output.hpp"
 
+#include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
 #include <memory>

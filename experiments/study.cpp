@@ -4,6 +4,7 @@
 
 #include "process.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -9,6 +9,7 @@
 #include "swarmtrack/engine/scenario_config.hpp"
 #include "swarmtrack/io/output.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>

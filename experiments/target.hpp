@@ -3,11 +3,15 @@
 // of help, its options, and what runs once they are parsed. The CLI builds
 // `swarmtrack repro <name>` from this list; the drivers know nothing of the CLI.
 
-#include <CLI/CLI.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>
+
+// Declared only: CLI11 is header-only and slow to compile, so only the
+// files that declare options include it.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace swarmtrack::experiments {
 
