@@ -4,6 +4,7 @@
 #include "swarmtrack/world/world.hpp"
 
 #include <filesystem>
+#include <fstream>
 
 namespace swarmtrack {
 
@@ -22,6 +23,15 @@ Scenario::Scenario(config::ScenarioConfig cfg)
 }  // namespace swarmtrack
 
 namespace swarmtrack::config {
+
+namespace {
+
+bool readableFile(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::is_regular_file(path, error) && std::ifstream(path, std::ios::binary).good();
+}
+
+}  // namespace
 
 // The scenario's name names output folders (sweep), so it is never a path:
 // checked here, with the line (or flag) that set it (docs/reliability.md).
@@ -46,11 +56,20 @@ ScenarioConfig loadScenario(const std::string& file, const std::vector<Override>
                       ": names output folders, so it must be 1-100 letters, digits, '.', '_' or '-', not "
                       "starting with '.'");
   }
-  // world.buildings.geojson is relative to the scenario file.
+  // world.buildings.geojson is relative to the scenario file, and read when
+  // the world is built: a file that cannot be read is reported here, at its line.
   std::string& geojson = value.world.buildings.geojson;
+  const std::string given = geojson;
   if (!geojson.empty() && std::filesystem::path(geojson).is_relative()) {
     geojson =
         std::filesystem::absolute(std::filesystem::path(file).parent_path() / geojson).lexically_normal().string();
+  }
+  if (!geojson.empty() && !readableFile(geojson)) {
+    const auto mark = context.marks.find("world.buildings.geojson");
+    throw ConfigError(
+        context.where("world.buildings.geojson", mark == context.marks.end() ? YAML::Mark::null_mark() : mark->second) +
+        ": world.buildings.geojson = " + given + ": cannot read " + geojson +
+        " (a relative path is from the scenario's folder)");
   }
   return value;
 }
