@@ -42,6 +42,15 @@ PY
   echo "$dir"
 }
 
+# fuzz_scenario writes each input to a file under TMPDIR: in memory (/dev/shm)
+# where there is one, since on a disk the writes and truncations take a
+# quarter of the target's time.
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then
+  TMPDIR=$(mktemp -d /dev/shm/swarmtrack-fuzz.XXXXXX)
+  export TMPDIR
+  trap 'rm -rf "$TMPDIR"' EXIT
+fi
+
 status=0
 for target in "${targets[@]}"; do
   seeds=$(seed_corpus "$target")
@@ -52,7 +61,9 @@ for target in "${targets[@]}"; do
   limit=(-max_total_time="$seconds")
   [ -n "${RUNS:-}" ] && limit=(-runs="$RUNS")
   log="$build/$target.log"
-  echo "== $target: ${RUNS:+$RUNS runs}${RUNS:-$seconds s} (log $log)"
+  what="$seconds s"
+  [ -n "${RUNS:-}" ] && what="$RUNS runs"
+  echo "== $target: $what (log $log)"
   set +e
   (cd "$build" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
