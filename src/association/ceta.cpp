@@ -6,6 +6,8 @@
 
 #include "swarmtrack/core/check.hpp"
 
+#include <nanoflann.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -290,7 +292,77 @@ void cellListPeaks(const Points& points, double dc, double threshold, TieRule ti
   }
 }
 
+struct PointsCloud {
+  const Points* points;
+  [[nodiscard]] std::size_t kdtree_get_point_count() const { return static_cast<std::size_t>(points->rows()); }
+  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t d) const {
+    return (*points)(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d));
+  }
+  template <class Box>
+  bool kdtree_get_bbox(Box& /*bb*/) const {
+    return false;
+  }
+};
+using PointTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsCloud>, PointsCloud, 3, std::size_t>;
+
 }  // namespace
+
+double knnCutoffDistance(const Points& points, double neighbours, int samples, Rng& rng) {
+  const Eigen::Index n = points.rows();
+  SWARMTRACK_CHECK(n >= 2, "knnCutoffDistance: needs at least 2 points");
+  SWARMTRACK_CHECK(neighbours > 0.0, "knnCutoffDistance: needs a positive neighbour count");
+  PointsCloud cloud{&points};
+  PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  tree.buildIndex();
+  const bool everyUav = samples >= n;
+  const auto sampled = static_cast<std::size_t>(everyUav ? n : samples);
+  // Each sampled UAV keeps its `kept` nearest others: the pooled rank below
+  // is exact as long as no sampled UAV has more than `kept` within d_c.
+  const auto kept =
+      std::min<std::size_t>(static_cast<std::size_t>(n - 1), static_cast<std::size_t>(std::ceil(4.0 * neighbours)) + 4);
+  std::vector<std::size_t> found(kept + 1);
+  std::vector<double> d2(kept + 1);
+  std::vector<double> pooled;
+  pooled.reserve(sampled * kept);
+  const auto un = static_cast<std::uint64_t>(n);
+  for (std::size_t t = 0; t < sampled; ++t) {
+    const std::size_t i = everyUav ? t : static_cast<std::size_t>(rng.uniformIndex(un));
+    const double query[3] = {points(static_cast<Eigen::Index>(i), 0), points(static_cast<Eigen::Index>(i), 1),
+                             points(static_cast<Eigen::Index>(i), 2)};
+    const std::size_t hits = tree.knnSearch(query, kept + 1, found.data(), d2.data());
+    // Drop the UAV itself (or, among coincident points that hid it, the farthest hit).
+    std::size_t self = hits - 1;
+    for (std::size_t h = 0; h < hits; ++h) {
+      if (found[h] == i) {
+        self = h;
+        break;
+      }
+    }
+    for (std::size_t h = 0; h < hits; ++h) {
+      if (h != self) pooled.push_back(d2[h]);
+    }
+  }
+  // The rank rule on the ordered pairs (sampled i, any j != i): mean count k.
+  const auto rank = std::clamp<std::size_t>(
+      static_cast<std::size_t>(std::llround(neighbours * static_cast<double>(sampled))), 1, pooled.size());
+  const auto nth = pooled.begin() + static_cast<std::ptrdiff_t>(rank - 1);
+  std::nth_element(pooled.begin(), nth, pooled.end());
+  return std::sqrt(*nth);
+}
+
+bool usesKnnCutoff(const config::CetaConfig& config, Eigen::Index uavs) {
+  return config.density == config::CetaDensity::kKnn ||
+         (config.density == config::CetaDensity::kAuto && uavs >= config.knn_above);
+}
+
+double cetaCutoff(const config::CetaConfig& config, const Points& uavs, Rng& rng) {
+  if (uavs.rows() < 2) return 0.0;
+  if (usesKnnCutoff(config, uavs.rows())) {
+    return knnCutoffDistance(uavs, config.knn_neighbours, config.knn_samples, rng);
+  }
+  return cutoffDistance(uavs, config.dc_quantile, config.exact_quantile_limit, config.quantile_samples, rng);
+}
 
 double cutoffDistance(const Points& points, double quantile, int exactLimit, int samples, Rng& rng) {
   const Eigen::Index n = points.rows();
@@ -368,10 +440,7 @@ Clustering CetaClusterer::cluster(const Points& uavs, int groups, Rng& rng, Dens
                                   std::vector<int>& centreUavs) const {
   const Eigen::Index n = uavs.rows();
   SWARMTRACK_CHECK(groups >= 1 && groups <= n, "ceta: need 1 <= M <= N");
-  const double dc =
-      n >= 2 ? cutoffDistance(uavs, config_.dc_quantile, config_.exact_quantile_limit, config_.quantile_samples, rng)
-             : 0.0;
-  peaks = densityPeaks(uavs, dc, ties_);
+  peaks = densityPeaks(uavs, cetaCutoff(config_, uavs, rng), ties_);
   centreUavs = selectCentres(peaks.eta, groups);
 
   Clustering result;

@@ -127,6 +127,61 @@ TEST(Ceta, DeltaIsDistanceToNearestDenserPoint) {
   }
 }
 
+TEST(Ceta, KnnCutoffWithEveryUavIsTheExactQuantile) {
+  // samples >= N: the ordered pairs (i, j != i) are every pair twice, so the
+  // rank round(k N) among them is the exact rule's rank round(q P) for
+  // q = k / (N - 1) (N = 400, k = 3: rank 1200 = round(q * 79800 * 2 / 2)).
+  Rng rng(3);
+  const Points p = test::blobs(20, 20, 2.0, 30.0, rng);
+  const double k = 3.0;
+  Rng unused(0);
+  const double knn = knnCutoffDistance(p, k, 1000, unused);
+  // Ordered rank 1200 = unordered rank 600, q = 600 / 79800.
+  const double exact = cutoffDistance(p, 600.0 / 79800.0, 3000, 1000, unused);
+  EXPECT_DOUBLE_EQ(knn, exact);
+}
+
+TEST(Ceta, KnnCutoffGivesTheRequestedMeanNeighbourCount) {
+  // Sampled: the mean rho is k within sampling error, whatever N, while the
+  // 2 % quantile's mean rho grows as 0.02 (N - 1).
+  Rng rng(5);
+  const Points p = test::blobs(300, 20, 2.0, 40.0, rng);  // N = 6000, the large scenarios' groups of 20
+  for (double k : {2.0, 8.0}) {
+    const double dc = knnCutoffDistance(p, k, 4096, rng);
+    const DensityPeaks peaks = densityPeaks(p, dc, TieRule::kIndex);
+    const double mean = std::accumulate(peaks.rho.begin(), peaks.rho.end(), 0.0) / static_cast<double>(p.rows());
+    EXPECT_NEAR(mean, k, 0.15 * k) << "k " << k;
+  }
+  config::CetaConfig c;
+  EXPECT_FALSE(usesKnnCutoff(c, 4999));
+  EXPECT_TRUE(usesKnnCutoff(c, 5000));
+  c.density = config::CetaDensity::kExact;
+  EXPECT_FALSE(usesKnnCutoff(c, 1000000));
+  c.density = config::CetaDensity::kKnn;
+  EXPECT_TRUE(usesKnnCutoff(c, 10));
+}
+
+TEST(Ceta, KnnCutoffRecoversTheGroupsOfALargeSwarm) {
+  // 400 groups of 20 at the large scenarios' spacing: knn's density peaks
+  // are the groups, one centre each (the exact 2 % rule's d_c spans groups).
+  Rng rng(9);
+  const int groups = 400;
+  const Points p = test::blobs(groups, 20, 2.0, 60.0, rng);
+  config::CetaConfig c;
+  c.density = config::CetaDensity::kKnn;
+  const CetaClusterer ceta(c);
+  Rng clusterRng(1);
+  const Clustering result = ceta.cluster(p, groups, clusterRng);
+  int pure = 0;
+  for (int g = 0; g < groups; ++g) {
+    const int label = result.labels[static_cast<std::size_t>(g * 20)];
+    bool same = true;
+    for (int u = 1; u < 20; ++u) same = same && result.labels[static_cast<std::size_t>(g * 20 + u)] == label;
+    pure += same ? 1 : 0;
+  }
+  EXPECT_GE(pure, groups * 95 / 100);
+}
+
 TEST(Ceta, CellListEqualsBruteForce) {
   Rng rng(21);
   std::vector<Points> sets;

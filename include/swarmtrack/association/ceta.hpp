@@ -38,6 +38,20 @@ struct DensityPeaks {
 /// q = 0.02, S = 2e5: the 2 % quantile becomes 2 +- 0.06 % at 95 %).
 double cutoffDistance(const Points& points, double quantile, int exactLimit, int samples, Rng& rng);
 
+/// The cutoff d_c for an expected neighbour count k (`density: knn`): the
+/// rank rule on the ordered pairs (i, j), i one of `samples` UAVs drawn
+/// uniformly with replacement (every UAV once if samples >= N), j != i,
+/// at rank round(k * samples), from each sampled UAV's ceil(4k) + 4 nearest
+/// others (KD-tree). The same rule as cutoffDistance with the quantile
+/// q = k / (N - 1), so that the mean rho is k at any N instead of q (N - 1).
+double knnCutoffDistance(const Points& points, double neighbours, int samples, Rng& rng);
+
+/// Whether `density` (auto: from knn_above UAVs on) takes d_c from the neighbour count.
+bool usesKnnCutoff(const config::CetaConfig& config, Eigen::Index uavs);
+
+/// d_c as CETA takes it for these UAVs (0 below 2 UAVs).
+double cetaCutoff(const config::CetaConfig& config, const Points& uavs, Rng& rng);
+
 /// rho, delta and eta for the given d_c (eqs. 2-4).
 DensityPeaks densityPeaks(const Points& points, double dc, TieRule ties, PeakSearch search = PeakSearch::kAutomatic);
 
