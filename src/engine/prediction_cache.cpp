@@ -53,6 +53,22 @@ void PredictionCache::predictMove(int y) {
   safetyChanges_[index(y)] = move(y, *predicted_, stream_, uavs_[index(y) + 1]);
 }
 
+void PredictionCache::predictStridedMove(int y, int stride) {
+  PlanningInput input = input_;
+  input.uavs = &uavs_[index(y)];
+  input.goals = &goals_[index(y)];
+  input.jammers = &jammers_[index(y)];
+  input.stepLength *= stride;
+  input.stepDuration *= stride;
+  safetyChanges_[index(y)] =
+      planMove(planner_, safety_, input, *predicted_, stream_, uavs_[index(y) + 1], safetyScratch_);
+}
+
+void PredictionCache::holdMove(int y) {
+  uavs_[index(y) + 1] = uavs_[index(y)];
+  safetyChanges_[index(y)] = 0;
+}
+
 bool PredictionCache::matches(int y, const Points& goals, const Points& jammers, const Points& goalVelocities) const {
   return following_ && goals == goals_[index(y)] && jammers == jammers_[index(y)] &&
          (input_.goalVelocities == nullptr || goalVelocities == goalVelocities_);

@@ -47,6 +47,11 @@ class PredictionCache {
   [[nodiscard]] std::vector<Index>& receivers(int y) { return receivers_[index(y)]; }
   /// Predicts move y from the stored positions, goals and jammers of sub-slot y.
   void predictMove(int y);
+  /// A strided prediction's move y: `stride` steps in one (step length and
+  /// duration times stride), positions then held for the next stride - 1.
+  void predictStridedMove(int y, int stride);
+  /// Sub-slot y of a strided prediction between moves: positions held.
+  void holdMove(int y);
 
   // ---- read by the execution ----
   [[nodiscard]] bool following() const { return following_; }

@@ -34,6 +34,7 @@ struct EngineSettings {
   double senseRadiusSquared = 0.0;
   int trajectoryDecimation = 1;
   int trajectoryUavStride = 1;  ///< record every n-th UAV
+  int predictionStride = 1;     ///< the slot prediction plans one move per this many sub-slots
   bool adaptGains = true;
   ChannelParams channel;
   int channels = 1;                                ///< channels the plan uses (one power policy each)

@@ -117,9 +117,15 @@ std::vector<SlotGeometry> SlotRunner::predict() {
   input.gains = s_.gains;
   input.goalVelocities = &s_.goalVelocities;
   cache.start(s_.world.uavs, *s_.planner, c_.streams.planner, input);
+  const int stride = set.predictionStride;
+  if (stride > 1) cache.leave(*s_.planner, c_.streams.planner);  // strided: the execution plans every move live
   for (int y = 0; y < set.subslots; ++y) {
     ahead.advanceTargets(set.stepDuration, MotionView{&cache.positionsBefore(y), &s_.association.targetOfUav});
     cache.jammers(y) = ahead.jammers;
+    if (stride > 1) {
+      predictStrided(y, stride, ahead, geometry);
+      continue;
+    }
     {
       ScopedSeconds timer(c_.result.phases.predictReceivers);
       findReceivers(cache.positionsBefore(y), s_.channel, cache.receivers(y));
@@ -130,6 +136,33 @@ std::vector<SlotGeometry> SlotRunner::predict() {
     cache.predictMove(y);
   }
   return geometry;
+}
+
+// Sub-slot y of a strided prediction (engine.prediction_stride, large N):
+// receivers, geometry and one move of `stride` steps every stride-th
+// sub-slot; the sub-slots between repeat the last geometry (model.md §2).
+void SlotRunner::predictStrided(int y, int stride, const WorldState& ahead, std::vector<SlotGeometry>& geometry) {
+  PredictionCache& cache = c_.cache;
+  if (y % stride != 0) {
+    for (auto& g : geometry) {
+      const double link = g.linkGain.back();
+      const double uav = g.meanGainUav.back();
+      const double jam = g.meanGainJammer.back();
+      g.linkGain.push_back(link);
+      g.meanGainUav.push_back(uav);
+      g.meanGainJammer.push_back(jam);
+    }
+    cache.holdMove(y);
+    return;
+  }
+  {
+    ScopedSeconds timer(c_.result.phases.predictReceivers);
+    findReceivers(cache.positionsBefore(y), s_.channel, cache.receivers(y));
+  }
+  predictGeometry(y, ahead.jammers, geometry);
+  goalsOf(s_.association, ahead.targets, cache.goals(y));
+  ScopedSeconds timer(c_.result.phases.predictPlanner);
+  cache.predictStridedMove(y, stride);
 }
 
 // Sub-slot y's representative geometry per channel: mean gains (exact, or from the tree at large N).

@@ -22,6 +22,8 @@ struct EngineConfig {
   std::optional<double> k_max = 50.0;        ///< cap on k_rep, k_jam (none: eq. 32 literally)
   int trajectory_decimation = 10;            ///< record every n-th step of UAV trajectories
   int trajectory_uav_stride = 1;             ///< record every n-th UAV (large swarms)
+  int prediction_stride = 0;                 ///< slot prediction: one move per this many sub-slots (0: auto)
+  int prediction_stride_above = 5000;        ///< auto: stride 10 from this many UAVs on, else 1
 
   template <class A>
   void visit(A& a) {
@@ -33,6 +35,10 @@ struct EngineConfig {
     a.field("k_max", k_max, "cap on adapted gains (none: uncapped)", positive());
     a.field("trajectory_decimation", trajectory_decimation, "record every n-th step", atLeast(1));
     a.field("trajectory_uav_stride", trajectory_uav_stride, "record every n-th UAV's trajectory", atLeast(1));
+    a.field("prediction_stride", prediction_stride, "predict one move per this many sub-slots (0: auto)",
+            nonNegative());
+    a.field("prediction_stride_above", prediction_stride_above, "auto: prediction stride 10 from this N on",
+            atLeast(2));
   }
   bool operator==(const EngineConfig&) const = default;
 };
