@@ -202,9 +202,13 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
   SubsetCloud cloud{&uavs, &members};
   SubsetTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
-  std::size_t found[3];
-  double distances[3];
-  for (std::size_t a = 0; a < count; ++a) {
+  // Each query reads the tree and writes only its own receiver: the same
+  // receivers on any number of threads (test: FindReceivers.OneAndTwoThreads...).
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t slot = 0; slot < static_cast<std::ptrdiff_t>(count); ++slot) {
+    const auto a = static_cast<std::size_t>(slot);
+    std::size_t found[3];
+    double distances[3];
     const Index i = members[a];
     const double query[3] = {uavs(i, 0), uavs(i, 1), uavs(i, 2)};
     const std::size_t hits = tree.knnSearch(query, 3, found, distances);

@@ -35,6 +35,33 @@ void NeighbourLists::append(Index j, double dx, double dy, double dz, double d2)
   d2_.push_back(d2);
 }
 
+// Blocks of consecutive points, a fixed number whatever the threads, each
+// block's lists (ascending j per point) in its own buffer; the counts give
+// start_, and the buffers joined in block order are the sequential lists.
+void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
+  constexpr std::size_t kBlocks = 16;
+  blocks_.resize(kBlocks);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(kBlocks); ++b) {
+    const auto block = static_cast<std::size_t>(b);
+    std::vector<Found>& out = blocks_[block];
+    out.clear();
+    for (std::size_t i = n * block / kBlocks; i < n * (block + 1) / kBlocks; ++i) {
+      const std::size_t first = out.size();
+      cells_.forEachNeighbour(static_cast<Index>(i), radius, [&](Index j, double dx, double dy, double dz, double d2) {
+        out.push_back({j, dx, dy, dz, d2});
+      });
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                [](const Found& a, const Found& c) { return a.j < c.j; });
+      start_[i + 1] = static_cast<std::uint32_t>(out.size() - first);  // this point's count, for now
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+  for (const std::vector<Found>& block : blocks_) {
+    for (const Found& f : block) append(f.j, f.dx, f.dy, f.dz, f.d2);
+  }
+}
+
 void NeighbourLists::build(const Points& points, double radius) {
   buildWith(points, radius, points.rows() >= kScanLimit);
 }
@@ -53,6 +80,10 @@ void NeighbourLists::buildWith(const Points& points, double radius, bool useCell
   const double r2 = radius * radius;
   if (useCells) {
     cells_.build(points, radius);  // validates the points
+    if (points.rows() >= kBlockLimit) {
+      buildFromCellsInBlocks(n, radius);
+      return;
+    }
     for (std::size_t i = 0; i < n; ++i) {
       const auto self = static_cast<Index>(i);
       found_.clear();

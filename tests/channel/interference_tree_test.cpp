@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 using namespace swarmtrack;
@@ -247,6 +248,37 @@ TEST(InterferenceTree, OneAndTwoThreadsGiveTheSameBits) {
     const std::vector<double>& b = two.*member;
     ASSERT_EQ(a.size(), b.size());
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  }
+}
+
+TEST(FindReceivers, OneAndTwoThreadsGiveTheNearestOther) {
+  // Above the scan limit the receivers come from a KD-tree queried in
+  // parallel: the same receivers on 1 and 2 threads, each the nearest other
+  // UAV on its channel (lowest index on a tie), as a full scan finds it.
+  const Swarm s = clusteredSwarm(150, 0, 41);  // 3000 UAVs, 1500 per channel
+  const auto n = static_cast<std::size_t>(s.uavs.rows());
+  std::vector<int> channel(n);
+  for (std::size_t i = 0; i < n; ++i) channel[i] = static_cast<int>(i % 2);
+  std::vector<Index> one;
+  std::vector<Index> two;
+  omp_set_num_threads(1);
+  findReceivers(s.uavs, channel, one);
+  omp_set_num_threads(2);
+  findReceivers(s.uavs, channel, two);
+  EXPECT_EQ(one, two);
+  for (std::size_t i = 0; i < n; i += 37) {
+    Index best = kNoIndex;
+    double bestD2 = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || channel[j] != channel[i]) continue;
+      const double d2 =
+          (s.uavs.row(static_cast<Eigen::Index>(i)) - s.uavs.row(static_cast<Eigen::Index>(j))).squaredNorm();
+      if (d2 < bestD2) {
+        bestD2 = d2;
+        best = static_cast<Index>(j);
+      }
+    }
+    EXPECT_EQ(one[i], best) << "UAV " << i;
   }
 }
 

@@ -5,6 +5,7 @@
 #include "swarmtrack/world/neighbour_lists.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <array>
@@ -170,6 +171,19 @@ TEST(NeighbourLists, ScanAndCellListGiveTheSameOrderedLists) {
     expectListsMatch(points, 2.5);
   }
   expectListsMatch(clusteredSwarm(200, rng), 5.0);  // coincident points, cell boundaries
+}
+
+TEST(NeighbourLists, BlockedCellListIsTheSameOnOneAndTwoThreads) {
+  // From kBlockLimit points the cell list's queries run in blocks (OpenMP):
+  // the same lists as the scan, on 1 and on 2 threads.
+  Rng rng(13);
+  const Points points = uniformSwarm(static_cast<int>(NeighbourLists::kBlockLimit) + 904, 150.0, rng);
+  const int before = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    expectListsMatch(points, 5.0);
+  }
+  omp_set_num_threads(before);
 }
 
 TEST(NeighbourLists, RejectsABadRadiusAndNonFinitePoints) {

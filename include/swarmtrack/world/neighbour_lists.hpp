@@ -17,6 +17,9 @@ class NeighbourLists {
  public:
   /// Below this many points the lists come from the all-pairs scan.
   static constexpr Index kScanLimit = 256;
+  /// From this many points the cell list's queries run in fixed blocks of
+  /// points (OpenMP over blocks), joined in block order: the same lists.
+  static constexpr Index kBlockLimit = 4096;
 
   /// Lists, for every point i of `points` (N x 3, finite), the points j != i
   /// with |p_i - p_j|^2 <= radius^2 (radius > 0, m), ascending in j. Storage
@@ -39,6 +42,7 @@ class NeighbourLists {
 
  private:
   void append(Index j, double dx, double dy, double dz, double d2);
+  void buildFromCellsInBlocks(std::size_t n, double radius);
 
   std::vector<std::uint32_t> start_;  ///< point i's neighbours are entries [start[i], start[i+1])
   std::vector<Index> index_;
@@ -50,7 +54,8 @@ class NeighbourLists {
     Index j;
     double dx, dy, dz, d2;
   };
-  std::vector<Found> found_;  ///< cell list: one point's neighbours before sorting
+  std::vector<Found> found_;                ///< cell list: one point's neighbours before sorting
+  std::vector<std::vector<Found>> blocks_;  ///< cell list in blocks: each block's lists
   CellList cells_;
 };
 
