@@ -4,6 +4,8 @@
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/world/neighbour_lists.hpp"
 
+#include "sanitizers.hpp"
+
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -176,6 +178,7 @@ TEST(NeighbourLists, ScanAndCellListGiveTheSameOrderedLists) {
 TEST(NeighbourLists, BlockedCellListIsTheSameOnOneAndTwoThreads) {
   // From kBlockLimit points the cell list's queries run in blocks (OpenMP):
   // the same lists as the scan, on 1 and on 2 threads.
+  SKIP_UNDER_SANITIZERS("5000 points against brute force: 0.5 s in Release, 54 s under ASan");
   Rng rng(13);
   const Points points = uniformSwarm(static_cast<int>(NeighbourLists::kBlockLimit) + 904, 150.0, rng);
   const int before = omp_get_max_threads();
