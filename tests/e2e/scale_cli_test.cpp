@@ -32,6 +32,27 @@ TEST(ScaleCli, OneAndTwoThreadsWriteTheSameBytes) {
   EXPECT_NE(readText(dir / "t1" / "steps.csv").find("mean_interference_far_w"), std::string::npos);
 }
 
+TEST(ScaleCli, FiveThousandUavsWriteTheSameBytesOnOneAndTwoThreads) {
+  // From 5000 UAVs on `auto` takes CETA's knn d_c, the strided prediction and
+  // the blocked neighbour lists (model.md §2): still the same bytes on 1 and 2 threads.
+  SKIP_UNDER_SANITIZERS("5000 UAVs twice: Release build only");
+  const auto dir = scratchDirectory("scale-threads-5000");
+  writeText(dir / "mid.yaml",
+            "name: mid\nworld:\n  uavs: 5000\n  scale:\n    per_group: 20\n"
+            "time:\n  subslots: 10\n  max_steps: 12\nengine:\n  trajectory_uav_stride: 50\n");
+  for (const char* threads : {"1", "2"}) {
+    const std::string command = "env OMP_NUM_THREADS=" + std::string(threads) + " '" + SWARMTRACK_CLI + "' run '" +
+                                (dir / "mid.yaml").string() + "' --quiet --out '" +
+                                (dir / (std::string("t") + threads)).string() + "'";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  }
+  for (const char* file : {"steps.csv", "slots.csv", "summary.json", "trajectories.csv", "associations.csv"}) {
+    const std::string one = readText(dir / "t1" / file);
+    EXPECT_FALSE(one.empty()) << file;
+    EXPECT_EQ(one, readText(dir / "t2" / file)) << file;
+  }
+}
+
 TEST(ScaleCli, TwoHundredThousandUavsRunUnderAThreeGigabyteLimit) {
   // An address-space limit cannot hold a sanitizer's shadow memory, and 2e5 UAVs
   // without optimisation take minutes.
