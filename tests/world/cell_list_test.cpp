@@ -4,7 +4,10 @@
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/world/neighbour_lists.hpp"
 
+#include "sanitizers.hpp"
+
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <array>
@@ -170,6 +173,20 @@ TEST(NeighbourLists, ScanAndCellListGiveTheSameOrderedLists) {
     expectListsMatch(points, 2.5);
   }
   expectListsMatch(clusteredSwarm(200, rng), 5.0);  // coincident points, cell boundaries
+}
+
+TEST(NeighbourLists, BlockedCellListIsTheSameOnOneAndTwoThreads) {
+  // From kBlockLimit points the cell list's queries run in blocks (OpenMP):
+  // the same lists as the scan, on 1 and on 2 threads.
+  SKIP_UNDER_SANITIZERS("5000 points against brute force: 0.5 s in Release, 54 s under ASan");
+  Rng rng(13);
+  const Points points = uniformSwarm(static_cast<int>(NeighbourLists::kBlockLimit) + 904, 150.0, rng);
+  const int before = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    expectListsMatch(points, 5.0);
+  }
+  omp_set_num_threads(before);
 }
 
 TEST(NeighbourLists, RejectsABadRadiusAndNonFinitePoints) {
