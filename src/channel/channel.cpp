@@ -1,6 +1,7 @@
 #include "swarmtrack/channel/channel.hpp"
 
 #include "swarmtrack/core/check.hpp"
+#include "swarmtrack/core/cpu_clones.hpp"
 
 #include <nanoflann.hpp>
 
@@ -132,11 +133,9 @@ constexpr std::size_t kTreeThreshold = 512;
 // column minimum over b < a, which wins a tie. The loops are vectorised or
 // short scans; the clones only widen the vectors: the same IEEE operations
 // without contraction, so every clone gives the same slots.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void nearestSlots(const double* x, const double* y,
-                                                                               const double* z, std::size_t count,
-                                                                               double* row, double* columnBest,
-                                                                               std::size_t* columnSlot,
-                                                                               std::size_t* nearest) {
+SWARMTRACK_CPU_CLONES void nearestSlots(const double* x, const double* y, const double* z, std::size_t count,
+                                        double* row, double* columnBest, std::size_t* columnSlot,
+                                        std::size_t* nearest) {
   constexpr std::size_t kLanes = 8;
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < count; ++b) {

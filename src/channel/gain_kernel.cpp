@@ -9,6 +9,8 @@
 // d >= d_ref stays far from overflow for any distance below 1e70 m.
 #include "swarmtrack/channel/gain.hpp"
 
+#include "swarmtrack/core/cpu_clones.hpp"
+
 namespace swarmtrack {
 
 namespace {
@@ -20,9 +22,9 @@ inline double clampedFourth(double dx, double dy, double dz, double dRef2) {
 
 }  // namespace
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) double sumReceivedPower(
-    const double* x, const double* y, const double* z, const double* power, const double* fading, std::size_t count,
-    double receiverX, double receiverY, double receiverZ, double alpha, double dRef) {
+SWARMTRACK_CPU_CLONES double sumReceivedPower(const double* x, const double* y, const double* z, const double* power,
+                                              const double* fading, std::size_t count, double receiverX,
+                                              double receiverY, double receiverZ, double alpha, double dRef) {
   const double dRef2 = dRef * dRef;
   double total = 0.0;
   if (alpha == 4.0) {

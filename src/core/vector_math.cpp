@@ -3,12 +3,13 @@
 // cannot change any other result.
 #include "swarmtrack/core/vector_math.hpp"
 
+#include "swarmtrack/core/cpu_clones.hpp"
+
 #include <cmath>
 
 namespace swarmtrack {
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) void scaledLogInPlace(double* data, std::size_t n,
-                                                                                     double factor) {
+SWARMTRACK_CPU_CLONES void scaledLogInPlace(double* data, std::size_t n, double factor) {
 #pragma omp simd
   for (std::size_t i = 0; i < n; ++i) data[i] = factor * std::log(data[i]);
 }

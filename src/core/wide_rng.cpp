@@ -1,5 +1,6 @@
 #include "swarmtrack/core/wide_rng.hpp"
 
+#include "swarmtrack/core/cpu_clones.hpp"
 #include "swarmtrack/core/rng.hpp"
 
 #include <cstring>
@@ -27,9 +28,8 @@ using DoubleLanes = double __attribute__((vector_size(64)));
 // `blocks` xoshiro256++ steps of every lane; block b's outputs go to
 // out[8b..8b+7] as uniforms in (0, 1]: 52 random bits under the exponent of 1
 // make a double u in [1, 2), and 2 - u is exact.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void stepLanes(std::uint64_t* s0, std::uint64_t* s1,
-                                                                            std::uint64_t* s2, std::uint64_t* s3,
-                                                                            double* out, std::size_t blocks) {
+SWARMTRACK_CPU_CLONES void stepLanes(std::uint64_t* s0, std::uint64_t* s1, std::uint64_t* s2, std::uint64_t* s3,
+                                     double* out, std::size_t blocks) {
   Lanes a;
   Lanes b;
   Lanes c;

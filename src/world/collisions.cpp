@@ -1,6 +1,7 @@
 #include "swarmtrack/world/collisions.hpp"
 
 #include "swarmtrack/core/check.hpp"
+#include "swarmtrack/core/cpu_clones.hpp"
 
 #include <string>
 
@@ -15,9 +16,8 @@ constexpr Index kPairScanLimit = 512;
 // Pairs i < j closer than sqrt(r2), from the N x 3 column-major coordinates;
 // perUav (may be null) gets +1 for both UAVs of each pair. The inner count
 // vectorises; the clones only widen it (integer counts, the same comparisons).
-__attribute__((target_clones("avx512f", "avx2", "default"))) int countClosePairs(const double* x, const double* y,
-                                                                                 const double* z, Index n, double r2,
-                                                                                 std::vector<int>* perUav) {
+SWARMTRACK_CPU_CLONES int countClosePairs(const double* x, const double* y, const double* z, Index n, double r2,
+                                          std::vector<int>* perUav) {
   int total = 0;
   for (Index i = 0; i + 1 < n; ++i) {
     const double xi = x[i];

@@ -1,6 +1,7 @@
 #include "swarmtrack/world/neighbour_lists.hpp"
 
 #include "swarmtrack/core/check.hpp"
+#include "swarmtrack/core/cpu_clones.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,10 +14,8 @@ namespace {
 // Squared distances from (xi, yi, zi) to the `count` points (x, y, z), into
 // `row` (vectorised; the clones only widen it: the same IEEE operations, no
 // contraction, so the same values as the cell list computes).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void squaredDistances(double xi, double yi, double zi,
-                                                                                   const double* x, const double* y,
-                                                                                   const double* z, std::size_t count,
-                                                                                   double* row) {
+SWARMTRACK_CPU_CLONES void squaredDistances(double xi, double yi, double zi, const double* x, const double* y,
+                                            const double* z, std::size_t count, double* row) {
   for (std::size_t j = 0; j < count; ++j) {
     const double dx = xi - x[j];
     const double dy = yi - y[j];
