@@ -44,7 +44,7 @@ endif()
 add_library(swarmtrack_warnings INTERFACE)
 target_compile_options(swarmtrack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   # GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC PR 105329).
-  -Wno-restrict)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(SWARMTRACK_WERROR)
   target_compile_options(swarmtrack_warnings INTERFACE -Werror)
 endif()

@@ -22,8 +22,11 @@ deps:
 $(RELEASE)/CMakeCache.txt: | deps
 	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DSWARMTRACK_WERROR=ON
 
+# The sanitizer tree is built with clang (installed for the fuzz and TSan trees): at -O0
+# with ASan+UBSan it compiles a file in about 60 % of GCC's time (docs/model.md §14),
+# and this tree is the largest part of `make test`. No viewer: its test is Release only.
 $(ASAN)/CMakeCache.txt: | deps
-	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DSWARMTRACK_WERROR=ON -DSWARMTRACK_SANITIZE=ON -DSWARMTRACK_BUILD_BENCH=OFF
+	CC=clang CXX=clang++ cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DSWARMTRACK_WERROR=ON -DSWARMTRACK_SANITIZE=ON -DSWARMTRACK_BUILD_BENCH=OFF -DSWARMTRACK_BUILD_VIEWER=OFF
 
 build: deps $(RELEASE)/CMakeCache.txt
 	cmake --build $(RELEASE) -j $(JOBS)

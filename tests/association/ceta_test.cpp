@@ -284,8 +284,8 @@ TEST(Ceta, RejectsBadGroupCounts) {
   const CetaClusterer ceta(cetaConfig(TieRule::kIndex));
   Rng rng(0);
   const Points p = Points::Random(4, 3);
-  EXPECT_THROW(ceta.cluster(p, 0, rng), InternalError);
-  EXPECT_THROW(ceta.cluster(p, 5, rng), InternalError);
+  EXPECT_THROW((void)ceta.cluster(p, 0, rng), InternalError);
+  EXPECT_THROW((void)ceta.cluster(p, 5, rng), InternalError);
   // An unknown tie rule never reaches the clusterer: the reader refuses it.
   EXPECT_THROW((void)config::loadString<config::CetaConfig>("ties: sometimes"), config::ConfigError);
 }

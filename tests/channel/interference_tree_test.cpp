@@ -3,6 +3,8 @@
 #include "swarmtrack/channel/channel.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
 
+#include "sanitizers.hpp"
+
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -171,6 +173,9 @@ TEST(InterferenceTree, MeanGainsMatchExact) {
 // moment_matched: over many steps, the far field at a receiver has the mean
 // and variance of the faded sum of its far sources (Nakagami m = 2).
 TEST(InterferenceTree, MomentMatchedFarFieldHasTheFadedSumsTwoMoments) {
+  // A statistical test of 2500 channel evaluations (about 50 s without
+  // optimisation); the same code runs sanitized in the other tree tests.
+  SKIP_UNDER_SANITIZERS("2500 channel draws: a statistical test, Release only");
   const Swarm s = randomSwarm(600, 0, 21);
   ChannelParams p = params(config::Interference::kTree, true);
   p.nearCells = 0;

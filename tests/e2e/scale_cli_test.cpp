@@ -16,6 +16,10 @@ std::string data(const std::string& name) { return std::string(SWARMTRACK_TEST_D
 }  // namespace
 
 TEST(ScaleCli, OneAndTwoThreadsWriteTheSameBytes) {
+  // Two whole tree-channel runs through the CLI (about 40 s without
+  // optimisation); the tree's threaded loop runs sanitized in
+  // InterferenceTree.OneAndTwoThreadsGiveTheSameBits.
+  SKIP_UNDER_SANITIZERS("two whole CLI runs; the threaded tree runs sanitized in the InterferenceTree tests");
   const auto dir = scratchDirectory("scale-threads");
   for (const char* threads : {"1", "2"}) {
     const std::string command = "env OMP_NUM_THREADS=" + std::string(threads) + " '" + SWARMTRACK_CLI + "' run '" +

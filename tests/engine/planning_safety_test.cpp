@@ -38,6 +38,9 @@ RunResult run(const config::ScenarioConfig& scenario, std::uint64_t seed) {
 }  // namespace
 
 TEST(PlanningSafety, PaperLiteralPlannerStillEntersTheTowerInSeed12) {
+  // A whole run of the dynamic scenario (about 40 s without optimisation): the
+  // sanitizers see the same planner in DefaultsKeepSeed12OutOfEveryBuilding.
+  SKIP_UNDER_SANITIZERS("a whole dynamic-scenario run; its planner runs sanitized in the defaults' seed-12 test");
   auto scenario = dynamicScenario();
   makePaperLiteral(scenario.planning);
   const RunSummary literal = run(scenario, 12).summary;

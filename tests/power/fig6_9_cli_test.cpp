@@ -2,6 +2,8 @@
 // its tables and the measured outcome is right. The paper slot is, by
 // default, a slot the engine solved (time-varying geometry); `--paper-slot
 // held` keeps the initial deployment constant over the slot.
+#include "sanitizers.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -206,8 +208,11 @@ TEST(Fig69Cli, RejectsBadOptions) {
   EXPECT_NE(runFig69(directory, "--paper-slot nope"), 0);
   EXPECT_NE(runFig69(directory, "--slot -1"), 0);
   EXPECT_NE(runFig69(directory, "--paper-slot held --slot 2"), 0);
-  // Seed 1 completes at step 1599: slot 16 is never planned.
-  EXPECT_NE(runFig69(directory, "--seed 1 --slot 16"), 0);
+  // Seed 1 completes at step 1599: slot 16 is never planned. Finding that out
+  // is a whole run (about 30 s without optimisation), so Release only.
+  if (!swarmtrack::testing::kSanitized) {
+    EXPECT_NE(runFig69(directory, "--seed 1 --slot 16"), 0);
+  }
   std::filesystem::remove_all(directory);
 }
 

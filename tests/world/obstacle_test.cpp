@@ -6,6 +6,8 @@
 
 #include "swarmtrack/core/rng.hpp"
 
+#include "sanitizers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -189,9 +191,11 @@ TEST(Obstacle, SegmentTestAgreesWithDenseSampling) {
                                      Obstacle::box(Box{Vec3(-3, 1, 0), Vec3(4, 9, 20)})};
   Rng rng(5);
   int hits = 0, misses = 0;
+  // Each trial samples its segment 1001 times: a fifth of them without optimisation.
+  const int trials = swarmtrack::testing::kSanitized ? 60 : 300;
   for (const Obstacle& o : shapes) {
     const Box& b = o.bounds();
-    for (int trial = 0; trial < 300; ++trial) {
+    for (int trial = 0; trial < trials; ++trial) {
       const auto point = [&] {
         return Vec3(rng.uniform(b.min.x() - 6, b.max.x() + 6), rng.uniform(b.min.y() - 6, b.max.y() + 6),
                     rng.uniform(b.min.z() - 3, b.max.z() + 3));
@@ -216,8 +220,8 @@ TEST(Obstacle, SegmentTestAgreesWithDenseSampling) {
       (exact ? hits : misses) += 1;
     }
   }
-  EXPECT_GT(hits, 100);
-  EXPECT_GT(misses, 100);
+  EXPECT_GT(hits, trials / 3);  // of 3 * trials segments
+  EXPECT_GT(misses, trials / 3);
 }
 
 TEST(Obstacle, InsidePointsLeaveThroughTheNearestSurface) {
