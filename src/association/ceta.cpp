@@ -2,11 +2,11 @@
 // for the quantile rule, the tie rules and the search structures.
 #include "swarmtrack/association/ceta.hpp"
 
+#include "points_tree.hpp"
+
 #include "swarmtrack/association/sparse_matching.hpp"
 
 #include "swarmtrack/core/check.hpp"
-
-#include <nanoflann.hpp>
 
 #include <algorithm>
 #include <array>
@@ -292,19 +292,8 @@ void cellListPeaks(const Points& points, double dc, double threshold, TieRule ti
   }
 }
 
-struct PointsCloud {
-  const Points* points;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return static_cast<std::size_t>(points->rows()); }
-  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t d) const {
-    return (*points)(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d));
-  }
-  template <class Box>
-  bool kdtree_get_bbox(Box& /*bb*/) const {
-    return false;
-  }
-};
-using PointTree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsCloud>, PointsCloud, 3, std::size_t>;
+using association_detail::PointsCloud;
+using PointTree = association_detail::PointsTree;
 
 }  // namespace
 

@@ -7,9 +7,9 @@
 // improving swap among candidates), not always the optimum; docs/model.md.
 #include "swarmtrack/association/sparse_matching.hpp"
 
-#include "swarmtrack/core/check.hpp"
+#include "points_tree.hpp"
 
-#include <nanoflann.hpp>
+#include "swarmtrack/core/check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,19 +22,8 @@ namespace {
 
 constexpr std::size_t kCandidates = 8;
 
-struct PointsCloud {
-  const Points* points;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return static_cast<std::size_t>(points->rows()); }
-  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t d) const {
-    return (*points)(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d));
-  }
-  template <class Box>
-  bool kdtree_get_bbox(Box& /*bb*/) const {
-    return false;
-  }
-};
-using TargetTree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsCloud>, PointsCloud, 3, std::size_t>;
+using association_detail::PointsCloud;
+using TargetTree = association_detail::PointsTree;
 
 double distance(const Points& centroids, Eigen::Index m, const Points& targets, Eigen::Index t) {
   if (!centroids.row(m).allFinite()) return 0.0;  // an empty sub-swarm costs nothing anywhere

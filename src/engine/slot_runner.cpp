@@ -126,12 +126,7 @@ std::vector<SlotGeometry> SlotRunner::predict() {
       predictStrided(y, stride, ahead, geometry);
       continue;
     }
-    {
-      ScopedSeconds timer(c_.result.phases.predictReceivers);
-      findReceivers(cache.positionsBefore(y), s_.channel, cache.receivers(y));
-    }
-    predictGeometry(y, ahead.jammers, geometry);
-    goalsOf(s_.association, ahead.targets, cache.goals(y));
+    predictInputs(y, ahead, geometry);
     ScopedSeconds timer(c_.result.phases.predictPlanner);
     cache.predictMove(y);
   }
@@ -155,14 +150,20 @@ void SlotRunner::predictStrided(int y, int stride, const WorldState& ahead, std:
     cache.holdMove(y);
     return;
   }
+  predictInputs(y, ahead, geometry);
+  ScopedSeconds timer(c_.result.phases.predictPlanner);
+  cache.predictStridedMove(y, stride);
+}
+
+// What sub-slot y's predicted move starts from: receivers, the geometry per channel, the goals.
+void SlotRunner::predictInputs(int y, const WorldState& ahead, std::vector<SlotGeometry>& geometry) {
+  PredictionCache& cache = c_.cache;
   {
     ScopedSeconds timer(c_.result.phases.predictReceivers);
     findReceivers(cache.positionsBefore(y), s_.channel, cache.receivers(y));
   }
   predictGeometry(y, ahead.jammers, geometry);
   goalsOf(s_.association, ahead.targets, cache.goals(y));
-  ScopedSeconds timer(c_.result.phases.predictPlanner);
-  cache.predictStridedMove(y, stride);
 }
 
 // Sub-slot y's representative geometry per channel: mean gains (exact, or from the tree at large N).

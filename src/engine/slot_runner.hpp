@@ -60,6 +60,7 @@ class SlotRunner {
   [[nodiscard]] std::vector<SlotGeometry> predict();
   void predictGeometry(int y, const Points& jammers, std::vector<SlotGeometry>& geometry) const;
   void predictStrided(int y, int stride, const WorldState& ahead, std::vector<SlotGeometry>& geometry);
+  void predictInputs(int y, const WorldState& ahead, std::vector<SlotGeometry>& geometry);
   [[nodiscard]] std::vector<SlotRecord> planPower(const std::vector<SlotGeometry>& geometry);
   void executeStep(int y, SlotTotals& totals);
   void adaptGains(const SlotTotals& totals, std::vector<SlotRecord>& records);
