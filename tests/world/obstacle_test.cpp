@@ -229,7 +229,12 @@ TEST(Obstacle, InsidePointsLeaveThroughTheNearestSurface) {
   Rng rng(6);
   int tested = 0;
   for (int trial = 0; trial < 500; ++trial) {
-    const Vec3 p(rng.uniform(-20, 30), rng.uniform(-5, 30), rng.uniform(2, 12));
+    // One draw per statement: the order of a call's arguments is the
+    // compiler's (GCC takes them right to left, clang left to right).
+    const double z = rng.uniform(2, 12);
+    const double y = rng.uniform(-5, 30);
+    const double x = rng.uniform(-20, 30);
+    const Vec3 p(x, y, z);
     if (!l.contains(p)) continue;
     const Proximity near = l.proximity(p, Vec3::UnitX());
     EXPECT_EQ(near.distance, 0.0);
