@@ -41,11 +41,13 @@ void PredictionCache::start(const Points& uavs, const PlannerState& state, const
   followed_ = 0;
 }
 
-int PredictionCache::move(int y, PlannerState& state, Rng& rng, Points& next) {
+int PredictionCache::move(int y, PlannerState& state, Rng& rng, Points& next, int stride) {
   PlanningInput input = input_;
   input.uavs = &uavs_[index(y)];
   input.goals = &goals_[index(y)];
   input.jammers = &jammers_[index(y)];
+  input.stepLength *= stride;  // x 1 is exact: an unstrided move is unchanged
+  input.stepDuration *= stride;
   return planMove(planner_, safety_, input, state, rng, next, safetyScratch_);
 }
 
@@ -54,14 +56,7 @@ void PredictionCache::predictMove(int y) {
 }
 
 void PredictionCache::predictStridedMove(int y, int stride) {
-  PlanningInput input = input_;
-  input.uavs = &uavs_[index(y)];
-  input.goals = &goals_[index(y)];
-  input.jammers = &jammers_[index(y)];
-  input.stepLength *= stride;
-  input.stepDuration *= stride;
-  safetyChanges_[index(y)] =
-      planMove(planner_, safety_, input, *predicted_, stream_, uavs_[index(y) + 1], safetyScratch_);
+  safetyChanges_[index(y)] = move(y, *predicted_, stream_, uavs_[index(y) + 1], stride);
 }
 
 void PredictionCache::holdMove(int y) {

@@ -73,7 +73,8 @@ class PredictionCache {
 
  private:
   [[nodiscard]] static std::size_t index(int y) { return static_cast<std::size_t>(y); }
-  int move(int y, PlannerState& state, Rng& rng, Points& next);
+  /// Sub-slot y's move; `stride` > 1: one move of stride steps (length and duration times stride).
+  int move(int y, PlannerState& state, Rng& rng, Points& next, int stride = 1);
 
   const Planner& planner_;
   std::optional<planning::SafetySettings> safety_;
