@@ -82,9 +82,7 @@ EngineSettings EngineSettings::from(const Scenario& scenario) {
   s.senseRadiusSquared = cfg.engine.sense_radius * cfg.engine.sense_radius;
   s.trajectoryDecimation = cfg.engine.trajectory_decimation;
   s.trajectoryUavStride = cfg.engine.trajectory_uav_stride;
-  s.predictionStride = cfg.engine.prediction_stride > 0                       ? cfg.engine.prediction_stride
-                       : cfg.world.uavs >= cfg.engine.prediction_stride_above ? 10
-                                                                              : 1;
+  s.predictionStride = cfg.engine.predictionStrideFor(cfg.world.uavs);
   s.adaptGains = cfg.engine.adapt_gains;
   s.channel = ChannelParams::fromConfig(cfg.channel);
   s.channel.meanRepresentative = cfg.power.representative_gain == config::RepresentativeGain::kMean;

@@ -23,9 +23,9 @@ namespace {
 // N = 1e5, Y = 100 was 723 MB = 7.2 kB per UAV, of which the prediction
 // below is 5.25 kB: about 2 kB for the rest.
 constexpr std::size_t kStateBytesPerUav = 2000;
-// The prediction keeps, per sub-slot y = 0..Y, positions and goals (2 x 24 B)
-// and receivers (4 B).
-constexpr std::size_t kPredictionBytesPerUavSubslot = 2 * 24 + 4;
+// The prediction keeps, per predicted move (every sub-slot, or one per
+// engine.prediction_stride), positions and goals (2 x 24 B) and receivers (4 B).
+constexpr std::size_t kPredictionBytesPerUavMove = 2 * 24 + 4;
 constexpr std::size_t kFixedBytes = std::size_t{64} << 20;  // binary, libraries, small tables
 
 std::string gigabytes(std::size_t bytes) {
@@ -43,14 +43,15 @@ std::atomic<std::size_t>& memoryLimit() {
 
 MemoryEstimate estimateRunMemory(const config::ScenarioConfig& config) {
   const auto n = static_cast<std::size_t>(std::max(config.world.uavs, 0));
-  const auto subslots = static_cast<std::size_t>(std::max(config.time.subslots, 1));
+  const auto stride = static_cast<std::size_t>(config.engine.predictionStrideFor(config.world.uavs));
+  const auto moves = (static_cast<std::size_t>(std::max(config.time.subslots, 1)) + stride - 1) / stride;
   const auto samples = static_cast<std::size_t>(std::max(config.time.max_steps, 1)) /
                            static_cast<std::size_t>(std::max(config.engine.trajectory_decimation, 1)) +
                        2;
   const std::size_t recorded =
       samples * 48 / static_cast<std::size_t>(std::max(config.engine.trajectory_uav_stride, 1));
   MemoryEstimate estimate;
-  estimate.bytesPerUav = kStateBytesPerUav + (subslots + 1) * kPredictionBytesPerUavSubslot + recorded;
+  estimate.bytesPerUav = kStateBytesPerUav + (moves + 1) * kPredictionBytesPerUavMove + recorded;
   // The exact sum draws a step's fading in one table, one draw per receiver row
   // and source: N (N + M) doubles (the reference mode, exact or auto below tree_above).
   if (!ChannelParams::fromConfig(config.channel).useTree(n)) {

@@ -1,5 +1,6 @@
 #include "prediction_cache.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace swarmtrack::engine_detail {
@@ -14,9 +15,10 @@ int planMove(const Planner& planner, const std::optional<planning::SafetySetting
 }
 
 PredictionCache::PredictionCache(const Planner& planner, std::optional<planning::SafetySettings> safety, int subslots,
-                                 bool reuse)
+                                 int stride, bool reuse)
     : planner_(planner),
       safety_(safety),
+      stride_(std::max(stride, 1)),
       reuse_(reuse),
       uavs_(static_cast<std::size_t>(subslots) + 1),
       goals_(static_cast<std::size_t>(subslots)),
@@ -43,29 +45,27 @@ void PredictionCache::start(const Points& uavs, const PlannerState& state, const
 
 int PredictionCache::move(int y, PlannerState& state, Rng& rng, Points& next, int stride) {
   PlanningInput input = input_;
-  input.uavs = &uavs_[index(y)];
-  input.goals = &goals_[index(y)];
-  input.jammers = &jammers_[index(y)];
+  input.uavs = &uavs_[positionIndex(y)];
+  input.goals = &goals_[moveIndex(y)];
+  input.jammers = &jammers_[moveIndex(y)];
   input.stepLength *= stride;  // x 1 is exact: an unstrided move is unchanged
   input.stepDuration *= stride;
   return planMove(planner_, safety_, input, state, rng, next, safetyScratch_);
 }
 
 void PredictionCache::predictMove(int y) {
-  safetyChanges_[index(y)] = move(y, *predicted_, stream_, uavs_[index(y) + 1]);
+  safetyChanges_[index(y)] = move(y, *predicted_, stream_, uavs_[positionIndex(y + 1)]);
 }
 
 void PredictionCache::predictStridedMove(int y, int stride) {
-  safetyChanges_[index(y)] = move(y, *predicted_, stream_, uavs_[index(y) + 1], stride);
+  safetyChanges_[index(y)] = move(y, *predicted_, stream_, uavs_[positionIndex(y + 1)], stride);
 }
 
-void PredictionCache::holdMove(int y) {
-  uavs_[index(y) + 1] = uavs_[index(y)];
-  safetyChanges_[index(y)] = 0;
-}
+// The held positions are the stored copy of positionIndex: nothing to copy.
+void PredictionCache::holdMove(int y) { safetyChanges_[index(y)] = 0; }
 
 bool PredictionCache::matches(int y, const Points& goals, const Points& jammers, const Points& goalVelocities) const {
-  return following_ && goals == goals_[index(y)] && jammers == jammers_[index(y)] &&
+  return following_ && goals == goals_[moveIndex(y)] && jammers == jammers_[moveIndex(y)] &&
          (input_.goalVelocities == nullptr || goalVelocities == goalVelocities_);
 }
 

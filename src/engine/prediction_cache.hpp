@@ -32,19 +32,23 @@ int planMove(const Planner& planner, const std::optional<planning::SafetySetting
 
 class PredictionCache {
  public:
-  /// Sized for `subslots` moves of `planner`. With `reuse` off the execution
-  /// plans every move itself.
-  PredictionCache(const Planner& planner, std::optional<planning::SafetySettings> safety, int subslots, bool reuse);
+  /// Sized for `subslots` moves of `planner`, predicted one per `stride`
+  /// sub-slots. With `reuse` off, or a stride above 1, the execution plans
+  /// every move itself.
+  PredictionCache(const Planner& planner, std::optional<planning::SafetySettings> safety, int subslots, int stride,
+                  bool reuse);
 
   // ---- filled by the prediction, sub-slot y = 0..Y-1 ----
   /// Starts a slot from the execution's positions, planner state and stream;
   /// `input` holds the slot's obstacles, step length, gains and goal
   /// velocities (copied: targets keep their velocity within a prediction).
   void start(const Points& uavs, const PlannerState& state, const Rng& rng, const PlanningInput& input);
-  [[nodiscard]] Points& positionsBefore(int y) { return uavs_[index(y)]; }
-  [[nodiscard]] Points& goals(int y) { return goals_[index(y)]; }
-  [[nodiscard]] Points& jammers(int y) { return jammers_[index(y)]; }
-  [[nodiscard]] std::vector<Index>& receivers(int y) { return receivers_[index(y)]; }
+  /// Sub-slot y's positions; a strided prediction's held positions are one stored copy.
+  [[nodiscard]] Points& positionsBefore(int y) { return uavs_[positionIndex(y)]; }
+  /// A strided prediction's goals, jammers and receivers exist at y = 0, stride, 2 stride, ...
+  [[nodiscard]] Points& goals(int y) { return goals_[moveIndex(y)]; }
+  [[nodiscard]] Points& jammers(int y) { return jammers_[moveIndex(y)]; }
+  [[nodiscard]] std::vector<Index>& receivers(int y) { return receivers_[moveIndex(y)]; }
   /// Predicts move y from the stored positions, goals and jammers of sub-slot y.
   void predictMove(int y);
   /// A strided prediction's move y: `stride` steps in one (step length and
@@ -57,8 +61,8 @@ class PredictionCache {
   [[nodiscard]] bool following() const { return following_; }
   /// Move y's inputs are the predicted ones (positions match while following).
   [[nodiscard]] bool matches(int y, const Points& goals, const Points& jammers, const Points& goalVelocities) const;
-  [[nodiscard]] const std::vector<Index>& predictedReceivers(int y) const { return receivers_[index(y)]; }
-  [[nodiscard]] const Points& predictedPositionsAfter(int y) const { return uavs_[index(y) + 1]; }
+  [[nodiscard]] const std::vector<Index>& predictedReceivers(int y) const { return receivers_[moveIndex(y)]; }
+  [[nodiscard]] const Points& predictedPositionsAfter(int y) const { return uavs_[positionIndex(y + 1)]; }
   /// Moves of move y that the safety layer changed.
   [[nodiscard]] int predictedSafetyChanges(int y) const { return safetyChanges_[index(y)]; }
   /// The execution took move y from the prediction.
@@ -73,18 +77,25 @@ class PredictionCache {
 
  private:
   [[nodiscard]] static std::size_t index(int y) { return static_cast<std::size_t>(y); }
+  // Strided, positions change only after moves 0, stride, 2 stride, ...: the
+  // positions before sub-slot y are those after move stride * floor((y - 1) / stride).
+  [[nodiscard]] std::size_t positionIndex(int y) const {
+    return stride_ == 1 || y == 0 ? index(y) : index(1 + (y - 1) / stride_);
+  }
+  [[nodiscard]] std::size_t moveIndex(int y) const { return index(y / stride_); }
   /// Sub-slot y's move; `stride` > 1: one move of stride steps (length and duration times stride).
   int move(int y, PlannerState& state, Rng& rng, Points& next, int stride = 1);
 
   const Planner& planner_;
   std::optional<planning::SafetySettings> safety_;
+  int stride_;
   bool reuse_;
   bool following_ = false;
   int followed_ = 0;
-  std::vector<Points> uavs_;                   // positions before move y, y = 0..Y
-  std::vector<Points> goals_;                  // the goals of move y
-  std::vector<Points> jammers_;                // the jammers at move y
-  std::vector<std::vector<Index>> receivers_;  // nearest receivers before move y
+  std::vector<Points> uavs_;                   // positions before move y, y = 0..Y (positionIndex)
+  std::vector<Points> goals_;                  // the goals of move y (moveIndex)
+  std::vector<Points> jammers_;                // the jammers at move y (moveIndex)
+  std::vector<std::vector<Index>> receivers_;  // nearest receivers before move y (moveIndex)
   std::vector<int> safetyChanges_;             // moves the safety layer changed in move y
   Points goalVelocities_;                      // the slot's goal velocities
   PlanningInput input_;                        // the slot's obstacles, L, d_max, gains, goal velocities

@@ -22,7 +22,7 @@ struct Simulation::Impl {
         options(std::move(o)),
         settings(EngineSettings::from(e.scenario())),
         streams(options.seed, options.run),
-        cache(*e.planner_, settings.safety, settings.subslots, options.reusePrediction),
+        cache(*e.planner_, settings.safety, settings.subslots, settings.predictionStride, options.reusePrediction),
         context{settings, e.scenario(), *e.clusterer_, *e.planner_, options,
                 streams,  state,        cache,         result,      e.variants_.get()} {}
 

@@ -121,7 +121,7 @@ std::vector<SlotGeometry> SlotRunner::predict() {
   if (stride > 1) cache.leave(*s_.planner, c_.streams.planner);  // strided: the execution plans every move live
   for (int y = 0; y < set.subslots; ++y) {
     ahead.advanceTargets(set.stepDuration, MotionView{&cache.positionsBefore(y), &s_.association.targetOfUav});
-    cache.jammers(y) = ahead.jammers;
+    if (y % stride == 0) cache.jammers(y) = ahead.jammers;
     if (stride > 1) {
       predictStrided(y, stride, ahead, geometry);
       continue;

@@ -40,6 +40,11 @@ struct EngineConfig {
     a.field("prediction_stride_above", prediction_stride_above, "auto: prediction stride 10 from this N on",
             atLeast(2));
   }
+  /// The slot prediction's stride for `uavs` UAVs: prediction_stride, or auto (10 from prediction_stride_above on).
+  [[nodiscard]] int predictionStrideFor(int uavs) const {
+    if (prediction_stride > 0) return prediction_stride;
+    return uavs >= prediction_stride_above ? 10 : 1;
+  }
   bool operator==(const EngineConfig&) const = default;
 };
 
