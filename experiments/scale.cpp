@@ -48,13 +48,27 @@ Timing timeSteps(const Options& options, int uavs, int threads) {
   t.threads = threads;
   t.steps = result.summary.steps;
   t.phases = result.phases;
-  t.stepSeconds = (result.summary.wallSeconds - result.phases.start) / std::max(1, t.steps);
+  // A slot's prediction and MFG solve serve its sub-slots: amortised over
+  // them even when fewer steps run (a run that completes: over its steps).
+  const int slots = (std::max(1, t.steps) + cfg.time.subslots - 1) / cfg.time.subslots;
+  t.slotSteps = result.summary.completed ? std::max(1, t.steps) : slots * cfg.time.subslots;
+  const double slotStart = slotStartSeconds(result.phases);
+  const double live = result.summary.wallSeconds - result.phases.start - slotStart;
+  t.stepSeconds = live / std::max(1, t.steps) + slotStart / t.slotSteps;
   t.peakRssBytes = peakRss();
   t.estimateBytesPerUav = estimateRunMemory(engine.scenario().config).bytesPerUav;
   std::cout << "scale: N = " << uavs << ", " << threads << " thread(s): " << formatSignificant(t.stepSeconds * 1e3)
             << " ms/step, peak RSS " << formatSignificant(t.peakRssBytes / 1e6) << " MB" << std::endl;
   return t;
 }
+
+}  // namespace
+
+double slotStartSeconds(const PhaseSeconds& p) {
+  return p.predictPlanner + p.predictReceivers + p.predictGeometry + p.powerPlan;
+}
+
+namespace {
 
 // Slope of log(step time) against log(N) over 10^4 <= N <= 10^6 (least squares).
 double fitExponent(const std::vector<Timing>& timings, int threads) {

@@ -40,10 +40,16 @@ struct Timing {
   int threads = 0;
   int steps = 0;
   PhaseSeconds phases;
-  double stepSeconds = 0.0;  ///< (wall - start) / steps: every phase, prediction and MFG amortised
+  /// The steps the slot-start phases (prediction, MFG) serve: the sub-slots of the slots begun.
+  int slotSteps = 0;
+  /// Every phase per step: the live ones over the steps run, the slot-start ones over slotSteps.
+  double stepSeconds = 0.0;
   double peakRssBytes = 0.0;
   std::size_t estimateBytesPerUav = 0;
 };
+
+/// The slot-start phases' seconds: the prediction (planner, receivers, geometry) and the power plan.
+[[nodiscard]] double slotStartSeconds(const PhaseSeconds& p);
 
 struct Accuracy {
   int uavs = 0;

@@ -79,11 +79,12 @@ std::string timingTable(const Result& r) {
                        "association", "output", "other", "start (s)", "peak RSS (MB)", "estimate (B/UAV)"});
   for (const Timing& t : r.timings) {
     const double per = 1e3 / std::max(1, t.steps);
+    const double perSlotStep = 1e3 / std::max(1, t.slotSteps);  // the slot-start phases, amortised
     const PhaseSeconds& p = t.phases;
     table.row({std::to_string(t.uavs), std::to_string(t.threads), formatSignificant(t.stepSeconds * 1e3),
                formatSignificant(p.channel * per), formatSignificant(p.receivers * per),
-               formatSignificant(p.predictPlanner * per), formatSignificant(p.predictReceivers * per),
-               formatSignificant(p.predictGeometry * per), formatSignificant(p.powerPlan * per),
+               formatSignificant(p.predictPlanner * perSlotStep), formatSignificant(p.predictReceivers * perSlotStep),
+               formatSignificant(p.predictGeometry * perSlotStep), formatSignificant(p.powerPlan * perSlotStep),
                formatSignificant(p.planning * per), formatSignificant(p.collisions * per),
                formatSignificant(p.association * per), formatSignificant(p.output * per),
                formatSignificant(p.other * per), formatSignificant(p.start), formatSignificant(t.peakRssBytes / 1e6),
@@ -115,8 +116,10 @@ std::string markdown(const Result& r, const Checks& checks) {
         "group, launch square and ring scaled by sqrt(groups / 5)); `channel.interference: auto` sums exactly below "
         "5000 UAVs and with the interference tree above. Each size runs "
      << r.options.steps
-     << " steps (one slot: the prediction and the MFG solve amortised over its steps); step time = (wall - start) / "
-        "steps; phases in ms per step. The machine's 2 cores are shared with other work: times are noisy. Peak RSS "
+     << " steps. The phases that run once per slot (the prediction: planner, receivers, geometry; the MFG solve) "
+        "are amortised over the slot's sub-slots, the others over the steps run; step time = their sum (wall "
+        "time less the start) per step; phases in ms per step. The machine's 2 cores are shared with other work: times "
+        "are noisy. Peak RSS "
         "is the process's, sizes run in increasing order.\n\n";
   report::Table goals({"goal", "verdict", "measured"});
   for (const Check& c : checks) goals.row({c.name, c.verdict, c.evidence});
@@ -141,14 +144,15 @@ std::string markdown(const Result& r, const Checks& checks) {
 
 void write(const Result& r, const Checks& checks, const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
-  io::CsvTable timings({"uavs", "threads", "steps", "step_s", "channel_s", "receivers_s", "predict_planner_s",
-                        "predict_receivers_s", "predict_geometry_s", "power_s", "planning_s", "collisions_s",
-                        "association_s", "output_s", "other_s", "start_s", "peak_rss_bytes"});
+  io::CsvTable timings({"uavs", "threads", "steps", "slot_steps", "step_s", "channel_s", "receivers_s",
+                        "predict_planner_s", "predict_receivers_s", "predict_geometry_s", "power_s", "planning_s",
+                        "collisions_s", "association_s", "output_s", "other_s", "start_s", "peak_rss_bytes"});
   for (const Timing& t : r.timings) {
     const PhaseSeconds& p = t.phases;
     timings.row({static_cast<double>(t.uavs), static_cast<double>(t.threads), static_cast<double>(t.steps),
-                 t.stepSeconds, p.channel, p.receivers, p.predictPlanner, p.predictReceivers, p.predictGeometry,
-                 p.powerPlan, p.planning, p.collisions, p.association, p.output, p.other, p.start, t.peakRssBytes});
+                 static_cast<double>(t.slotSteps), t.stepSeconds, p.channel, p.receivers, p.predictPlanner,
+                 p.predictReceivers, p.predictGeometry, p.powerPlan, p.planning, p.collisions, p.association, p.output,
+                 p.other, p.start, t.peakRssBytes});
   }
   timings.write(out / "scale_timings.csv");
   io::CsvTable accuracy({"uavs", "theta", "near_cells", "links", "rel_median", "rel_p99", "rel_max", "sinr_db_median",
