@@ -56,8 +56,16 @@ void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
     }
   }
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
-  for (const std::vector<Found>& block : blocks_) {
-    for (const Found& f : block) append(f.j, f.dx, f.dy, f.dz, f.d2);
+  const std::size_t entries = start_[n];
+  index_.resize(entries), dx_.resize(entries), dy_.resize(entries), dz_.resize(entries), d2_.resize(entries);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(kBlocks); ++b) {
+    const auto block = static_cast<std::size_t>(b);
+    std::size_t slot = start_[n * block / kBlocks];  // the block's lists follow the earlier blocks'
+    for (const Found& f : blocks_[block]) {
+      index_[slot] = f.j, dx_[slot] = f.dx, dy_[slot] = f.dy, dz_[slot] = f.dz, d2_[slot] = f.d2;
+      ++slot;
+    }
   }
 }
 
