@@ -66,7 +66,9 @@ CollisionCounts countCollisions(const Points& uavs, const Obstacles& obstacles, 
     }
     counts.uavUav = countClosePairs(uavs.col(0).data(), uavs.col(1).data(), uavs.col(2).data(), n, r2, perUav);
   } else {
-    scratch.build(uavs, rCollide);
+    // Cells of 2 r: a query of radius r spans at most two cells per axis, 8 in
+    // all rather than 27 (the counts do not depend on the cells).
+    scratch.build(uavs, 2.0 * rCollide);
     scratch.forEachPair(rCollide, [&](Index i, Index j, double d2) {
       if (d2 >= r2) return;  // "closer than": strictly
       ++counts.uavUav;
@@ -80,7 +82,7 @@ CollisionCounts countCollisions(const Points& uavs, const Obstacles& obstacles, 
   // Many jammers (large swarms): a cell list of their own instead of every UAV-jammer pair.
   const bool jammerCells = jammers.rows() > kJammerScanLimit;
   CellList jammerList;
-  if (jammerCells) jammerList.build(jammers, rCollide);
+  if (jammerCells) jammerList.build(jammers, 2.0 * rCollide);
   for (Index i = 0; i < n; ++i) {
     const Vec3 p = uavs.row(i).transpose();
     int hits = 0;
