@@ -86,7 +86,9 @@ void NeighbourLists::buildWith(const Points& points, double radius, bool useCell
   d2_.clear();
   const double r2 = radius * radius;
   if (useCells) {
-    cells_.build(points, radius);  // validates the points
+    // Cells of 2 r: a query spans at most 8 of them, not 27 (the lists are
+    // sorted by index, so they do not depend on the cells).
+    cells_.build(points, 2.0 * radius);  // validates the points
     if (points.rows() >= kBlockLimit) {
       buildFromCellsInBlocks(n, radius);
       return;
