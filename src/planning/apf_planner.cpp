@@ -115,7 +115,7 @@ void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Po
   next.resize(n, 3);
   if (n > 1) state.neighbours_.build(uavs, params.d0Uav);
   if (params.jammerTerms && jammers.rows() > ApfState::kJammerCellsAbove) {
-    state.jammerCells_.build(jammers, params.d0Jammer);
+    state.jammerCells_.build(jammers, 2.0 * params.d0Jammer);  // 2 d0: a query spans at most 8 cells
   }
 
   for (Index i = 0; i < n; ++i) {

@@ -287,7 +287,7 @@ SafetyReport applySafety(const Points& current, Points& next, const Obstacles& b
   SWARMTRACK_CHECK(current.rows() == next.rows(), "safety: one proposed position per UAV required");
   const double ball = settings.collisionRadius + settings.clearance;
   scratch.neighbours.build(current, ball + 2.0 * settings.maxStep);
-  scratch.jammerCells.build(jammers, ball);
+  scratch.jammerCells.build(jammers, 2.0 * ball);  // 2 r: a query of radius r spans at most 8 cells
   SafetyReport report;
   for (Index i = 0; i < current.rows(); ++i) {
     const Balls balls{current, next, jammers, settings, scratch, i};
