@@ -19,26 +19,33 @@ WideRng::WideRng(std::uint64_t seed) {
 
 namespace {
 
-// Eight 64-bit lanes as one GCC vector: the compiler lowers each operation
-// to the widest instructions of the clone (one AVX-512 register, two AVX2, four SSE2).
-using Lanes = std::uint64_t __attribute__((vector_size(64)));
+// Eight 64-bit lanes as two GCC vectors of four: each half is one AVX2
+// register (half an AVX-512 one, two SSE2), and the two halves are
+// independent chains the core overlaps. (One vector of eight spilled to the
+// stack in the AVX2 clone.)
+using Lanes = std::uint64_t __attribute__((vector_size(32)));
+using DoubleLanes = double __attribute__((vector_size(32)));
+constexpr std::size_t kHalf = WideRng::kLanes / 2;
 
-using DoubleLanes = double __attribute__((vector_size(64)));
+struct Half {
+  Lanes a, b, c, d;
 
-// `blocks` xoshiro256++ steps of every lane; block b's outputs go to
-// out[8b..8b+7] as uniforms in (0, 1]: 52 random bits under the exponent of 1
-// make a double u in [1, 2), and 2 - u is exact.
-SWARMTRACK_CPU_CLONES void stepLanes(std::uint64_t* s0, std::uint64_t* s1, std::uint64_t* s2, std::uint64_t* s3,
-                                     double* out, std::size_t blocks) {
-  Lanes a;
-  Lanes b;
-  Lanes c;
-  Lanes d;
-  std::memcpy(&a, s0, sizeof(Lanes));
-  std::memcpy(&b, s1, sizeof(Lanes));
-  std::memcpy(&c, s2, sizeof(Lanes));
-  std::memcpy(&d, s3, sizeof(Lanes));
-  for (std::size_t block = 0; block < blocks; ++block) {
+  void load(const std::uint64_t* s0, const std::uint64_t* s1, const std::uint64_t* s2, const std::uint64_t* s3) {
+    std::memcpy(&a, s0, sizeof(Lanes));
+    std::memcpy(&b, s1, sizeof(Lanes));
+    std::memcpy(&c, s2, sizeof(Lanes));
+    std::memcpy(&d, s3, sizeof(Lanes));
+  }
+  void store(std::uint64_t* s0, std::uint64_t* s1, std::uint64_t* s2, std::uint64_t* s3) const {
+    std::memcpy(s0, &a, sizeof(Lanes));
+    std::memcpy(s1, &b, sizeof(Lanes));
+    std::memcpy(s2, &c, sizeof(Lanes));
+    std::memcpy(s3, &d, sizeof(Lanes));
+  }
+  // One xoshiro256++ step of the four lanes; their outputs as uniforms in
+  // (0, 1]: 52 random bits under the exponent of 1 make a double u in [1, 2),
+  // and 2 - u is exact.
+  [[gnu::always_inline]] inline void next(double* out) {
     const Lanes sum = a + d;
     const Lanes result = ((sum << 23) | (sum >> 41)) + a;
     const Lanes t = b << 17;
@@ -52,12 +59,23 @@ SWARMTRACK_CPU_CLONES void stepLanes(std::uint64_t* s0, std::uint64_t* s1, std::
     DoubleLanes u;
     std::memcpy(&u, &pattern, sizeof(Lanes));
     const DoubleLanes uniform = 2.0 - u;
-    std::memcpy(out + block * WideRng::kLanes, &uniform, sizeof(DoubleLanes));
+    std::memcpy(out, &uniform, sizeof(DoubleLanes));
   }
-  std::memcpy(s0, &a, sizeof(Lanes));
-  std::memcpy(s1, &b, sizeof(Lanes));
-  std::memcpy(s2, &c, sizeof(Lanes));
-  std::memcpy(s3, &d, sizeof(Lanes));
+};
+
+// `blocks` steps of every lane; block b's outputs go to out[8b..8b+7] (lanes in order).
+SWARMTRACK_CPU_CLONES void stepLanes(std::uint64_t* s0, std::uint64_t* s1, std::uint64_t* s2, std::uint64_t* s3,
+                                     double* out, std::size_t blocks) {
+  Half low;
+  Half high;
+  low.load(s0, s1, s2, s3);
+  high.load(s0 + kHalf, s1 + kHalf, s2 + kHalf, s3 + kHalf);
+  for (std::size_t block = 0; block < blocks; ++block) {
+    low.next(out + block * WideRng::kLanes);
+    high.next(out + block * WideRng::kLanes + kHalf);
+  }
+  low.store(s0, s1, s2, s3);
+  high.store(s0 + kHalf, s1 + kHalf, s2 + kHalf, s3 + kHalf);
 }
 
 }  // namespace
