@@ -12,16 +12,20 @@ namespace swarmtrack {
 namespace {
 
 // Squared distances from (xi, yi, zi) to the `count` points (x, y, z), into
-// `row` (vectorised; the clones only widen it: the same IEEE operations, no
-// contraction, so the same values as the cell list computes).
-SWARMTRACK_CPU_CLONES void squaredDistances(double xi, double yi, double zi, const double* x, const double* y,
-                                            const double* z, std::size_t count, double* row) {
+// `row`, and how many are <= r2 (vectorised; the clones only widen it: the
+// same IEEE operations, no contraction, so the same values as the cell list
+// computes).
+SWARMTRACK_CPU_CLONES std::size_t squaredDistances(double xi, double yi, double zi, const double* x, const double* y,
+                                                   const double* z, std::size_t count, double r2, double* row) {
+  std::size_t within = 0;
   for (std::size_t j = 0; j < count; ++j) {
     const double dx = xi - x[j];
     const double dy = yi - y[j];
     const double dz = zi - z[j];
     row[j] = dx * dx + dy * dy + dz * dz;
+    within += row[j] <= r2 ? 1 : 0;
   }
+  return within;
 }
 
 }  // namespace
@@ -123,13 +127,14 @@ void NeighbourLists::buildWith(const Points& points, double radius, bool useCell
   count.assign(n + 1, 0);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const std::size_t rest = n - i - 1;
-    squaredDistances(x[i], y[i], z[i], x + i + 1, y + i + 1, z + i + 1, rest, row_.data());
-    for (std::size_t k = 0; k < rest; ++k) {
+    std::size_t within = squaredDistances(x[i], y[i], z[i], x + i + 1, y + i + 1, z + i + 1, rest, r2, row_.data());
+    for (std::size_t k = 0; within > 0; ++k) {  // most rows have no or few pairs
       if (row_[k] <= r2) {
         pairFirst_.push_back(static_cast<std::uint32_t>(i));
         pairSecond_.push_back(static_cast<std::uint32_t>(i + 1 + k));
         ++count[i + 1];
         ++count[i + 2 + k];
+        --within;
       }
     }
   }
