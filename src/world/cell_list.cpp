@@ -17,7 +17,6 @@ void CellList::build(const Points& points, double cellSize) {
   inverseCellSize_ = 1.0 / cellSize;
   // 2^k >= 2N buckets (at least 64): few cells share a bucket.
   const std::uint64_t buckets = std::max<std::uint64_t>(64, std::bit_ceil(static_cast<std::uint64_t>(2 * n)));
-  shift_ = 64 - std::countr_zero(buckets);
 
   bucketStart_.assign(buckets + 1, 0);
   order_.resize(n);
@@ -28,13 +27,22 @@ void CellList::build(const Points& points, double cellSize) {
   cellKey_.resize(n);
   bucketOfPoint_.resize(n);
 
-  const double* px = points.col(0).data();
-  const double* py = points.col(1).data();
-  const double* pz = points.col(2).data();
+  const double* p[3] = {points.col(0).data(), points.col(1).data(), points.col(2).data()};
+  std::int64_t low[3] = {0, 0, 0};
+  std::int64_t high[3] = {0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
-    SWARMTRACK_CHECK(std::isfinite(px[i]) && std::isfinite(py[i]) && std::isfinite(pz[i]),
+    SWARMTRACK_CHECK(std::isfinite(p[0][i]) && std::isfinite(p[1][i]) && std::isfinite(p[2][i]),
                      "CellList: point " + std::to_string(i) + " is not finite");
-    const std::uint64_t b = bucketOfKey(cellKey(cellCoordinate(px[i]), cellCoordinate(py[i]), cellCoordinate(pz[i])));
+    for (int a = 0; a < 3; ++a) {
+      const std::int64_t c = cellCoordinate(p[a][i]);
+      low[a] = i == 0 ? c : std::min(low[a], c);
+      high[a] = i == 0 ? c : std::max(high[a], c);
+    }
+  }
+  chooseBucketBits(low, high, std::countr_zero(buckets));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t cx = cellCoordinate(p[0][i]), cy = cellCoordinate(p[1][i]), cz = cellCoordinate(p[2][i]);
+    const std::uint64_t b = bucketOf(cx, cy, cz);
     bucketOfPoint_[i] = b;
     ++bucketStart_[b + 1];
   }
@@ -45,13 +53,46 @@ void CellList::build(const Points& points, double cellSize) {
     const std::uint32_t slot = bucketStart_[bucketOfPoint_[i]]++;
     order_[slot] = static_cast<Index>(i);
     rank_[i] = slot;
-    x_[slot] = px[i];
-    y_[slot] = py[i];
-    z_[slot] = pz[i];
-    cellKey_[slot] = cellKey(cellCoordinate(px[i]), cellCoordinate(py[i]), cellCoordinate(pz[i]));
+    x_[slot] = p[0][i];
+    y_[slot] = p[1][i];
+    z_[slot] = p[2][i];
+    cellKey_[slot] = cellKey(cellCoordinate(p[0][i]), cellCoordinate(p[1][i]), cellCoordinate(p[2][i]));
   }
   for (std::uint64_t b = buckets; b > 0; --b) bucketStart_[b] = bucketStart_[b - 1];
   bucketStart_[0] = 0;
+}
+
+// Bits go to the axes round-robin from the lowest bucket bit up, each axis
+// taking no more than its extent needs (so a flat swarm gives its few
+// vertical cells few bits) and at most kSpreadBits.
+void CellList::chooseBucketBits(const std::int64_t low[3], const std::int64_t high[3], int bits) {
+  int need[3];
+  for (int a = 0; a < 3; ++a) {
+    low_[a] = low[a];
+    const auto extent = static_cast<std::uint64_t>(high[a] - low[a]) + 1;
+    need[a] = std::min<int>(static_cast<int>(kSpreadBits), static_cast<int>(std::bit_width(extent - 1)));
+  }
+  int given[3] = {0, 0, 0};
+  std::uint64_t position[3][kSpreadBits] = {};
+  for (int bit = 0, a = 0, idle = 0; bit < bits && idle < 3; a = (a + 1) % 3) {
+    if (given[a] >= need[a]) {
+      ++idle;
+      continue;
+    }
+    idle = 0;
+    position[a][given[a]++] = static_cast<std::uint64_t>(bit++);
+  }
+  // An axis wider than its bits wraps around: its far cells share buckets.
+  for (int a = 0; a < 3; ++a) {
+    std::vector<std::uint64_t>& table = spread_[a];
+    spreadMask_[a] = (std::uint64_t{1} << given[a]) - 1;
+    table.resize(std::size_t{1} << given[a]);
+    for (std::uint64_t v = 0; v <= spreadMask_[a]; ++v) {
+      std::uint64_t spread = 0;
+      for (int k = 0; k < given[a]; ++k) spread |= ((v >> k) & 1U) << position[a][k];
+      table[v] = spread;
+    }
+  }
 }
 
 void CellList::neighbours(Index i, double radius, std::vector<Index>& out) const {

@@ -83,8 +83,7 @@ CollisionCounts countCollisions(const Points& uavs, const Obstacles& obstacles, 
   const bool jammerCells = jammers.rows() > kJammerScanLimit;
   CellList jammerList;
   if (jammerCells) jammerList.build(jammers, 2.0 * rCollide);
-  for (Index i = 0; i < n; ++i) {
-    const Vec3 p = uavs.row(i).transpose();
+  const auto check = [&](Index i, const Vec3& p) {
     int hits = 0;
     obstacles.forEachNear(p, 0.0, [&](const Obstacle& o) {
       if (o.contains(p)) {
@@ -105,6 +104,11 @@ CollisionCounts countCollisions(const Points& uavs, const Obstacles& obstacles, 
       }
     }
     if (perUav != nullptr) (*perUav)[static_cast<std::size_t>(i)] += hits;
+  };
+  if (n < kPairScanLimit) {
+    for (Index i = 0; i < n; ++i) check(i, uavs.row(i).transpose());
+  } else {
+    scratch.forEachPoint(check);  // nearby UAVs one after another: few cache misses in the jammer cells
   }
   return counts;
 }

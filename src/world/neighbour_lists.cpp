@@ -38,18 +38,22 @@ void NeighbourLists::append(Index j, double dx, double dy, double dz, double d2)
   d2_.push_back(d2);
 }
 
-// Blocks of consecutive points, a fixed number whatever the threads, each
-// block's lists (ascending j per point) in its own buffer; the counts give
-// start_, and the buffers joined in block order are the sequential lists.
+// Blocks of the cell list's storage order (nearby points one after another:
+// the cells a query reads are mostly in cache), a fixed number whatever the
+// threads; each block's lists (ascending j per point) in its own buffer, with
+// where each point's list starts there. The counts give start_, then every
+// list is copied to its place: the lists a point-by-point pass gives.
 void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
   constexpr std::size_t kBlocks = 16;
   blocks_.resize(kBlocks);
+  listAt_.resize(n);
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(kBlocks); ++b) {
     const auto block = static_cast<std::size_t>(b);
     std::vector<Found>& out = blocks_[block];
     out.clear();
-    for (std::size_t i = n * block / kBlocks; i < n * (block + 1) / kBlocks; ++i) {
+    for (std::size_t slot = n * block / kBlocks; slot < n * (block + 1) / kBlocks; ++slot) {
+      const auto i = static_cast<std::size_t>(cells_.pointAt(slot));
       const std::size_t first = out.size();
       cells_.forEachNeighbour(static_cast<Index>(i), radius, [&](Index j, double dx, double dy, double dz, double d2) {
         out.push_back({j, dx, dy, dz, d2});
@@ -57,6 +61,7 @@ void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
       std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
                 [](const Found& a, const Found& c) { return a.j < c.j; });
       start_[i + 1] = static_cast<std::uint32_t>(out.size() - first);  // this point's count, for now
+      listAt_[i] = static_cast<std::uint32_t>(first);
     }
   }
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
@@ -65,10 +70,13 @@ void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(kBlocks); ++b) {
     const auto block = static_cast<std::size_t>(b);
-    std::size_t slot = start_[n * block / kBlocks];  // the block's lists follow the earlier blocks'
-    for (const Found& f : blocks_[block]) {
-      index_[slot] = f.j, dx_[slot] = f.dx, dy_[slot] = f.dy, dz_[slot] = f.dz, d2_[slot] = f.d2;
-      ++slot;
+    const std::vector<Found>& found = blocks_[block];
+    for (std::size_t slot = n * block / kBlocks; slot < n * (block + 1) / kBlocks; ++slot) {
+      const auto i = static_cast<std::size_t>(cells_.pointAt(slot));
+      const Found* list = found.data() + listAt_[i];
+      for (std::uint32_t e = start_[i]; e < start_[i + 1]; ++e, ++list) {
+        index_[e] = list->j, dx_[e] = list->dx, dy_[e] = list->dy, dz_[e] = list->dz, d2_[e] = list->d2;
+      }
     }
   }
 }

@@ -85,6 +85,33 @@ TEST(CellList, NeighboursEqualBruteForceOnClusteredSwarmsWithTiesAndBoundaries) 
   EXPECT_EQ(got, std::vector<Index>{1});
 }
 
+// Cells map to buckets by their Morton position, wrapped per axis when the
+// points span more cells than the buckets have bits: far cells then share
+// buckets, and queries anywhere (also outside the points' cells) still find
+// exactly the points within the radius.
+TEST(CellList, NeighboursEqualBruteForceWhenTheExtentWrapsTheBuckets) {
+  Rng rng(15);
+  Points points = clusteredSwarm(300, rng);
+  for (int i = 0; i < 300; i += 3) {
+    for (int a = 0; a < 3; ++a) points(i, a) = rng.uniform(-1e5, 1e5);
+  }
+  points.row(6) = points.row(3) + Points::RowXpr::PlainObject(0.3, 0.0, 0.0);  // a close pair far out
+  expectMatchesBruteForce(points, 1.0, 1.0);
+  expectMatchesBruteForce(points, 1.0, 0.5);
+  CellList cells;
+  cells.build(points, 1.0);
+  for (const Vec3& q : {Vec3(-2e5, 3e5, 0.0), Vec3(points.row(3).transpose()), Vec3(1e4, -1e4, 7.0)}) {
+    std::vector<Index> got;
+    cells.forEachNear(q, 2.0, [&](Index j, double, double, double, double) { got.push_back(j); });
+    std::sort(got.begin(), got.end());
+    std::vector<Index> expected;
+    for (Index j = 0; j < 300; ++j) {
+      if ((points.row(j).transpose() - q).squaredNorm() <= 4.0) expected.push_back(j);
+    }
+    EXPECT_EQ(got, expected);
+  }
+}
+
 TEST(CellList, PairsAreEachReportedOnce) {
   Rng rng(13);
   const Points points = uniformSwarm(300, 30.0, rng);

@@ -56,6 +56,7 @@ class NeighbourLists {
   };
   std::vector<Found> found_;                ///< cell list: one point's neighbours before sorting
   std::vector<std::vector<Found>> blocks_;  ///< cell list in blocks: each block's lists
+  std::vector<std::uint32_t> listAt_;       ///< cell list in blocks: where point i's list starts in its block
   CellList cells_;
 };
 
