@@ -1,5 +1,7 @@
 #include "apf_planner.hpp"
 
+#include <omp.h>
+
 #include "swarmtrack/core/check.hpp"
 
 #include <algorithm>
@@ -118,46 +120,55 @@ void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Po
     state.jammerCells_.build(jammers, 2.0 * params.d0Jammer);  // 2 d0: a query spans at most 8 cells
   }
 
-  for (Index i = 0; i < n; ++i) {
-    const auto slot = static_cast<std::size_t>(i);
-    const Vec3 x = uavs.row(i).transpose();
-    const Vec3 goal = goals.row(i).transpose();
-    if ((goal - x).norm() <= input.holdRadius) {  // holds within d_max of its goal
-      next.row(i) = holdPosition(input, i, x, goal).transpose();
-      state.previousDirection_.row(i).setZero();
-      state.escapeRemaining_[slot] = 0;
-      state.clearRecent(slot);
-      continue;
-    }
-    FieldAccumulator accumulator(params, x, goal);
-    if (n > 1) {
-      state.neighbours_.forEachNeighbour(
-          i, [&](Index, double dx, double dy, double dz, double d2) { accumulator.addUavDelta(Vec3(dx, dy, dz), d2); });
-    }
-    obstacles.forEachNear(x, params.d0Obstacle, [&](const Obstacle& o) { accumulator.addObstacle(o); });
-    if (params.jammerTerms) {
-      state.forEachJammerNear(jammers, x, params.d0Jammer,
-                              [&](Index m) { accumulator.addJammer(jammers.row(m).transpose()); });
-    }
-    const Field& field = accumulator.field();
-    Vec3 force = field.total();  // eq. (13)
-    if (escapeEnabled_) force = balanceAndEscape(i, x, goal, field, force, input, params, state);
+  state.prepareThreads(omp_get_max_threads());
+  // Each UAV's move reads the positions and writes only its own row and state:
+  // the same moves on any number of threads.
+#pragma omp parallel for schedule(static) if (n >= kThreadedAbove)
+  for (Index i = 0; i < n; ++i) moveUav(i, input, params, obstacles, jammers, state, next);
+}
 
-    const double norm = force.norm();
-    if (!(norm > 0.0) || !std::isfinite(norm)) {  // no direction (an exact balance with no escape): park
-      next.row(i) = x.transpose();
-      continue;
-    }
-    Vec3 direction = force / norm;
-    const Vec3 previous = state.previousDirection_.row(i).transpose();
-    if (jitterRule_ && previous.squaredNorm() > 0.0) {
-      const double c = previous.dot(direction);                    // cos of the turning angle (eq. 13)
-      if (c <= 0.0) direction = halfTurn(previous, direction, c);  // turn >= 90 deg: half of it (eq. 16)
-    }
-    next.row(i) = (x + input.stepLength * direction).transpose();  // eq. (14)
-    state.previousDirection_.row(i) = direction.transpose();
-    state.pushRecent(slot, x);
+void ApfPlanner::moveUav(Index i, const PlanningInput& input, const FieldParams& params, const Obstacles& obstacles,
+                         const Points& jammers, ApfState& state, Points& next) const {
+  const Points& uavs = *input.uavs;
+  const Index n = static_cast<Index>(uavs.rows());
+  const auto slot = static_cast<std::size_t>(i);
+  const Vec3 x = uavs.row(i).transpose();
+  const Vec3 goal = input.goals->row(i).transpose();
+  if ((goal - x).norm() <= input.holdRadius) {  // holds within d_max of its goal
+    next.row(i) = holdPosition(input, i, x, goal).transpose();
+    state.previousDirection_.row(i).setZero();
+    state.escapeRemaining_[slot] = 0;
+    state.clearRecent(slot);
+    return;
   }
+  FieldAccumulator accumulator(params, x, goal);
+  if (n > 1) {
+    state.neighbours_.forEachNeighbour(
+        i, [&](Index, double dx, double dy, double dz, double d2) { accumulator.addUavDelta(Vec3(dx, dy, dz), d2); });
+  }
+  obstacles.forEachNear(x, params.d0Obstacle, [&](const Obstacle& o) { accumulator.addObstacle(o); });
+  if (params.jammerTerms) {
+    state.forEachJammerNear(jammers, x, params.d0Jammer,
+                            [&](Index m) { accumulator.addJammer(jammers.row(m).transpose()); });
+  }
+  const Field& field = accumulator.field();
+  Vec3 force = field.total();  // eq. (13)
+  if (escapeEnabled_) force = balanceAndEscape(i, x, goal, field, force, input, params, state);
+
+  const double norm = force.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) {  // no direction (an exact balance with no escape): park
+    next.row(i) = x.transpose();
+    return;
+  }
+  Vec3 direction = force / norm;
+  const Vec3 previous = state.previousDirection_.row(i).transpose();
+  if (jitterRule_ && previous.squaredNorm() > 0.0) {
+    const double c = previous.dot(direction);                    // cos of the turning angle (eq. 13)
+    if (c <= 0.0) direction = halfTurn(previous, direction, c);  // turn >= 90 deg: half of it (eq. 16)
+  }
+  next.row(i) = (x + input.stepLength * direction).transpose();  // eq. (14)
+  state.previousDirection_.row(i) = direction.transpose();
+  state.pushRecent(slot, x);
 }
 
 Vec3 ApfPlanner::balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, const Field& field, const Vec3& force,

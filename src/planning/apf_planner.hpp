@@ -28,6 +28,12 @@ class ApfPlanner final : public Planner {
   void step(const PlanningInput& input, PlannerState& state, Points& next, Rng& rng) const override;
 
  private:
+  /// From this many UAVs a step runs its moves on the OpenMP threads.
+  static constexpr Index kThreadedAbove = 2048;
+
+  /// UAV i's move of one step into next.row(i) (the neighbour lists and jammer cells are built).
+  void moveUav(Index i, const PlanningInput& input, const FieldParams& params, const Obstacles& obstacles,
+               const Points& jammers, ApfState& state, Points& next) const;
   /// Balance detection and escape for UAV i: returns the force to move along
   /// (the field's, or F_ext during an escape).
   Vec3 balanceAndEscape(Index i, const Vec3& x, const Vec3& goal, const Field& field, const Vec3& force,

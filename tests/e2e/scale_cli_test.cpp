@@ -38,7 +38,8 @@ TEST(ScaleCli, OneAndTwoThreadsWriteTheSameBytes) {
 
 TEST(ScaleCli, FiveThousandUavsWriteTheSameBytesOnOneAndTwoThreads) {
   // From 5000 UAVs on `auto` takes CETA's knn d_c, the strided prediction and
-  // the blocked neighbour lists (model.md §2): still the same bytes on 1 and 2 threads.
+  // the blocked neighbour lists and the threaded APF moves (model.md §2): still the
+  // same bytes on 1 and 2 threads.
   SKIP_UNDER_SANITIZERS("5000 UAVs twice: Release build only");
   const auto dir = scratchDirectory("scale-threads-5000");
   writeText(dir / "mid.yaml",

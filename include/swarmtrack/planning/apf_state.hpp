@@ -9,6 +9,8 @@
 #include "swarmtrack/world/cell_list.hpp"
 #include "swarmtrack/world/neighbour_lists.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <memory>
@@ -75,12 +77,15 @@ class ApfState final : public PlannerState {
       for (Index m = 0; m < static_cast<Index>(jammers.rows()); ++m) f(m);
       return;
     }
-    jammerHits_.clear();
+    std::vector<Index>& hits = jammerHits_[static_cast<std::size_t>(omp_get_thread_num())];
+    hits.clear();
     jammerCells_.forEachNear(x, radius * (1.0 + 1e-9) + 1e-9,
-                             [&](Index m, double, double, double, double) { jammerHits_.push_back(m); });
-    std::sort(jammerHits_.begin(), jammerHits_.end());
-    for (Index m : jammerHits_) f(m);
+                             [&](Index m, double, double, double, double) { hits.push_back(m); });
+    std::sort(hits.begin(), hits.end());
+    for (Index m : hits) f(m);
   }
+  /// One jammer-query scratch per OpenMP thread.
+  void prepareThreads(int threads) { jammerHits_.resize(static_cast<std::size_t>(std::max(threads, 1))); }
 
   Points previousDirection_;
   std::vector<std::vector<Vec3>> recent_;  ///< per UAV: last W positions while moving, a ring once full
@@ -89,10 +94,10 @@ class ApfState final : public PlannerState {
   std::vector<int> escapeRemaining_;
   std::vector<int> escapeTaken_;  ///< per UAV: steps of the current escape so far
   Points escapeDirection_;
-  int window_ = 1;                         ///< W: capacity of each ring
-  NeighbourLists neighbours_;              ///< scratch: UAV neighbours within d0, kept to avoid re-allocation
-  CellList jammerCells_;                   ///< scratch: jammers by cell above kJammerCellsAbove (rebuilt every step)
-  mutable std::vector<Index> jammerHits_;  ///< scratch: one query's jammers, sorted into index order
+  int window_ = 1;             ///< W: capacity of each ring
+  NeighbourLists neighbours_;  ///< scratch: UAV neighbours within d0, kept to avoid re-allocation
+  CellList jammerCells_;       ///< scratch: jammers by cell above kJammerCellsAbove (rebuilt every step)
+  mutable std::vector<std::vector<Index>> jammerHits_;  ///< scratch per thread: one query's jammers, sorted
 };
 
 }  // namespace swarmtrack::planning
