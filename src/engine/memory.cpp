@@ -20,8 +20,9 @@ namespace {
 // Per UAV, outside the prediction: world positions, goals, estimates, truth,
 // the planner's output and state, links, energies, channel labels, the
 // interference tree and cell lists. Peak RSS of the large scenario at
-// N = 1e5, Y = 100 was 723 MB = 7.2 kB per UAV, of which the prediction
-// below is 5.25 kB: about 2 kB for the rest.
+// N = 1e5, Y = 100, unstrided, was 723 MB = 7.2 kB per UAV, of which the
+// prediction below is 5.25 kB: about 2 kB for the rest. At N = 1e6 with the
+// prediction strided by 10 it was 2.52 GB (estimate 2.57 kB per UAV).
 constexpr std::size_t kStateBytesPerUav = 2000;
 // The prediction keeps, per predicted move (every sub-slot, or one per
 // engine.prediction_stride), positions and goals (2 x 24 B) and receivers (4 B).
