@@ -11,7 +11,8 @@ int planMove(const Planner& planner, const std::optional<planning::SafetySetting
   if (!safety) return 0;
   static const Obstacles kNoObstacles;
   const Obstacles& boxes = input.obstacles != nullptr ? *input.obstacles : kNoObstacles;
-  return planning::applySafety(*input.uavs, next, boxes, *input.jammers, *safety, scratch).changed;
+  return planning::applySafety(*input.uavs, next, boxes, *input.jammers, *safety, scratch, state.stepNeighbours())
+      .changed;
 }
 
 PredictionCache::PredictionCache(const Planner& planner, std::optional<planning::SafetySettings> safety, int subslots,

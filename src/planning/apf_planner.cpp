@@ -63,6 +63,7 @@ void ApfState::assign(const PlannerState& other) {
   escapeTaken_ = source->escapeTaken_;
   escapeDirection_ = source->escapeDirection_;
   window_ = source->window_;
+  neighboursFresh_ = false;
 }
 
 ApfPlanner::ApfPlanner(const ApfVariant& variant, const config::PlanningConfig& config)
@@ -116,6 +117,7 @@ void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Po
   params.kJam = input.gains.kJam;
   next.resize(n, 3);
   if (n > 1) state.neighbours_.build(uavs, params.d0Uav);
+  state.neighboursFresh_ = n > 1;
   if (params.jammerTerms && jammers.rows() > ApfState::kJammerCellsAbove) {
     state.jammerCells_.build(jammers, 2.0 * params.d0Jammer);  // 2 d0: a query spans at most 8 cells
   }

@@ -283,10 +283,15 @@ Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const Obstacles& boxes, d
 }
 
 SafetyReport applySafety(const Points& current, Points& next, const Obstacles& boxes, const Points& jammers,
-                         const SafetySettings& settings, SafetyScratch& scratch) {
+                         const SafetySettings& settings, SafetyScratch& scratch, const NeighbourLists* candidates) {
   SWARMTRACK_CHECK(current.rows() == next.rows(), "safety: one proposed position per UAV required");
   const double ball = settings.collisionRadius + settings.clearance;
-  scratch.neighbours.build(current, ball + 2.0 * settings.maxStep);
+  const double reachable = ball + 2.0 * settings.maxStep;
+  if (candidates != nullptr && candidates->size() == current.rows() && candidates->radius() >= reachable) {
+    scratch.neighbours.keepWithin(*candidates, reachable);
+  } else {
+    scratch.neighbours.build(current, reachable);
+  }
   scratch.jammerCells.build(jammers, 2.0 * ball);  // 2 r: a query of radius r spans at most 8 cells
   SafetyReport report;
   for (Index i = 0; i < current.rows(); ++i) {

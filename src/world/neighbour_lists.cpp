@@ -81,6 +81,23 @@ void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
   }
 }
 
+void NeighbourLists::keepWithin(const NeighbourLists& wider, double radius) {
+  SWARMTRACK_CHECK(radius > 0.0 && radius <= wider.radius_, "NeighbourLists: cutting to " + std::to_string(radius) +
+                                                                " from lists of " + std::to_string(wider.radius_));
+  const double r2 = radius * radius;
+  const std::size_t n = wider.start_.empty() ? 0 : wider.start_.size() - 1;
+  radius_ = radius;
+  start_.resize(n + 1);
+  start_[0] = 0;
+  index_.clear(), dx_.clear(), dy_.clear(), dz_.clear(), d2_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = wider.start_[i]; k < wider.start_[i + 1]; ++k) {
+      if (wider.d2_[k] <= r2) append(wider.index_[k], wider.dx_[k], wider.dy_[k], wider.dz_[k], wider.d2_[k]);
+    }
+    start_[i + 1] = static_cast<std::uint32_t>(index_.size());
+  }
+}
+
 void NeighbourLists::build(const Points& points, double radius) {
   buildWith(points, radius, points.rows() >= kScanLimit);
 }
@@ -89,6 +106,7 @@ void NeighbourLists::buildWith(const Points& points, double radius, bool useCell
   SWARMTRACK_CHECK(radius > 0.0 && std::isfinite(radius),
                    "NeighbourLists: radius must be positive and finite, got " + std::to_string(radius));
   const auto n = static_cast<std::size_t>(points.rows());
+  radius_ = radius;
   start_.resize(n + 1);
   start_[0] = 0;
   index_.clear();

@@ -216,6 +216,41 @@ TEST(NeighbourLists, BlockedCellListIsTheSameOnOneAndTwoThreads) {
   omp_set_num_threads(before);
 }
 
+// The safety layer cuts its lists from the planner's: the same entries, bit
+// for bit, as building them at the smaller radius (scan and cell list).
+TEST(NeighbourLists, ListsCutToASmallerRadiusAreTheBuiltOnes) {
+  Rng rng(16);
+  const auto entries = [](const NeighbourLists& lists) {
+    std::vector<std::pair<Index, std::array<double, 4>>> out;
+    for (Index i = 0; i < lists.size(); ++i) {
+      lists.forEachNeighbour(i, [&](Index j, double dx, double dy, double dz, double d2) {
+        out.push_back({i * 100000 + j, {dx, dy, dz, d2}});
+      });
+    }
+    return out;
+  };
+  for (const Points& points : {uniformSwarm(300, 30.0, rng), clusteredSwarm(400, rng)}) {
+    for (bool useCells : {false, true}) {
+      NeighbourLists wide;
+      NeighbourLists cut;
+      NeighbourLists built;
+      wide.buildWith(points, 5.0, useCells);
+      cut.keepWithin(wide, 1.51);
+      built.buildWith(points, 1.51, useCells);
+      EXPECT_EQ(cut.radius(), 1.51);
+      EXPECT_EQ(cut.size(), built.size());
+      const auto got = entries(cut);
+      EXPECT_FALSE(got.empty());
+      EXPECT_EQ(got, entries(built));
+      EXPECT_LT(got.size(), entries(wide).size());
+    }
+  }
+  NeighbourLists wide;
+  NeighbourLists cut;
+  wide.build(uniformSwarm(10, 5.0, rng), 1.0);
+  EXPECT_THROW(cut.keepWithin(wide, 2.0), InternalError);  // cannot widen
+}
+
 TEST(NeighbourLists, RejectsABadRadiusAndNonFinitePoints) {
   NeighbourLists lists;
   Points points(2, 3);

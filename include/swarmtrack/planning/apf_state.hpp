@@ -28,6 +28,9 @@ class ApfState final : public PlannerState {
   [[nodiscard]] std::unique_ptr<PlannerState> clone() const override;
   /// Copies every field but the neighbour scratch (rebuilt at every step).
   void assign(const PlannerState& other) override;
+  [[nodiscard]] const NeighbourLists* stepNeighbours() const override {
+    return neighboursFresh_ ? &neighbours_ : nullptr;
+  }
 
   [[nodiscard]] Index uavCount() const { return static_cast<Index>(previousDirection_.rows()); }
   /// N x 3 unit direction of each UAV's last move (0: none yet, or holding).
@@ -94,9 +97,10 @@ class ApfState final : public PlannerState {
   std::vector<int> escapeRemaining_;
   std::vector<int> escapeTaken_;  ///< per UAV: steps of the current escape so far
   Points escapeDirection_;
-  int window_ = 1;             ///< W: capacity of each ring
-  NeighbourLists neighbours_;  ///< scratch: UAV neighbours within d0, kept to avoid re-allocation
-  CellList jammerCells_;       ///< scratch: jammers by cell above kJammerCellsAbove (rebuilt every step)
+  int window_ = 1;                ///< W: capacity of each ring
+  NeighbourLists neighbours_;     ///< scratch: UAV neighbours within d0, kept to avoid re-allocation
+  bool neighboursFresh_ = false;  ///< neighbours_ are of the last step's positions
+  CellList jammerCells_;          ///< scratch: jammers by cell above kJammerCellsAbove (rebuilt every step)
   mutable std::vector<std::vector<Index>> jammerHits_;  ///< scratch per thread: one query's jammers, sorted
 };
 

@@ -17,6 +17,8 @@
 
 namespace swarmtrack {
 
+class NeighbourLists;
+
 /// Per-slot gains the engine adapts (eqs. 32-33); the planner reads them.
 struct PlannerGains {
   double kRep = 10.0;  ///< UAV repulsion gain k_rep(lambda)
@@ -53,6 +55,10 @@ class PlannerState {
   [[nodiscard]] virtual std::unique_ptr<PlannerState> clone() const = 0;
   /// Becomes a copy of `other` (the same variant), reusing this one's storage.
   virtual void assign(const PlannerState& other) = 0;
+  /// The neighbour lists of the positions the last step started from, when
+  /// the variant built them in that step (the safety layer then cuts its own
+  /// from them instead of building them again); null otherwise.
+  [[nodiscard]] virtual const NeighbourLists* stepNeighbours() const { return nullptr; }
 };
 
 /// Moves every UAV at most L per step.

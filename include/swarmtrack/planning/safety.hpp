@@ -60,7 +60,11 @@ struct SafetyScratch {
 Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const Obstacles& boxes, double clearance);
 
 /// Makes the proposed moves current -> next safe, rewriting `next` (N x 3).
+/// `candidates` (may be null): neighbour lists of `current` that the planner
+/// built; when their radius reaches the layer's, its own are cut from them
+/// (the same lists) instead of built.
 SafetyReport applySafety(const Points& current, Points& next, const Obstacles& boxes, const Points& jammers,
-                         const SafetySettings& settings, SafetyScratch& scratch);
+                         const SafetySettings& settings, SafetyScratch& scratch,
+                         const NeighbourLists* candidates = nullptr);
 
 }  // namespace swarmtrack::planning

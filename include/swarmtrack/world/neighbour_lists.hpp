@@ -30,7 +30,14 @@ class NeighbourLists {
   /// and benchmarks that compare the two.
   void buildWith(const Points& points, double radius, bool useCells);
 
+  /// The lists of `wider` (built with a radius >= `radius`) cut to `radius`:
+  /// exactly the lists build(points, radius) gives (the same d2 values, the
+  /// same <= test, the same order), from one pass over `wider`.
+  void keepWithin(const NeighbourLists& wider, double radius);
+
   [[nodiscard]] Index size() const { return static_cast<Index>(start_.empty() ? 0 : start_.size() - 1); }
+  /// The radius of the last build, m.
+  [[nodiscard]] double radius() const { return radius_; }
 
   /// Calls f(j, dx, dy, dz, d2) for each neighbour j of point i, ascending in
   /// j, with (dx, dy, dz) = p_i - p_j and d2 its squared norm.
@@ -44,6 +51,7 @@ class NeighbourLists {
   void append(Index j, double dx, double dy, double dz, double d2);
   void buildFromCellsInBlocks(std::size_t n, double radius);
 
+  double radius_ = 0.0;
   std::vector<std::uint32_t> start_;  ///< point i's neighbours are entries [start[i], start[i+1])
   std::vector<Index> index_;
   std::vector<double> dx_, dy_, dz_, d2_;
