@@ -5,6 +5,7 @@
 #include "swarmtrack/association/sparse_matching.hpp"
 #include "swarmtrack/core/check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -182,6 +183,40 @@ bool reassociationNeeded(const Association& current, const config::AssociationCo
   }
   const double optimal = hungarian(cost).cost;
   return assigned > optimal + kRelativeTolerance * std::max(1.0, optimal);
+}
+
+bool rematchesOnly(const config::AssociationConfig& config, Eigen::Index uavs) {
+  return config.refresh == config::Refresh::kRematch ||
+         (config.refresh == config::Refresh::kAuto && uavs >= config.rematch_above);
+}
+
+Association refreshAssociation(const Association& current, const Clusterer& clusterer,
+                               const config::AssociationConfig& config, const Points& uavs, const Points& targets,
+                               Rng& rng) {
+  if (!rematchesOnly(config, uavs.rows())) return associate(clusterer, config, uavs, targets, rng);
+  const auto groups = static_cast<int>(targets.rows());
+  SWARMTRACK_CHECK(static_cast<int>(current.targetOfSubswarm.size()) == groups,
+                   "refreshAssociation: one target per sub-swarm expected");
+  Association result;
+  result.subswarm = current.subswarm;
+  result.centroids = centroidsOf(uavs, result.subswarm, groups);
+  const bool nearest = useNearest(config);
+  const bool distinct =
+      std::none_of(current.targetOfSubswarm.begin(), current.targetOfSubswarm.end(), [](int t) { return t < 0; });
+  if (!nearest && groups > kDenseMatchLimit && distinct) {
+    result.targetOfSubswarm = current.targetOfSubswarm;  // few swaps: few sub-swarms change target
+    sparseImprove(result.centroids, targets, result.targetOfSubswarm);
+  } else if (!nearest && groups > kDenseMatchLimit) {
+    result.targetOfSubswarm = sparseMatching(result.centroids, targets);
+  } else {
+    const Eigen::MatrixXd cost = matchingCost(uavs, result.subswarm, groups, targets);
+    result.targetOfSubswarm = (nearest ? nearestColumns(cost) : hungarian(cost)).columnOfRow;
+  }
+  result.targetOfUav.resize(result.subswarm.size());
+  for (std::size_t i = 0; i < result.subswarm.size(); ++i) {
+    result.targetOfUav[i] = result.targetOfSubswarm[static_cast<std::size_t>(result.subswarm[i])];
+  }
+  return result;
 }
 
 }  // namespace swarmtrack

@@ -12,8 +12,11 @@
 #include "swarmtrack/core/check.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <span>
 #include <tuple>
 
 namespace swarmtrack {
@@ -30,33 +33,74 @@ double distance(const Points& centroids, Eigen::Index m, const Points& targets, 
   return (centroids.row(m) - targets.row(t)).norm();
 }
 
-// Each sub-swarm's nearest targets, nearest first (ties: lower index).
-std::vector<std::vector<int>> candidates(const Points& centroids, const Points& targets) {
+// Each sub-swarm's nearest targets, nearest first (ties: lower index): at
+// most kCandidates per sub-swarm, `count[m]` of them from `first[m * kCandidates]`.
+struct Candidates {
+  std::vector<int> first;
+  std::vector<int> count;
+  [[nodiscard]] std::span<const int> of(Eigen::Index m) const {
+    const auto at = static_cast<std::size_t>(m) * kCandidates;
+    return {first.data() + at, static_cast<std::size_t>(count[static_cast<std::size_t>(m)])};
+  }
+};
+
+Candidates searchCandidates(const Points& centroids, const Points& targets) {
   PointsCloud cloud{&targets};
   TargetTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
   const std::size_t k = std::min<std::size_t>(kCandidates, static_cast<std::size_t>(targets.rows()));
-  std::vector<std::vector<int>> out(static_cast<std::size_t>(centroids.rows()));
-  std::vector<std::size_t> found(k);
-  std::vector<double> d2(k);
+  const auto groups = static_cast<std::size_t>(centroids.rows());
+  Candidates out;
+  out.first.assign(groups * kCandidates, -1);
+  out.count.assign(groups, 0);
+  // Each query reads the tree and writes only its own list: the same lists on any number of threads.
+#pragma omp parallel for schedule(dynamic, 64)
   for (Eigen::Index m = 0; m < centroids.rows(); ++m) {
     if (!centroids.row(m).allFinite()) continue;
+    std::array<std::size_t, kCandidates> found{};
+    std::array<double, kCandidates> d2{};
+    std::array<std::pair<double, int>, kCandidates> sorted{};
     const double query[3] = {centroids(m, 0), centroids(m, 1), centroids(m, 2)};
     const std::size_t hits = tree.knnSearch(query, k, found.data(), d2.data());
-    std::vector<std::pair<double, int>> sorted;
-    for (std::size_t h = 0; h < hits; ++h) sorted.emplace_back(d2[h], static_cast<int>(found[h]));
-    std::sort(sorted.begin(), sorted.end());
-    for (const auto& [unused, t] : sorted) out[static_cast<std::size_t>(m)].push_back(t);
+    for (std::size_t h = 0; h < hits; ++h) sorted[h] = {d2[h], static_cast<int>(found[h])};
+    std::sort(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(hits));
+    for (std::size_t h = 0; h < hits; ++h) out.first[static_cast<std::size_t>(m) * kCandidates + h] = sorted[h].second;
+    out.count[static_cast<std::size_t>(m)] = static_cast<int>(hits);
   }
   return out;
 }
 
+bool sameBits(const Points& a, const Points& b) {
+  return a.rows() == b.rows() &&
+         std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) == 0;
+}
+
+// The trigger (after every step) and the re-match that may follow it ask for
+// the candidates of the same centroids and targets: the last lists of this
+// thread are kept and returned again for bitwise-equal inputs (the same
+// lists as a new search, without its O(M log M) to O(M^2) queries; with the
+// targets on a ring around the swarm, every query's ball meets most leaves).
+const Candidates& candidates(const Points& centroids, const Points& targets) {
+  struct Memo {
+    Points centroids;
+    Points targets;
+    Candidates lists;
+  };
+  thread_local Memo memo;
+  if (memo.lists.count.empty() || !sameBits(memo.centroids, centroids) || !sameBits(memo.targets, targets)) {
+    memo.lists = searchCandidates(centroids, targets);
+    memo.centroids = centroids;
+    memo.targets = targets;
+  }
+  return memo.lists;
+}
+
 // Swaps targets between m and the holder of one of m's candidates when that lowers the sum.
-bool improveBySwaps(const Points& centroids, const Points& targets, const std::vector<std::vector<int>>& cand,
-                    std::vector<int>& targetOf, std::vector<int>& holder) {
+bool improveBySwaps(const Points& centroids, const Points& targets, const Candidates& cand, std::vector<int>& targetOf,
+                    std::vector<int>& holder) {
   bool any = false;
   for (Eigen::Index m = 0; m < centroids.rows(); ++m) {
-    for (int t : cand[static_cast<std::size_t>(m)]) {
+    for (int t : cand.of(m)) {
       const int other = holder[static_cast<std::size_t>(t)];
       const int mine = targetOf[static_cast<std::size_t>(m)];
       if (other == m || other < 0) continue;
@@ -78,10 +122,12 @@ bool improveBySwaps(const Points& centroids, const Points& targets, const std::v
 std::vector<int> sparseMatching(const Points& centroids, const Points& targets) {
   const auto groups = static_cast<std::size_t>(centroids.rows());
   SWARMTRACK_CHECK(static_cast<Eigen::Index>(groups) <= targets.rows(), "sparseMatching: more sub-swarms than targets");
-  const std::vector<std::vector<int>> cand = candidates(centroids, targets);
+  const Candidates& cand = candidates(centroids, targets);
   std::vector<std::tuple<double, int, int>> edges;
+  edges.reserve(cand.first.size());
   for (std::size_t m = 0; m < groups; ++m) {
-    for (int t : cand[m]) edges.emplace_back(distance(centroids, static_cast<Eigen::Index>(m), targets, t), m, t);
+    for (int t : cand.of(static_cast<Eigen::Index>(m)))
+      edges.emplace_back(distance(centroids, static_cast<Eigen::Index>(m), targets, t), m, t);
   }
   std::sort(edges.begin(), edges.end());
   std::vector<int> targetOf(groups, -1);
@@ -109,9 +155,11 @@ std::vector<int> nearestRows(const Points& points, const Points& centres) {
   tree.buildIndex();
   const std::size_t k = std::min<std::size_t>(4, static_cast<std::size_t>(centres.rows()));
   std::vector<int> out(static_cast<std::size_t>(points.rows()), 0);
-  std::size_t found[4];
-  double d2[4];
+  // Each query reads the tree and writes only its own label: the same labels on any number of threads.
+#pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    std::size_t found[4];
+    double d2[4];
     const double query[3] = {points(i, 0), points(i, 1), points(i, 2)};
     const std::size_t hits = tree.knnSearch(query, k, found, d2);
     double best = std::numeric_limits<double>::infinity();
@@ -129,7 +177,7 @@ std::vector<int> nearestRows(const Points& points, const Points& centres) {
 }
 
 bool sparseImprovable(const Points& centroids, const Points& targets, const std::vector<int>& targetOf) {
-  const std::vector<std::vector<int>> cand = candidates(centroids, targets);
+  const Candidates& cand = candidates(centroids, targets);
   std::vector<int> holder(static_cast<std::size_t>(targets.rows()), -1);
   for (std::size_t m = 0; m < targetOf.size(); ++m) {
     if (targetOf[m] < 0) return true;
@@ -137,6 +185,19 @@ bool sparseImprovable(const Points& centroids, const Points& targets, const std:
   }
   std::vector<int> copy = targetOf;
   return improveBySwaps(centroids, targets, cand, copy, holder);
+}
+
+bool sparseImprove(const Points& centroids, const Points& targets, std::vector<int>& targetOf) {
+  const Candidates& cand = candidates(centroids, targets);
+  std::vector<int> holder(static_cast<std::size_t>(targets.rows()), -1);
+  for (std::size_t m = 0; m < targetOf.size(); ++m) {
+    SWARMTRACK_CHECK(targetOf[m] >= 0 && holder[static_cast<std::size_t>(targetOf[m])] < 0,
+                     "sparseImprove: needs distinct targets");
+    holder[static_cast<std::size_t>(targetOf[m])] = static_cast<int>(m);
+  }
+  bool any = false;
+  for (int pass = 0; pass < 100 && improveBySwaps(centroids, targets, cand, targetOf, holder); ++pass) any = true;
+  return any;
 }
 
 }  // namespace swarmtrack

@@ -361,7 +361,8 @@ void SlotRunner::reassociateIfNeeded(StepRecord& record) {
   const config::AssociationConfig& config = c_.scenario.config.association;
   if (!reassociationNeeded(s_.association, config, s_.world.uavs, s_.world.targets)) return;
   c_.cache.leave(*s_.planner, c_.streams.planner);  // channels and goals change: the rest of the slot is planned live
-  Association fresh = associate(c_.clusterer, config, s_.world.uavs, s_.world.targets, c_.streams.association);
+  Association fresh =
+      refreshAssociation(s_.association, c_.clusterer, config, s_.world.uavs, s_.world.targets, c_.streams.association);
   record.reassociated = 1;
   record.switches = countSwitches(s_.association.targetOfUav, fresh.targetOfUav);
   s_.totalSwitches += record.switches;

@@ -55,4 +55,17 @@ Association associate(const Clusterer& clusterer, const config::AssociationConfi
 bool reassociationNeeded(const Association& current, const config::AssociationConfig& config, const Points& uavs,
                          const Points& targets);
 
+/// Whether `refresh` (auto: from rematch_above UAVs on) keeps the sub-swarms when the trigger fires.
+bool rematchesOnly(const config::AssociationConfig& config, Eigen::Index uavs);
+
+/// The association after the trigger fired (`association.refresh`): recluster
+/// = associate() afresh (the paper); rematch = the current sub-swarms, their
+/// centroids at the current positions, and a new matching: the Hungarian
+/// method (M <= kDenseMatchLimit), the current matching improved by pair
+/// swaps until none is left (sparse), or each to its nearest target (`nearest`).
+/// rematch draws nothing from `rng`.
+Association refreshAssociation(const Association& current, const Clusterer& clusterer,
+                               const config::AssociationConfig& config, const Points& uavs, const Points& targets,
+                               Rng& rng);
+
 }  // namespace swarmtrack

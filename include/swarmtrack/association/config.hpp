@@ -22,10 +22,21 @@ enum class MatchRule { kHungarian, kNearest };
 inline constexpr std::array<Named<MatchRule>, 2> kMatchRuleNames{
     {{"hungarian", MatchRule::kHungarian}, {"nearest", MatchRule::kNearest}}};
 
+/// What a firing of the re-association trigger redoes (`association.refresh`):
+/// recluster = CETA (or the configured clusterer) and the matching, as the
+/// paper; rematch = the sub-swarms are kept and only their matching to the
+/// targets is redone; auto = rematch from `rematch_above` UAVs on
+/// (docs/model.md §2, "Large swarms: what else scales").
+enum class Refresh { kAuto, kRecluster, kRematch };
+inline constexpr std::array<Named<Refresh>, 3> kRefreshNames{
+    {{"auto", Refresh::kAuto}, {"recluster", Refresh::kRecluster}, {"rematch", Refresh::kRematch}}};
+
 struct AssociationConfig {
   std::string clusterer = "ceta";           ///< ceta | kmeans | fcm
   MatchRule match = MatchRule::kHungarian;  ///< hungarian (one-to-one) | nearest (paper's literal rule)
   bool every_step = false;                  ///< re-associate every step (Algorithm 4 read literally)
+  Refresh refresh = Refresh::kAuto;         ///< on the trigger: recluster | rematch | auto (rematch from rematch_above)
+  int rematch_above = 5000;                 ///< auto: rematch from this many UAVs on
   CetaConfig ceta;
   KmeansConfig kmeans;
   FcmConfig fcm;
@@ -35,6 +46,8 @@ struct AssociationConfig {
     a.choice("clusterer", clusterer, clustererNames(), "sub-swarm division");
     a.choice("match", match, kMatchRuleNames, "sub-swarm to target matching");
     a.field("every_step", every_step, "re-associate every step instead of on the trigger");
+    a.choice("refresh", refresh, kRefreshNames, "on the trigger: recluster | rematch (keep sub-swarms) | auto");
+    a.field("rematch_above", rematch_above, "auto: N from which the trigger only re-matches", atLeast(2));
     a.field("ceta", ceta, "");
     a.field("kmeans", kmeans, "");
     a.field("fcm", fcm, "");

@@ -22,4 +22,8 @@ std::vector<int> nearestRows(const Points& points, const Points& centres);
 /// Whether a pair swap among the candidates lowers the total distance of `targetOf`.
 bool sparseImprovable(const Points& centroids, const Points& targets, const std::vector<int>& targetOf);
 
+/// Applies improving pair swaps among the candidates to `targetOf` (every
+/// entry a distinct target) until none is left (at most 100 passes); whether any was applied.
+bool sparseImprove(const Points& centroids, const Points& targets, std::vector<int>& targetOf);
+
 }  // namespace swarmtrack
