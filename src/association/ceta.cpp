@@ -260,6 +260,9 @@ void cellListPeaks(const Points& points, double dc, double threshold, TieRule ti
   const double* y = points.col(1).data();
   const double* z = points.col(2).data();
   const CellGrid grid = makeGrid(points, dc);
+  // Each point's rho and delta read the grid and write only its own entry:
+  // the same values on any number of threads (test CetaThreads.*).
+#pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < n; ++i) {
     int count = 0;
     forNeighbours(grid, grid.cellOfPoint[static_cast<std::size_t>(i)], [&](Index j) {
@@ -272,6 +275,7 @@ void cellListPeaks(const Points& points, double dc, double threshold, TieRule ti
   // denser point: every point outside them is at least h away. Otherwise
   // (local maxima at the cell scale) scan the whole denser prefix.
   const double reach = grid.h * grid.h * (1.0 - 1e-9);
+#pragma omp parallel for schedule(dynamic, 256)
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto r = static_cast<std::size_t>(order.rankOf[static_cast<std::size_t>(i)]);
     const Index denserCount = order.prefix[r];
@@ -310,26 +314,35 @@ double knnCutoffDistance(const Points& points, double neighbours, int samples, R
   // is exact as long as no sampled UAV has more than `kept` within d_c.
   const auto kept =
       std::min<std::size_t>(static_cast<std::size_t>(n - 1), static_cast<std::size_t>(std::ceil(4.0 * neighbours)) + 4);
-  std::vector<std::size_t> found(kept + 1);
-  std::vector<double> d2(kept + 1);
-  std::vector<double> pooled;
-  pooled.reserve(sampled * kept);
+  // The sample is drawn first, in order, so that the queries can run on any
+  // number of threads: query t writes its `kept` distances to block t.
+  std::vector<std::size_t> sample(sampled);
   const auto un = static_cast<std::uint64_t>(n);
-  for (std::size_t t = 0; t < sampled; ++t) {
-    const std::size_t i = everyUav ? t : static_cast<std::size_t>(rng.uniformIndex(un));
-    const double query[3] = {points(static_cast<Eigen::Index>(i), 0), points(static_cast<Eigen::Index>(i), 1),
-                             points(static_cast<Eigen::Index>(i), 2)};
-    const std::size_t hits = tree.knnSearch(query, kept + 1, found.data(), d2.data());
-    // Drop the UAV itself (or, among coincident points that hid it, the farthest hit).
-    std::size_t self = hits - 1;
-    for (std::size_t h = 0; h < hits; ++h) {
-      if (found[h] == i) {
-        self = h;
-        break;
+  for (std::size_t t = 0; t < sampled; ++t) sample[t] = everyUav ? t : static_cast<std::size_t>(rng.uniformIndex(un));
+  std::vector<double> pooled(sampled * kept);
+#pragma omp parallel
+  {
+    std::vector<std::size_t> found(kept + 1);
+    std::vector<double> d2(kept + 1);
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t ts = 0; ts < static_cast<std::ptrdiff_t>(sampled); ++ts) {
+      const auto t = static_cast<std::size_t>(ts);
+      const std::size_t i = sample[t];
+      const double query[3] = {points(static_cast<Eigen::Index>(i), 0), points(static_cast<Eigen::Index>(i), 1),
+                               points(static_cast<Eigen::Index>(i), 2)};
+      const std::size_t hits = tree.knnSearch(query, kept + 1, found.data(), d2.data());  // kept + 1 <= n: all found
+      // Drop the UAV itself (or, among coincident points that hid it, the farthest hit).
+      std::size_t self = hits - 1;
+      for (std::size_t h = 0; h < hits; ++h) {
+        if (found[h] == i) {
+          self = h;
+          break;
+        }
       }
-    }
-    for (std::size_t h = 0; h < hits; ++h) {
-      if (h != self) pooled.push_back(d2[h]);
+      double* block = pooled.data() + t * kept;
+      for (std::size_t h = 0; h < hits; ++h) {
+        if (h != self) *block++ = d2[h];
+      }
     }
   }
   // The rank rule on the ordered pairs (sampled i, any j != i): mean count k.
