@@ -185,6 +185,15 @@ bool reassociationNeeded(const Association& current, const config::AssociationCo
   return assigned > optimal + kRelativeTolerance * std::max(1.0, optimal);
 }
 
+int triggerInterval(const config::AssociationConfig& config, Eigen::Index uavs) {
+  if (config.check_every > 0) return config.check_every;
+  return uavs >= config.rematch_above ? 10 : 1;
+}
+
+bool reassociationDue(const config::AssociationConfig& config, Eigen::Index uavs, int step) {
+  return config.every_step || step % triggerInterval(config, uavs) == 0;
+}
+
 bool rematchesOnly(const config::AssociationConfig& config, Eigen::Index uavs) {
   return config.refresh == config::Refresh::kRematch ||
          (config.refresh == config::Refresh::kAuto && uavs >= config.rematch_above);

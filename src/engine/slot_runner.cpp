@@ -359,6 +359,7 @@ int SlotRunner::planLive(const Points& goals) {
 
 void SlotRunner::reassociateIfNeeded(StepRecord& record) {
   const config::AssociationConfig& config = c_.scenario.config.association;
+  if (!reassociationDue(config, s_.world.uavs.rows(), s_.step)) return;
   if (!reassociationNeeded(s_.association, config, s_.world.uavs, s_.world.targets)) return;
   c_.cache.leave(*s_.planner, c_.streams.planner);  // channels and goals change: the rest of the slot is planned live
   Association fresh =

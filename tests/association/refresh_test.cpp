@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <numeric>
 #include <set>
+#include <string>
 
 namespace swarmtrack {
 namespace {
@@ -167,6 +168,46 @@ TEST(AssociationRefresh, EngineRunKeepsTheSubswarmsUnderRematch) {
   const RunResult recluster = Engine{Scenario(cfg)}.run(options);
   EXPECT_EQ(recluster.summary.reassociations, 100);
   EXPECT_GT(changedSteps, 0);
+}
+
+TEST(AssociationRefresh, TriggerIsCheckedEveryStepBelowTheThresholdAndEveryTenthFromIt) {
+  config::AssociationConfig config;
+  EXPECT_EQ(triggerInterval(config, 100), 1);
+  EXPECT_EQ(triggerInterval(config, 4999), 1);
+  EXPECT_EQ(triggerInterval(config, 5000), 10);
+  EXPECT_TRUE(reassociationDue(config, 100, 3));
+  EXPECT_TRUE(reassociationDue(config, 10000, 20));
+  EXPECT_FALSE(reassociationDue(config, 10000, 21));
+  config.check_every = 3;
+  EXPECT_EQ(triggerInterval(config, 100), 3);
+  EXPECT_EQ(triggerInterval(config, 1000000), 3);
+  EXPECT_FALSE(reassociationDue(config, 100, 4));
+  config.every_step = true;
+  EXPECT_TRUE(reassociationDue(config, 100, 4));
+}
+
+// The paper's scenario with fast targets (20 m/s) re-associates within 300
+// steps; checked every 7th step, it re-associates only on those steps.
+TEST(AssociationRefresh, EngineChecksTheTriggerOnlyEveryCheckEverySteps) {
+  config::ScenarioConfig cfg = config::loadScenario(std::string(SWARMTRACK_SOURCE_DIR) + "/scenarios/paper.yaml");
+  cfg.world.target.speed = 20.0;
+  cfg.time.max_steps = 300;
+  RunOptions options;
+  options.recordTrajectories = false;
+  const RunResult everyStep = Engine{Scenario(cfg)}.run(options);
+  cfg.association.check_every = 1;  // what auto is at N = 100
+  const RunResult one = Engine{Scenario(cfg)}.run(options);
+  EXPECT_GT(everyStep.summary.reassociations, 0);
+  EXPECT_EQ(one.summary.reassociations, everyStep.summary.reassociations);
+  EXPECT_EQ(one.summary.meanSinrDb, everyStep.summary.meanSinrDb);
+  cfg.association.check_every = 7;
+  const RunResult seventh = Engine{Scenario(cfg)}.run(options);
+  EXPECT_GT(seventh.summary.reassociations, 0);
+  for (const AssociationEvent& event : seventh.associations) {
+    if (!event.initial) {
+      EXPECT_EQ(event.step % 7, 0) << event.step;
+    }
+  }
 }
 
 }  // namespace

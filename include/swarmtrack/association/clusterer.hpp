@@ -55,6 +55,14 @@ Association associate(const Clusterer& clusterer, const config::AssociationConfi
 bool reassociationNeeded(const Association& current, const config::AssociationConfig& config, const Points& uavs,
                          const Points& targets);
 
+/// Steps between two checks of the trigger (`check_every`; 0 = auto: 10 from
+/// rematch_above UAVs on, else 1, every step as the paper).
+int triggerInterval(const config::AssociationConfig& config, Eigen::Index uavs);
+
+/// Whether the trigger is checked after step `step` (steps since the start):
+/// every triggerInterval-th step, and every step with `every_step`.
+bool reassociationDue(const config::AssociationConfig& config, Eigen::Index uavs, int step);
+
 /// Whether `refresh` (auto: from rematch_above UAVs on) keeps the sub-swarms when the trigger fires.
 bool rematchesOnly(const config::AssociationConfig& config, Eigen::Index uavs);
 

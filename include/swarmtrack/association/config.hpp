@@ -37,6 +37,7 @@ struct AssociationConfig {
   bool every_step = false;                  ///< re-associate every step (Algorithm 4 read literally)
   Refresh refresh = Refresh::kAuto;         ///< on the trigger: recluster | rematch | auto (rematch from rematch_above)
   int rematch_above = 5000;                 ///< auto: rematch from this many UAVs on
+  int check_every = 0;  ///< steps between trigger checks; 0 = auto: 10 from rematch_above UAVs on, else 1
   CetaConfig ceta;
   KmeansConfig kmeans;
   FcmConfig fcm;
@@ -48,6 +49,8 @@ struct AssociationConfig {
     a.field("every_step", every_step, "re-associate every step instead of on the trigger");
     a.choice("refresh", refresh, kRefreshNames, "on the trigger: recluster | rematch (keep sub-swarms) | auto");
     a.field("rematch_above", rematch_above, "auto: N from which the trigger only re-matches", atLeast(2));
+    a.field("check_every", check_every,
+            "steps between trigger checks; 0 = auto (10 from rematch_above UAVs on, else 1)", atLeast(0));
     a.field("ceta", ceta, "");
     a.field("kmeans", kmeans, "");
     a.field("fcm", fcm, "");
