@@ -1,6 +1,7 @@
 // The threaded parts of the association (knn d_c queries, rho and delta on
-// the cell list, the KD-tree nearest-centre labels) give the same bits on 1
-// and 2 threads, on a large-scenario deployment (N = 2e4, M = 1000).
+// the cell list, the KD-tree nearest-centre labels, the sparse matching's
+// candidate lists) give the same bits on 1 and 2 threads, on a
+// large-scenario deployment (N = 2e4, M = 1000).
 #include "support.hpp"
 
 #include "swarmtrack/association/ceta.hpp"
@@ -30,6 +31,10 @@ Outcome runOn(int threads, const WorldState& world, const config::AssociationCon
   Rng rng = Rng::stream(1, 0, streams::kAssociation);
   out.dc = cetaCutoff(config.ceta, world.uavs, rng);
   out.peaks = densityPeaks(world.uavs, out.dc, config.ceta.ties, PeakSearch::kCellList);
+  // The sparse matching keeps its last candidate lists for equal inputs:
+  // another search first, so that this run's lists are searched on `threads`.
+  const Points elsewhere = world.targets.array() + 1.0;
+  EXPECT_EQ(sparseMatching(elsewhere, world.targets).size(), static_cast<std::size_t>(world.targets.rows()));
   const auto clusterer = makeClusterer(config);
   Rng again = Rng::stream(1, 0, streams::kAssociation);
   out.association = associate(*clusterer, config, world.uavs, world.targets, again);
