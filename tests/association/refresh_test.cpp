@@ -2,6 +2,7 @@
 // recluster (the paper) or rematch (the sub-swarms kept, only the matching
 // redone), and the sparse matching's swap improvement it uses for many
 // targets (docs/model.md §2, "Large swarms: what else scales").
+#include "sanitizers.hpp"
 #include "support.hpp"
 
 #include "swarmtrack/association/clusterer.hpp"
@@ -146,6 +147,7 @@ TEST(AssociationRefresh, SparseImproveReachesNoImprovingSwap) {
 // association are those of every step, with recluster they are re-divided
 // (every_step: the trigger fires after every step).
 TEST(AssociationRefresh, EngineRunKeepsTheSubswarmsUnderRematch) {
+  SKIP_UNDER_SANITIZERS("two 100-step engine runs: 0.6 s in Release, 39 s under ASan");
   config::ScenarioConfig cfg;
   cfg.world.uavs = 400;  // 20 groups at the paper's density
   cfg.world.scale.per_group = 20;
@@ -189,6 +191,7 @@ TEST(AssociationRefresh, TriggerIsCheckedEveryStepBelowTheThresholdAndEveryTenth
 // The paper's scenario with fast targets (20 m/s) re-associates within 300
 // steps; checked every 7th step, it re-associates only on those steps.
 TEST(AssociationRefresh, EngineChecksTheTriggerOnlyEveryCheckEverySteps) {
+  SKIP_UNDER_SANITIZERS("three 300-step engine runs: 0.2 s in Release, 32 s under ASan");
   config::ScenarioConfig cfg = config::loadScenario(std::string(SWARMTRACK_SOURCE_DIR) + "/scenarios/paper.yaml");
   cfg.world.target.speed = 20.0;
   cfg.time.max_steps = 300;
