@@ -199,12 +199,14 @@ Cube SourceTree::cube(int node) const {
   return {lowX_[q], lowY_[q], lowZ_[q], side_ / static_cast<double>(std::uint64_t{1} << level_[q])};
 }
 
-void interactions(const Cube& receivers, const SourceTree& sources, const TreeParams& params, Interactions& out) {
-  out.clear();
-  if (sources.size() == 0) return;
+namespace {
+
+// The leaf's traversal from the nodes on out.stack (popped first to last):
+// a node touching the leaf's near region is opened, a node passing the
+// criterion is far, an opened leaf is near.
+void traverse(const Cube& receivers, const SourceTree& sources, const TreeParams& params, Interactions& out) {
   const double reach = params.nearCells * receivers.side;
   const Cube nearRegion{receivers.x - reach, receivers.y - reach, receivers.z - reach, receivers.side + 2.0 * reach};
-  out.stack.assign(1, 0);
   while (!out.stack.empty()) {
     const int node = out.stack.back();
     out.stack.pop_back();
@@ -233,6 +235,70 @@ void interactions(const Cube& receivers, const SourceTree& sources, const TreePa
       continue;
     }
     // Children pushed last-first, so they are visited in octant (tree) order.
+    for (int k = sources.childCount(node); k-- > 0;) out.stack.push_back(sources.firstChild(node) + k);
+  }
+}
+
+// Relative and absolute slack of the group's conservative tests: cube
+// corners are sums of halvings, nested up to rounding.
+constexpr double kSlack = 1e-9;
+
+}  // namespace
+
+void interactions(const Cube& receivers, const SourceTree& sources, const TreeParams& params, Interactions& out) {
+  out.clear();
+  if (sources.size() == 0) return;
+  out.stack.assign(1, 0);
+  traverse(receivers, sources, params, out);
+}
+
+void interactions(const Cube& receivers, const SourceTree& sources, const TreeParams& params,
+                  const GroupInteractions& group, Interactions& out) {
+  out.clear();
+  if (sources.size() == 0) return;
+  out.far.assign(group.far.begin(), group.far.end());
+  out.stack.assign(group.deferred.rbegin(), group.deferred.rend());  // popped in tree order
+  traverse(receivers, sources, params, out);
+}
+
+// A node every leaf L of the group accepts: outside the group grown by the
+// largest leaf's near reach (so outside each L's near region) and
+// side < theta gap(group, node) <= theta gap(L, node). A node no leaf
+// accepts: side >= theta (gap(group, node) + group side) per axis, an upper
+// bound of gap(L, node). Anything else is decided leaf by leaf.
+void groupInteractions(const Cube& group, double leafSide, const SourceTree& sources, const TreeParams& params,
+                       GroupInteractions& out) {
+  out.far.clear();
+  out.deferred.clear();
+  if (sources.size() == 0) return;
+  const double slack = kSlack * (group.side + 1.0);
+  const double reach = params.nearCells * leafSide * (1.0 + kSlack) + slack;
+  const Cube nearRegion{group.x - reach, group.y - reach, group.z - reach, group.side + 2.0 * reach};
+  const double theta2 = params.theta * params.theta;
+  out.stack.assign(1, 0);
+  while (!out.stack.empty()) {
+    const int node = out.stack.back();
+    out.stack.pop_back();
+    const Cube c = sources.cube(node);
+    const bool outside = gap(nearRegion.x, nearRegion.side, c.x, c.side) > slack ||
+                         gap(nearRegion.y, nearRegion.side, c.y, c.side) > slack ||
+                         gap(nearRegion.z, nearRegion.side, c.z, c.side) > slack;
+    const double dx = gap(group.x, group.side, c.x, c.side);
+    const double dy = gap(group.y, group.side, c.y, c.side);
+    const double dz = gap(group.z, group.side, c.z, c.side);
+    const double near2 = std::pow(std::max(0.0, dx - slack), 2) + std::pow(std::max(0.0, dy - slack), 2) +
+                         std::pow(std::max(0.0, dz - slack), 2);
+    const double side2 = c.side * c.side * (1.0 + kSlack);
+    if (outside && side2 < theta2 * near2) {
+      out.far.push_back(node);
+      continue;
+    }
+    const double grown = group.side + slack;
+    const double far2 = (dx + grown) * (dx + grown) + (dy + grown) * (dy + grown) + (dz + grown) * (dz + grown);
+    if (sources.isLeaf(node) || c.side * c.side * (1.0 - kSlack) < theta2 * far2) {
+      out.deferred.push_back(node);
+      continue;
+    }
     for (int k = sources.childCount(node); k-- > 0;) out.stack.push_back(sources.firstChild(node) + k);
   }
 }

@@ -23,19 +23,45 @@ namespace {
 
 // Sum of the far nodes' terms (farTerm: monopole and quadrupole) and
 // Sum W2 g^2, the second moment's geometric factor. Fixed order: the same
-// numbers whatever the thread count.
+// numbers whatever the thread count. farTerm's sum with one clamp and one
+// division per node (alpha = 4; else one pow): this is the per-receiver loop.
 void farMoments(const SourceTree& tree, const std::vector<int>& far, double rx, double ry, double rz, double alpha,
                 double dRef, double& s1, double& s2) {
+  const double dRef2 = dRef * dRef;
+  const bool four = alpha == 4.0;
   double a = 0.0;
   double b = 0.0;
   for (int node : far) {
     const double dx = tree.centroidX(node) - rx, dy = tree.centroidY(node) - ry, dz = tree.centroidZ(node) - rz;
-    a += farTerm(tree.sumW(node), tree.moment(node), dx, dy, dz, alpha, dRef);
-    const double g = pathGainFromSquared(dx * dx + dy * dy + dz * dz, alpha, dRef);
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const double r2 = d2 > dRef2 ? d2 : dRef2;
+    const double inv = 1.0 / r2;
+    const double g = four ? inv * inv : std::pow(r2, -0.5 * alpha);
+    const double* m = tree.moment(node);
+    const double quad =
+        m[0] * dx * dx + m[3] * dy * dy + m[5] * dz * dz + 2.0 * (m[1] * dx * dy + m[2] * dx * dz + m[4] * dy * dz);
+    a += tree.sumW(node) * g + 0.5 * alpha * g * inv * ((alpha + 2.0) * quad * inv - (m[0] + m[3] + m[5]));
     b += tree.sumW2(node) * g * g;
   }
   s1 = std::max(a, 0.0);
   s2 = b;
+}
+
+// The largest nodes of at most groupSize sources (or leaves), in tree order.
+void receiverGroups(const SourceTree& tree, int groupSize, std::vector<int>& groups) {
+  groups.clear();
+  if (tree.size() == 0) return;
+  std::vector<int> stack(1, 0);
+  while (!stack.empty()) {
+    const int node = stack.back();
+    stack.pop_back();
+    const SourceRange r = tree.range(node);
+    if (tree.isLeaf(node) || r.end - r.begin <= groupSize) {
+      groups.push_back(node);
+      continue;
+    }
+    for (int k = tree.childCount(node); k-- > 0;) stack.push_back(tree.firstChild(node) + k);
+  }
 }
 
 std::size_t totalLength(const std::vector<SourceRange>& ranges) {
@@ -110,8 +136,10 @@ void TreeChannel::gather(const Points& uavs, std::span<const double> power, std:
     c.x.push_back(uavs(row, 0)), c.y.push_back(uavs(row, 1)), c.z.push_back(uavs(row, 2));
     c.power.push_back(power[i]);
   }
-  for (auto& c : channels_)
+  for (auto& c : channels_) {
     c.tree.build(c.x.data(), c.y.data(), c.z.data(), c.power.data(), c.x.size(), tree_.leafSize);
+    receiverGroups(c.tree, tree_.groupSize, c.groups);
+  }
 }
 
 void TreeChannel::buildJammers(const Points& jammers, double jammerPower) {
@@ -140,23 +168,45 @@ void TreeChannel::evaluate(const Points& uavs, const Points& jammers, std::span<
     links.signal[i] = links.interferenceUav[i] = links.jamming[i] = links.sinr[i] = 0.0;
   }
   for (const ChannelSources& c : channels_) {
-    const auto leaves = static_cast<long>(c.tree.leaves().size());
-#pragma omp parallel for schedule(dynamic, 4)
-    for (long k = 0; k < leaves; ++k) {
+    const auto groups = static_cast<long>(c.groups.size());
+#pragma omp parallel for schedule(dynamic, 2)
+    for (long k = 0; k < groups; ++k) {
       Scratch& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-      evaluateLeaf(c, c.tree.leaves()[static_cast<std::size_t>(k)], grouped, uavs, fading, stepSeed, s, links);
+      evaluateGroup(c, c.groups[static_cast<std::size_t>(k)], grouped, uavs, fading, stepSeed, s, links);
     }
+  }
+}
+
+// One traversal of each source tree for the group, then its leaves in tree order.
+void TreeChannel::evaluateGroup(const ChannelSources& c, int group, const LinksByReceiver& grouped, const Points& uavs,
+                                bool fading, std::uint64_t stepSeed, Scratch& s, LinkState& links) const {
+  const SourceRange range = c.tree.range(group);
+  bool any = false;
+  double leafSide = 0.0;
+  for (int p = range.begin; p < range.end; ++p) {
+    const auto j = static_cast<std::size_t>(c.members[static_cast<std::size_t>(c.tree.sourceAt(p))]);
+    any = any || grouped.start[j] != grouped.start[j + 1];
+    leafSide = std::max(leafSide, c.tree.cube(c.tree.leafAt(p)).side);
+  }
+  if (!any) return;
+  const Cube box = c.tree.cube(group);
+  groupInteractions(box, leafSide, c.tree, tree_, s.uavGroup);
+  if (jammers_.size() > kExactJammers) groupInteractions(box, leafSide, jammers_, jammerTree_, s.jamGroup);
+  for (int p = range.begin; p < range.end;) {
+    const int leaf = c.tree.leafAt(p);
+    evaluateLeaf(c, leaf, grouped, uavs, fading, stepSeed, s, links);
+    p = c.tree.range(leaf).end;
   }
 }
 
 void TreeChannel::prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) const {
   const Cube box = c.tree.cube(leaf);
-  interactions(box, c.tree, tree_, s.uav);
+  interactions(box, c.tree, tree_, s.uavGroup, s.uav);
   s.jam.clear();
   if (jammers_.size() <= kExactJammers) {
     if (jammers_.size() > 0) s.jam.near.push_back({0, static_cast<int>(jammers_.size())});
   } else {
-    interactions(box, jammers_, jammerTree_, s.jam);
+    interactions(box, jammers_, jammerTree_, s.jamGroup, s.jam);
   }
 }
 

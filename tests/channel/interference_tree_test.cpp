@@ -97,6 +97,7 @@ void expectTreeMatchesExact(const Swarm& s) {
     // Exact up to kExactJammers jammers, then a tree of their own.
     const double jamTolerance = s.jammers.rows() <= 64 ? 1e-12 : 2e-3;
     EXPECT_NEAR(tree.jamming[i], exact.jamming[i], jamTolerance * exact.jamming[i]);
+    // The far nodes of the receiver's leaf (its group pass gives the same sets, test above).
     interactions(t.cube(t.leafAt(t.positionOf(j))), t, TreeParams{}, lists);
     const double bound = farErrorBound(t, lists.far, s.uavs(j, 0), s.uavs(j, 1), s.uavs(j, 2), 4.0, 1.0);
     const double error = std::abs(tree.interferenceUav[i] - exact.interferenceUav[i]);
@@ -146,6 +147,55 @@ TEST(InterferenceTree, ListsCoverEverySourceOnce) {
       for (int p = t.range(node).begin; p < t.range(node).end; ++p) ++seen[static_cast<std::size_t>(p)];
     }
     for (int count : seen) ASSERT_EQ(count, 1);
+  }
+}
+
+TEST(InterferenceTree, GroupPassGivesEachLeafItsOwnLists) {
+  // The group traversal's lists are the leaf's traversal from the root: the
+  // same near runs in the same order, the same far set.
+  for (const Swarm& s : {clusteredSwarm(60, 0, 8), randomSwarm(1500, 0, 9)}) {
+    SourceTree t;
+    t.build(s.uavs.col(0).data(), s.uavs.col(1).data(), s.uavs.col(2).data(), s.power.data(), s.power.size(), 8);
+    for (int groupSize : {8, 32, 64, 256}) {
+      for (int nearCells : {0, 1, 2}) {
+        const TreeParams params{nearCells, 0.5, 8, groupSize};
+        Interactions direct;
+        Interactions fromGroup;
+        GroupInteractions group;
+        int deferred = 0;
+        int groupFar = 0;
+        for (int leaf : t.leaves()) {
+          // The group: the leaf's ancestor of at most groupSize sources (the leaf itself at worst).
+          int node = 0;
+          while (!t.isLeaf(node) && t.range(node).end - t.range(node).begin > groupSize) {
+            int child = t.firstChild(node);
+            while (t.range(child).end <= t.range(leaf).begin) ++child;
+            node = child;
+          }
+          double leafSide = 0.0;
+          for (int p = t.range(node).begin; p < t.range(node).end; ++p)
+            leafSide = std::max(leafSide, t.cube(t.leafAt(p)).side);
+          groupInteractions(t.cube(node), leafSide, t, params, group);
+          deferred += static_cast<int>(group.deferred.size());
+          groupFar += static_cast<int>(group.far.size());
+          interactions(t.cube(leaf), t, params, direct);
+          interactions(t.cube(leaf), t, params, group, fromGroup);
+          ASSERT_EQ(direct.near.size(), fromGroup.near.size());
+          for (std::size_t k = 0; k < direct.near.size(); ++k) {
+            EXPECT_EQ(direct.near[k].begin, fromGroup.near[k].begin);
+            EXPECT_EQ(direct.near[k].end, fromGroup.near[k].end);
+          }
+          std::vector<int> a = direct.far;
+          std::vector<int> b = fromGroup.far;
+          std::sort(a.begin(), a.end());
+          std::sort(b.begin(), b.end());
+          ASSERT_EQ(a, b) << "leaf " << leaf << " group size " << groupSize;
+        }
+        if (groupSize >= 32) {
+          EXPECT_GT(groupFar, 0);  // the group pass does take nodes
+        }
+      }
+    }
   }
 }
 

@@ -27,6 +27,9 @@ struct TreeParams {
   int nearCells = 2;
   double theta = 0.5;
   int leafSize = 8;
+  /// Receivers are traversed in groups: the largest nodes of at most this
+  /// many sources walk the source tree once for all their leaves.
+  int groupSize = 64;
 };
 
 /// A contiguous run of sources in the tree's (Morton) order.
@@ -120,6 +123,26 @@ struct Interactions {
 /// The interaction lists of receivers inside `receivers` (a leaf cube of the
 /// receivers' tree) with `sources`.
 void interactions(const Cube& receivers, const SourceTree& sources, const TreeParams& params, Interactions& out);
+
+/// One traversal for a group of receiver leaves (a node of the receivers'
+/// tree): `far` holds the nodes every leaf of the group accepts, `deferred`
+/// (in tree order) the nodes some leaf may decide otherwise; every ancestor
+/// of both is opened by every leaf. Conservative tests, so a leaf's lists from
+/// the group's (below) are the same sets as its traversal from the root.
+struct GroupInteractions {
+  std::vector<int> far;
+  std::vector<int> deferred;
+  std::vector<int> stack;
+};
+
+/// The group pass for receiver leaves inside `group` whose sides are at most `leafSide`.
+void groupInteractions(const Cube& group, double leafSide, const SourceTree& sources, const TreeParams& params,
+                       GroupInteractions& out);
+
+/// A leaf's lists from its group's: the group's far nodes, then the leaf's
+/// own traversal of the deferred nodes.
+void interactions(const Cube& receivers, const SourceTree& sources, const TreeParams& params,
+                  const GroupInteractions& group, Interactions& out);
 
 /// Bound on |far sum - exact far sum| at a receiver at (x, y, z) for unit
 /// fading: Sum over far nodes of Sum w (g(d_min) - g(d_max)) over the node's cube.

@@ -53,8 +53,10 @@ class TreeChannel {
     std::vector<Index> members;
     std::vector<double> x, y, z, power;
     SourceTree tree;
+    std::vector<int> groups;  // receiver groups (TreeParams::groupSize), tree order
   };
   struct Scratch {
+    GroupInteractions uavGroup, jamGroup;
     Interactions uav, jam;
     std::vector<double> draws, jamDraws;
   };
@@ -62,9 +64,12 @@ class TreeChannel {
 
   void gather(const Points& uavs, std::span<const double> power, std::span<const int> channel);
   void buildJammers(const Points& jammers, double jammerPower);
+  void evaluateGroup(const ChannelSources& c, int group, const LinksByReceiver& grouped, const Points& uavs,
+                     bool fading, std::uint64_t stepSeed, Scratch& s, LinkState& links) const;
   void evaluateLeaf(const ChannelSources& c, int leaf, const LinksByReceiver& grouped, const Points& uavs, bool fading,
                     std::uint64_t stepSeed, Scratch& s, LinkState& links) const;
   void prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) const;
+
   void sumReceiver(const ChannelSources& c, int position, bool fading, Rng& rng, Scratch& s, Receiver& r) const;
   void sumJamming(double rx, double ry, double rz, bool fading, Rng& rng, Scratch& s, Receiver& r) const;
   void completeLink(const ChannelSources& c, Index i, const Points& uavs, Index j, bool fading, Rng& rng,
