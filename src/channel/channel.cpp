@@ -3,8 +3,6 @@
 #include "swarmtrack/core/check.hpp"
 #include "swarmtrack/core/cpu_clones.hpp"
 
-#include <nanoflann.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -104,26 +102,99 @@ std::vector<int> spatialColours(const Points& uavs, std::span<const int> group, 
 
 namespace {
 
-// nanoflann adaptor over a subset of rows of a Points matrix.
-struct SubsetCloud {
-  const Points* points;
-  const std::vector<Index>* rows;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return rows->size(); }
-  [[nodiscard]] double kdtree_get_pt(std::size_t idx, std::size_t dim) const {
-    return (*points)((*rows)[idx], static_cast<Eigen::Index>(dim));
+// Below this many members a brute-force scan beats building a grid
+// (N = 100: the scan was ~10x faster than building and querying a KD-tree).
+constexpr std::size_t kTreeThreshold = 512;
+
+// A uniform grid over a channel's members (slots in cell order, counting
+// sort: slot order kept inside a cell), with at most ~2 cells per member.
+struct MemberGrid {
+  double lo[3] = {0.0, 0.0, 0.0};
+  double side = 1.0;
+  long cells[3] = {1, 1, 1};
+  std::vector<int> start;  // CSR: cell k holds slot[start[k], start[k + 1])
+  std::vector<int> slot;
+
+  [[nodiscard]] long cellOf(double v, int axis) const {
+    const double c = std::floor((v - lo[axis]) / side);
+    return std::clamp(static_cast<long>(c > 0.0 ? c : 0.0), 0L, cells[axis] - 1);
   }
-  template <class Box>
-  bool kdtree_get_bbox(Box& /*bb*/) const {
-    return false;
-  }
+  void build(const double* x, const double* y, const double* z, std::size_t count);
 };
 
-using SubsetTree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SubsetCloud>, SubsetCloud, 3, std::size_t>;
+void MemberGrid::build(const double* x, const double* y, const double* z, std::size_t count) {
+  const double* axis[3] = {x, y, z};
+  double extent[3];
+  for (int k = 0; k < 3; ++k) {
+    const auto [mn, mx] = std::minmax_element(axis[k], axis[k] + count);
+    lo[k] = *mn;
+    extent[k] = *mx - *mn;
+  }
+  // The smallest side (shrinking by 0.8 from the largest extent) with at most 2 count cells.
+  auto cellsAt = [&](double h) {
+    double total = 1.0;
+    for (double e : extent) total *= std::floor(e / h) + 1.0;
+    return total;
+  };
+  side = std::max({extent[0], extent[1], extent[2], 1e-9});
+  while (cellsAt(0.8 * side) <= 2.0 * static_cast<double>(count) && side > 1e-9) side *= 0.8;
+  for (int k = 0; k < 3; ++k) cells[k] = static_cast<long>(std::floor(extent[k] / side)) + 1;
+  const auto total = static_cast<std::size_t>(cells[0] * cells[1] * cells[2]);
+  start.assign(total + 1, 0);
+  std::vector<std::size_t> cellOfSlot(count);
+  for (std::size_t a = 0; a < count; ++a) {
+    cellOfSlot[a] =
+        static_cast<std::size_t>((cellOf(x[a], 0) * cells[1] + cellOf(y[a], 1)) * cells[2] + cellOf(z[a], 2));
+    ++start[cellOfSlot[a] + 1];
+  }
+  for (std::size_t k = 0; k < total; ++k) start[k + 1] += start[k];
+  slot.resize(count);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (std::size_t a = 0; a < count; ++a) slot[static_cast<std::size_t>(fill[cellOfSlot[a]]++)] = static_cast<int>(a);
+}
 
-// Below this many members a brute-force scan beats building a tree
-// (N = 100: the scan is ~10x faster than building and querying a KD-tree).
-constexpr std::size_t kTreeThreshold = 512;
+// The slot of a's nearest other member, the lowest slot on a tie: shells of
+// cells at Chebyshev distance s = 0, 1, ... around a's cell, until no point
+// outside the block of shells can be as near as the best (every such point is
+// at least the distance from a to the block's open faces away).
+std::size_t nearestInGrid(const MemberGrid& g, const double* x, const double* y, const double* z, std::size_t a) {
+  const double p[3] = {x[a], y[a], z[a]};
+  const long c[3] = {g.cellOf(p[0], 0), g.cellOf(p[1], 1), g.cellOf(p[2], 2)};
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t bestSlot = a;
+  auto visit = [&](long i, long j, long k) {
+    const auto cell = static_cast<std::size_t>((i * g.cells[1] + j) * g.cells[2] + k);
+    for (int q = g.start[cell]; q < g.start[cell + 1]; ++q) {
+      const auto b = static_cast<std::size_t>(g.slot[static_cast<std::size_t>(q)]);
+      if (b == a) continue;
+      const double dx = x[b] - p[0], dy = y[b] - p[1], dz = z[b] - p[2];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 < best || (d2 == best && b < bestSlot)) best = d2, bestSlot = b;
+    }
+  };
+  for (long s = 0;; ++s) {
+    for (long i = std::max(0L, c[0] - s); i <= std::min(g.cells[0] - 1, c[0] + s); ++i) {
+      for (long j = std::max(0L, c[1] - s); j <= std::min(g.cells[1] - 1, c[1] + s); ++j) {
+        if (std::abs(i - c[0]) < s && std::abs(j - c[1]) < s) {  // inside the earlier block: its two k faces only
+          if (c[2] - s >= 0) visit(i, j, c[2] - s);
+          if (c[2] + s < g.cells[2]) visit(i, j, c[2] + s);
+          continue;
+        }
+        for (long k = std::max(0L, c[2] - s); k <= std::min(g.cells[2] - 1, c[2] + s); ++k) visit(i, j, k);
+      }
+    }
+    double open = std::numeric_limits<double>::infinity();  // distance to the block's faces with cells beyond
+    bool whole = true;
+    for (int k = 0; k < 3; ++k) {
+      if (c[k] - s > 0) open = std::min(open, p[k] - (g.lo[k] + static_cast<double>(c[k] - s) * g.side)), whole = false;
+      if (c[k] + s < g.cells[k] - 1)
+        open = std::min(open, g.lo[k] + static_cast<double>(c[k] + s + 1) * g.side - p[k]), whole = false;
+    }
+    if (whole) return bestSlot;
+    const double margin = std::max(0.0, open * (1.0 - 1e-9) - 1e-9 * g.side);  // rounding of the cell indices
+    if (best < margin * margin) return bestSlot;
+  }
+}
 
 // For each slot a of the count points (x, y, z), the slot of its nearest other
 // point, the first minimum on ties (so the lower slot). Each pair is measured
@@ -198,32 +269,20 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
     for (std::size_t a = 0; a < count; ++a) receiver[static_cast<std::size_t>(members[a])] = members[nearest[a]];
     return;
   }
-  SubsetCloud cloud{&uavs, &members};
-  SubsetTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  tree.buildIndex();
-  // Each query reads the tree and writes only its own receiver: the same
+  std::vector<double> x(count), y(count), z(count);
+  for (std::size_t a = 0; a < count; ++a) {
+    x[a] = uavs(members[a], 0);
+    y[a] = uavs(members[a], 1);
+    z[a] = uavs(members[a], 2);
+  }
+  MemberGrid grid;
+  grid.build(x.data(), y.data(), z.data(), count);
+  // Each query reads the grid and writes only its own receiver: the same
   // receivers on any number of threads (test: FindReceivers.OneAndTwoThreads...).
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t slot = 0; slot < static_cast<std::ptrdiff_t>(count); ++slot) {
     const auto a = static_cast<std::size_t>(slot);
-    std::size_t found[3];
-    double distances[3];
-    const Index i = members[a];
-    const double query[3] = {uavs(i, 0), uavs(i, 1), uavs(i, 2)};
-    const std::size_t hits = tree.knnSearch(query, 3, found, distances);
-    // The query point itself is among the hits (distance 0); take the nearest
-    // other, lowest index on a tie so the choice does not depend on the tree.
-    Index bestIndex = kNoIndex;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t h = 0; h < hits; ++h) {
-      if (found[h] == a) continue;
-      const Index candidate = members[found[h]];
-      if (distances[h] < best || (distances[h] == best && candidate < bestIndex)) {
-        best = distances[h];
-        bestIndex = candidate;
-      }
-    }
-    receiver[static_cast<std::size_t>(i)] = bestIndex;
+    receiver[static_cast<std::size_t>(members[a])] = members[nearestInGrid(grid, x.data(), y.data(), z.data(), a)];
   }
 }
 

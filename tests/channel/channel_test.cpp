@@ -259,6 +259,49 @@ TEST(Channel, NearestReceiverScanBreaksTiesToTheLowerIndex) {
   }
 }
 
+TEST(Channel, NearestReceiverGridBreaksTiesToTheLowerIndex) {
+  // Above the scan's 512 members the receivers come from a grid searched in
+  // shells: on an integer lattice (exact ties, coincident points), a flat
+  // swarm (one z) and a spread one with far outliers, every UAV's receiver is
+  // the naive first minimum over its channel.
+  Rng rng(12);
+  for (int layout = 0; layout < 3; ++layout) {
+    const int n = 1500;
+    Points uavs(n, 3);
+    for (int i = 0; i < n; ++i) {
+      if (layout == 0) {
+        uavs.row(i) << std::floor(rng.uniform(0, 40)), std::floor(rng.uniform(0, 40)), std::floor(rng.uniform(0, 3));
+      } else if (layout == 1) {
+        uavs.row(i) << rng.uniform(0, 500), rng.uniform(0, 500), 40.0;
+      } else {
+        const double scale = i % 100 == 0 ? 5000.0 : 200.0;
+        uavs.row(i) << rng.uniform(0, scale), rng.uniform(0, scale), rng.uniform(30, 60);
+      }
+    }
+    for (int channels : {1, 2}) {
+      std::vector<int> channel(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) channel[static_cast<std::size_t>(i)] = i % channels;
+      std::vector<Index> receiver;
+      findReceivers(uavs, channel, receiver);
+      for (int i = 0; i < n; ++i) {
+        double best = std::numeric_limits<double>::infinity();
+        Index bestIndex = kNoIndex;
+        for (int j = 0; j < n; ++j) {
+          if (j == i || channel[static_cast<std::size_t>(j)] != channel[static_cast<std::size_t>(i)]) continue;
+          const Eigen::RowVector3d d = uavs.row(j) - uavs.row(i);
+          const double d2 = d(0) * d(0) + d(1) * d(1) + d(2) * d(2);
+          if (d2 < best) {
+            best = d2;
+            bestIndex = j;
+          }
+        }
+        ASSERT_EQ(receiver[static_cast<std::size_t>(i)], bestIndex)
+            << "layout " << layout << ", channels " << channels << ", UAV " << i;
+      }
+    }
+  }
+}
+
 TEST(MeanField, ExactGainsOnTheFourUavExample) {
   const FourUavs w;
   std::vector<Index> receiver;

@@ -69,7 +69,8 @@ std::vector<int> spatialColours(const Points& uavs, std::span<const int> group, 
 /// per_subswarm, min(K, M) when k_channels.
 int channelCount(const ChannelParams& params, int subswarms);
 
-/// The nearest UAV on the same channel for every UAV (KD-tree per channel).
+/// The nearest UAV on the same channel for every UAV, the lower index on a tie
+/// (an all-pairs scan below 512 members, a uniform grid searched in shells above).
 void findReceivers(const Points& uavs, std::span<const int> channel, std::vector<Index>& receiver);
 
 /// Evaluates every link. Keeps its buffers between calls: no allocation once
