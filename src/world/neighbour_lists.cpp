@@ -114,7 +114,6 @@ void NeighbourLists::buildWith(const Points& points, double radius, bool useCell
   dy_.clear();
   dz_.clear();
   d2_.clear();
-  const double r2 = radius * radius;
   if (useCells) {
     // Cells of 2 r: a query spans at most 8 of them, not 27 (the lists are
     // sorted by index, so they do not depend on the cells).
@@ -135,6 +134,13 @@ void NeighbourLists::buildWith(const Points& points, double radius, bool useCell
     }
     return;
   }
+  buildByScan(points, radius);
+}
+
+// Each pair once (j > i), then both entries (below kScanLimit points).
+void NeighbourLists::buildByScan(const Points& points, double radius) {
+  const auto n = static_cast<std::size_t>(points.rows());
+  const double r2 = radius * radius;
   const double* x = points.col(0).data();
   const double* y = points.col(1).data();
   const double* z = points.col(2).data();

@@ -50,6 +50,7 @@ class NeighbourLists {
  private:
   void append(Index j, double dx, double dy, double dz, double d2);
   void buildFromCellsInBlocks(std::size_t n, double radius);
+  void buildByScan(const Points& points, double radius);
 
   double radius_ = 0.0;
   std::vector<std::uint32_t> start_;  ///< point i's neighbours are entries [start[i], start[i+1])
