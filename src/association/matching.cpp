@@ -129,6 +129,22 @@ Eigen::MatrixXd matchingCost(const Points& uavs, const std::vector<int>& subswar
 
 bool useNearest(const config::AssociationConfig& config) { return config.match == config::MatchRule::kNearest; }
 
+// The sub-swarms' (centroids') targets, matched afresh: sparse above the dense limit, else on the full cost.
+std::vector<int> matchFromScratch(const Association& a, const Points& uavs, const Points& targets, bool nearest) {
+  const auto groups = static_cast<int>(targets.rows());
+  if (!nearest && groups > kDenseMatchLimit) return sparseMatching(a.centroids, targets);
+  const Eigen::MatrixXd cost = matchingCost(uavs, a.subswarm, groups, targets);
+  return (nearest ? nearestColumns(cost) : hungarian(cost)).columnOfRow;
+}
+
+// Each UAV's target from its sub-swarm's.
+void assignUavs(Association& a) {
+  a.targetOfUav.resize(a.subswarm.size());
+  for (std::size_t i = 0; i < a.subswarm.size(); ++i) {
+    a.targetOfUav[i] = a.targetOfSubswarm[static_cast<std::size_t>(a.subswarm[i])];
+  }
+}
+
 }  // namespace
 
 Association associate(const Clusterer& clusterer, const config::AssociationConfig& config, const Points& uavs,
@@ -140,16 +156,8 @@ Association associate(const Clusterer& clusterer, const config::AssociationConfi
   Association result;
   result.subswarm = std::move(clustering.labels);
   result.centroids = centroidsOf(uavs, result.subswarm, groups);
-  if (!nearest && groups > kDenseMatchLimit) {
-    result.targetOfSubswarm = sparseMatching(result.centroids, targets);
-  } else {
-    const Eigen::MatrixXd cost = matchingCost(uavs, result.subswarm, groups, targets);
-    result.targetOfSubswarm = (nearest ? nearestColumns(cost) : hungarian(cost)).columnOfRow;
-  }
-  result.targetOfUav.resize(result.subswarm.size());
-  for (std::size_t i = 0; i < result.subswarm.size(); ++i) {
-    result.targetOfUav[i] = result.targetOfSubswarm[static_cast<std::size_t>(result.subswarm[i])];
-  }
+  result.targetOfSubswarm = matchFromScratch(result, uavs, targets, nearest);
+  assignUavs(result);
   return result;
 }
 
@@ -215,16 +223,10 @@ Association refreshAssociation(const Association& current, const Clusterer& clus
   if (!nearest && groups > kDenseMatchLimit && distinct) {
     result.targetOfSubswarm = current.targetOfSubswarm;  // few swaps: few sub-swarms change target
     sparseImprove(result.centroids, targets, result.targetOfSubswarm);
-  } else if (!nearest && groups > kDenseMatchLimit) {
-    result.targetOfSubswarm = sparseMatching(result.centroids, targets);
   } else {
-    const Eigen::MatrixXd cost = matchingCost(uavs, result.subswarm, groups, targets);
-    result.targetOfSubswarm = (nearest ? nearestColumns(cost) : hungarian(cost)).columnOfRow;
+    result.targetOfSubswarm = matchFromScratch(result, uavs, targets, nearest);
   }
-  result.targetOfUav.resize(result.subswarm.size());
-  for (std::size_t i = 0; i < result.subswarm.size(); ++i) {
-    result.targetOfUav[i] = result.targetOfSubswarm[static_cast<std::size_t>(result.subswarm[i])];
-  }
+  assignUavs(result);
   return result;
 }
 

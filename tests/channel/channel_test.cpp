@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 using namespace swarmtrack;
@@ -226,6 +227,30 @@ TEST(Channel, NearestReceiverMatchesBruteForceOnLargeSwarm) {
   }
 }
 
+// Every UAV's receiver (UAV i on channel i % channels) is the naive first
+// minimum of the squared distance over its channel: the lower index on a tie.
+void expectNaiveNearestReceivers(const Points& uavs, int channels, const std::string& what) {
+  const auto n = static_cast<int>(uavs.rows());
+  std::vector<int> channel(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) channel[static_cast<std::size_t>(i)] = i % channels;
+  std::vector<Index> receiver;
+  findReceivers(uavs, channel, receiver);
+  for (int i = 0; i < n; ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    Index bestIndex = kNoIndex;
+    for (int j = 0; j < n; ++j) {
+      if (j == i || channel[static_cast<std::size_t>(j)] != channel[static_cast<std::size_t>(i)]) continue;
+      const Eigen::RowVector3d d = uavs.row(j) - uavs.row(i);
+      const double d2 = d(0) * d(0) + d(1) * d(1) + d(2) * d(2);
+      if (d2 < best) {
+        best = d2;
+        bestIndex = j;
+      }
+    }
+    ASSERT_EQ(receiver[static_cast<std::size_t>(i)], bestIndex) << what << ", channels " << channels << ", UAV " << i;
+  }
+}
+
 TEST(Channel, NearestReceiverScanBreaksTiesToTheLowerIndex) {
   // Points on an integer lattice (exact squared distances, many ties), in a
   // shuffled order, for every remainder of the scan's 8 lanes; one channel and
@@ -236,26 +261,7 @@ TEST(Channel, NearestReceiverScanBreaksTiesToTheLowerIndex) {
     for (int i = 0; i < n; ++i) {
       uavs.row(i) << std::floor(rng.uniform(0, 4)), std::floor(rng.uniform(0, 4)), std::floor(rng.uniform(0, 2));
     }
-    for (int channels : {1, 2}) {
-      std::vector<int> channel(static_cast<std::size_t>(n));
-      for (int i = 0; i < n; ++i) channel[static_cast<std::size_t>(i)] = i % channels;
-      std::vector<Index> receiver;
-      findReceivers(uavs, channel, receiver);
-      for (int i = 0; i < n; ++i) {
-        double best = std::numeric_limits<double>::infinity();
-        Index bestIndex = kNoIndex;
-        for (int j = 0; j < n; ++j) {
-          if (j == i || channel[static_cast<std::size_t>(j)] != channel[static_cast<std::size_t>(i)]) continue;
-          const double d = (uavs.row(i) - uavs.row(j)).squaredNorm();
-          if (d < best) {
-            best = d;
-            bestIndex = j;
-          }
-        }
-        ASSERT_EQ(receiver[static_cast<std::size_t>(i)], bestIndex)
-            << "n " << n << ", channels " << channels << ", UAV " << i;
-      }
-    }
+    for (int channels : {1, 2}) expectNaiveNearestReceivers(uavs, channels, "n " + std::to_string(n));
   }
 }
 
@@ -278,27 +284,7 @@ TEST(Channel, NearestReceiverGridBreaksTiesToTheLowerIndex) {
         uavs.row(i) << rng.uniform(0, scale), rng.uniform(0, scale), rng.uniform(30, 60);
       }
     }
-    for (int channels : {1, 2}) {
-      std::vector<int> channel(static_cast<std::size_t>(n));
-      for (int i = 0; i < n; ++i) channel[static_cast<std::size_t>(i)] = i % channels;
-      std::vector<Index> receiver;
-      findReceivers(uavs, channel, receiver);
-      for (int i = 0; i < n; ++i) {
-        double best = std::numeric_limits<double>::infinity();
-        Index bestIndex = kNoIndex;
-        for (int j = 0; j < n; ++j) {
-          if (j == i || channel[static_cast<std::size_t>(j)] != channel[static_cast<std::size_t>(i)]) continue;
-          const Eigen::RowVector3d d = uavs.row(j) - uavs.row(i);
-          const double d2 = d(0) * d(0) + d(1) * d(1) + d(2) * d(2);
-          if (d2 < best) {
-            best = d2;
-            bestIndex = j;
-          }
-        }
-        ASSERT_EQ(receiver[static_cast<std::size_t>(i)], bestIndex)
-            << "layout " << layout << ", channels " << channels << ", UAV " << i;
-      }
-    }
+    for (int channels : {1, 2}) expectNaiveNearestReceivers(uavs, channels, "layout " + std::to_string(layout));
   }
 }
 
