@@ -162,7 +162,6 @@ TEST(InterferenceTree, GroupPassGivesEachLeafItsOwnLists) {
         Interactions direct;
         Interactions fromGroup;
         GroupInteractions group;
-        int deferred = 0;
         int groupFar = 0;
         for (int leaf : t.leaves()) {
           // The group: the leaf's ancestor of at most groupSize sources (the leaf itself at worst).
@@ -176,7 +175,6 @@ TEST(InterferenceTree, GroupPassGivesEachLeafItsOwnLists) {
           for (int p = t.range(node).begin; p < t.range(node).end; ++p)
             leafSide = std::max(leafSide, t.cube(t.leafAt(p)).side);
           groupInteractions(t.cube(node), leafSide, t, params, group);
-          deferred += static_cast<int>(group.deferred.size());
           groupFar += static_cast<int>(group.far.size());
           interactions(t.cube(leaf), t, params, direct);
           interactions(t.cube(leaf), t, params, group, fromGroup);
