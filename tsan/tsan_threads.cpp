@@ -4,7 +4,8 @@
 //   1. the sweep's worker threads (`sweep --threads 2`: runLocally's OpenMP
 //      loop over SweepExecutor::execute), paper.yaml, 4 runs of 120 steps;
 //   2. the interference tree's OpenMP step (channel.interference: tree),
-//      large-1e4.yaml for 3 steps with 2 OpenMP threads.
+//      large-1e4.yaml for 12 steps with 2 OpenMP threads (the association trigger,
+//      checked every 10th step from 5000 UAVs on, runs at step 10).
 // Exit 0 when both finish; a race is TSan's report (exit 66 with
 // TSAN_OPTIONS=exitcode=66, scripts/tsan.sh).
 #include "swarmtrack/core/config/archive.hpp"
@@ -42,13 +43,13 @@ int sweepOnTwoThreads(const std::filesystem::path& out) {
 
 int treeStepOnTwoThreads() {
   omp_set_num_threads(2);
-  const Engine engine(Scenario(scenario("large-1e4.yaml", {"time.max_steps=3", "channel.interference=tree"})));
+  const Engine engine(Scenario(scenario("large-1e4.yaml", {"time.max_steps=12", "channel.interference=tree"})));
   RunOptions options;
   options.recordTrajectories = false;
   const RunResult result = engine.run(options);
   std::printf("tree channel: %d UAVs, %d steps on %d OpenMP threads\n", engine.scenario().config.world.uavs,
               result.summary.steps, omp_get_max_threads());
-  return result.summary.steps == 3 ? 0 : 1;
+  return result.summary.steps == 12 ? 0 : 1;
 }
 
 }  // namespace
