@@ -32,7 +32,7 @@ time:
   slot_duration: 10
   subslots: 100
   slots: 15
-  max_steps: 12000      # the scaled ring is sqrt(groups / 5) times farther
+  max_steps: 20000      # the scaled ring is sqrt(groups / 5) times farther (seed 1 completes at 16 282)
 channel:
   fading: nakagami
   nakagami_m: 2
