@@ -47,7 +47,7 @@ void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
   constexpr std::size_t kBlocks = 16;
   blocks_.resize(kBlocks);
   listAt_.resize(n);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (n >= kBlockLimit)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(kBlocks); ++b) {
     const auto block = static_cast<std::size_t>(b);
     std::vector<Found>& out = blocks_[block];
@@ -67,7 +67,7 @@ void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
   const std::size_t entries = start_[n];
   index_.resize(entries), dx_.resize(entries), dy_.resize(entries), dz_.resize(entries), d2_.resize(entries);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kBlockLimit)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(kBlocks); ++b) {
     const auto block = static_cast<std::size_t>(b);
     const std::vector<Found>& found = blocks_[block];
@@ -118,20 +118,7 @@ void NeighbourLists::buildWith(const Points& points, double radius, bool useCell
     // Cells of 2 r: a query spans at most 8 of them, not 27 (the lists are
     // sorted by index, so they do not depend on the cells).
     cells_.build(points, 2.0 * radius);  // validates the points
-    if (points.rows() >= kBlockLimit) {
-      buildFromCellsInBlocks(n, radius);
-      return;
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto self = static_cast<Index>(i);
-      found_.clear();
-      cells_.forEachNeighbour(self, radius, [&](Index j, double dx, double dy, double dz, double d2) {
-        found_.push_back({j, dx, dy, dz, d2});
-      });
-      std::sort(found_.begin(), found_.end(), [](const Found& a, const Found& b) { return a.j < b.j; });
-      for (const Found& f : found_) append(f.j, f.dx, f.dy, f.dz, f.d2);
-      start_[i + 1] = static_cast<std::uint32_t>(index_.size());
-    }
+    buildFromCellsInBlocks(n, radius);
     return;
   }
   buildByScan(points, radius);

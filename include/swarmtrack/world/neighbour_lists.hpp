@@ -17,8 +17,9 @@ class NeighbourLists {
  public:
   /// Below this many points the lists come from the all-pairs scan.
   static constexpr Index kScanLimit = 256;
-  /// From this many points the cell list's queries run in fixed blocks of
-  /// points (OpenMP over blocks), joined in block order: the same lists.
+  /// The cell list's queries run in fixed blocks of points, joined in block
+  /// order (the same lists); from this many points the blocks run on the
+  /// OpenMP threads.
   static constexpr Index kBlockLimit = 4096;
 
   /// Lists, for every point i of `points` (N x 3, finite), the points j != i
@@ -63,7 +64,6 @@ class NeighbourLists {
     Index j;
     double dx, dy, dz, d2;
   };
-  std::vector<Found> found_;                ///< cell list: one point's neighbours before sorting
   std::vector<std::vector<Found>> blocks_;  ///< cell list in blocks: each block's lists
   std::vector<std::uint32_t> listAt_;       ///< cell list in blocks: where point i's list starts in its block
   CellList cells_;
