@@ -156,7 +156,37 @@ if(SWARMTRACK_TSAN)
 endif()
 
 # The vector-maths kernels only: fast-math is what makes glibc declare its SIMD log.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/vector_math.cpp ${PROJECT_SOURCE_DIR}/src/channel/gain_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-ffp-contract=fast")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/vector_math.cpp ${PROJECT_SOURCE_DIR}/src/channel/gain_kernel.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS "-ffast-math;-ffp-contract=fast")
+
+# Precompiled headers (docs/model.md §14): the standard and Eigen headers that
+# nearly every file includes are parsed once per target, not once per file;
+# the tests add GoogleTest, the drivers nlohmann-json, the CLI CLI11. The
+# fast-math kernels above (other flags) compile without them. Not in the fuzz
+# tree, whose input-path files have flags of their own.
+option(SWARMTRACK_PCH "Precompile the headers most files include" ON)
+if(SWARMTRACK_PCH AND NOT SWARMTRACK_FUZZ)
+  set(SWARMTRACK_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <fstream> <functional> <limits> <memory>
+      <sstream> <string> <vector> <Eigen/Core>)
+  target_precompile_headers(swarmtrack_lib PRIVATE ${SWARMTRACK_PCH_HEADERS})
+  # With the standard headers from a PCH, GCC 12 reports warnings inside
+  # libstdc++'s char_traits::copy (inlined std::string code, the family of the
+  # -Wrestrict false positives above) in files that are clean without it:
+  # -Wstringop-overflow in many, -Warray-bounds in the files below, which
+  # compile without the PCH (a file that reports it joins this list).
+  target_compile_options(swarmtrack_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow>)
+  set(SWARMTRACK_PCH_SKIPPED src/core/archive.cpp src/engine/sweep.cpp experiments/fig6_9_solve.cpp
+      experiments/process.cpp experiments/report.cpp tests/e2e/sweep_backends_test.cpp tests/world/geojson_test.cpp)
+  list(TRANSFORM SWARMTRACK_PCH_SKIPPED PREPEND ${PROJECT_SOURCE_DIR}/)
+  set_source_files_properties(${SWARMTRACK_PCH_SKIPPED} DIRECTORY ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests
+                              PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  target_precompile_headers(swarmtrack_experiments PRIVATE ${SWARMTRACK_PCH_HEADERS} <nlohmann/json.hpp>)
+  target_precompile_headers(swarmtrack PRIVATE ${SWARMTRACK_PCH_HEADERS} <CLI/CLI.hpp>)
+  if(SWARMTRACK_BUILD_TESTS)
+    foreach(target ${SWARMTRACK_TEST_TARGETS})
+      target_precompile_headers(${target} PRIVATE ${SWARMTRACK_PCH_HEADERS} <gtest/gtest.h>)
+    endforeach()
+  endif()
+endif()
 
 # The browser viewer of `swarmtrack view` (viewer/, docs/viewer.md): `npm ci`
 # into the build tree (node_modules never sits in the source tree), then

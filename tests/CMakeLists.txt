@@ -9,6 +9,7 @@ foreach(dir ${SWARMTRACK_TEST_DIRS})
     file(GLOB test_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(test_sources)
       add_executable(test_${module} ${test_sources})
+      list(APPEND SWARMTRACK_TEST_TARGETS test_${module})
       target_link_libraries(test_${module} PRIVATE swarmtrack_lib GTest::gtest GTest::gtest_main swarmtrack_warnings)
       target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
       target_compile_definitions(test_${module} PRIVATE
@@ -21,6 +22,8 @@ foreach(dir ${SWARMTRACK_TEST_DIRS})
     endif()
   endif()
 endforeach()
+
+set(SWARMTRACK_TEST_TARGETS ${SWARMTRACK_TEST_TARGETS} PARENT_SCOPE)
 
 # The CLI's error mapping is tested on its own (tests/e2e/guard_test.cpp): no
 # honest command line makes swarmtrack fail one of its own checks.
