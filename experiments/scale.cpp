@@ -220,8 +220,9 @@ void measureAccuracy(const Options& options, Result& result) {
     const Geometry g = geometryFor(options, n);
     const ChannelParams base = ChannelParams::fromConfig(scenarioFor(options, n, 1).channel);
     const Reference ref = reference(options, g, base);
-    for (const double theta : {0.25, 0.5, 1.0}) result.accuracy.push_back(measure(options, g, ref, base, theta, 2));
-    for (const int near : {1, 3}) result.accuracy.push_back(measure(options, g, ref, base, 0.5, near));
+    // The default (theta 1, near_cells 2) and a setting on either side of each.
+    for (const double theta : {0.5, 1.0, 1.5}) result.accuracy.push_back(measure(options, g, ref, base, theta, 2));
+    for (const int near : {1, 3}) result.accuracy.push_back(measure(options, g, ref, base, 1.0, near));
     std::cout << "scale: accuracy at N = " << n << " done (" << ref.links.size() << " links)" << std::endl;
   }
 }

@@ -59,7 +59,8 @@ Checks judge(const Result& r) {
   checks.push_back({"growth exponent <= 1.15 over 10^4..10^6",
                     exponent == 0.0 ? "not measured" : (exponent <= 1.15 ? "met" : "not met"), exponentText(r)});
   for (const Accuracy& a : r.accuracy) {
-    if (a.theta != 0.5 || a.nearCells != 2) continue;  // the defaults
+    const config::ChannelConfig defaults;
+    if (a.theta != defaults.theta || a.nearCells != defaults.near_cells) continue;
     const bool holds = a.relMedian <= 1e-3 && a.relP99 <= 1e-2 && std::abs(a.outageTree - a.outageExact) <= 0.005;
     checks.push_back({"default accuracy at N = " + std::to_string(a.uavs) +
                           ": median rel. error of I^U <= 1e-3, p99 <= 1e-2, outage within 0.005",

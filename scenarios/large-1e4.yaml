@@ -39,7 +39,7 @@ channel:
   plan: shared
   interference: auto
   near_cells: 2
-  theta: 0.5
+  theta: 1.0
   far_fading: moment_matched
 association:
   clusterer: ceta

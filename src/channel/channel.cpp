@@ -114,6 +114,7 @@ struct MemberGrid {
   long cells[3] = {1, 1, 1};
   std::vector<int> start;  // CSR: cell k holds slot[start[k], start[k + 1])
   std::vector<int> slot;
+  std::vector<double> px, py, pz;  // the points in the grid's order (cell by cell)
 
   [[nodiscard]] long cellOf(double v, int axis) const {
     const double c = std::floor((v - lo[axis]) / side);
@@ -151,24 +152,32 @@ void MemberGrid::build(const double* x, const double* y, const double* z, std::s
   slot.resize(count);
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (std::size_t a = 0; a < count; ++a) slot[static_cast<std::size_t>(fill[cellOfSlot[a]]++)] = static_cast<int>(a);
+  px.resize(count), py.resize(count), pz.resize(count);
+  for (std::size_t q = 0; q < count; ++q) {
+    const auto a = static_cast<std::size_t>(slot[q]);
+    px[q] = x[a], py[q] = y[a], pz[q] = z[a];
+  }
 }
 
 // The slot of a's nearest other member, the lowest slot on a tie: shells of
 // cells at Chebyshev distance s = 0, 1, ... around a's cell, until no point
 // outside the block of shells can be as near as the best (every such point is
 // at least the distance from a to the block's open faces away).
-std::size_t nearestInGrid(const MemberGrid& g, const double* x, const double* y, const double* z, std::size_t a) {
-  const double p[3] = {x[a], y[a], z[a]};
+// The point is the grid's entry `own` (queries run in grid order: neighbouring
+// cells stay in cache); the answer does not depend on that order.
+std::size_t nearestInGrid(const MemberGrid& g, std::size_t own) {
+  const auto a = static_cast<std::size_t>(g.slot[own]);
+  const double p[3] = {g.px[own], g.py[own], g.pz[own]};
   const long c[3] = {g.cellOf(p[0], 0), g.cellOf(p[1], 1), g.cellOf(p[2], 2)};
   double best = std::numeric_limits<double>::infinity();
   std::size_t bestSlot = a;
   auto visit = [&](long i, long j, long k) {
     const auto cell = static_cast<std::size_t>((i * g.cells[1] + j) * g.cells[2] + k);
-    for (int q = g.start[cell]; q < g.start[cell + 1]; ++q) {
-      const auto b = static_cast<std::size_t>(g.slot[static_cast<std::size_t>(q)]);
-      if (b == a) continue;
-      const double dx = x[b] - p[0], dy = y[b] - p[1], dz = z[b] - p[2];
+    for (auto q = static_cast<std::size_t>(g.start[cell]); q < static_cast<std::size_t>(g.start[cell + 1]); ++q) {
+      if (q == own) continue;
+      const double dx = g.px[q] - p[0], dy = g.py[q] - p[1], dz = g.pz[q] - p[2];
       const double d2 = dx * dx + dy * dy + dz * dz;
+      const auto b = static_cast<std::size_t>(g.slot[q]);
       if (d2 < best || (d2 == best && b < bestSlot)) best = d2, bestSlot = b;
     }
   };
@@ -280,9 +289,10 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
   // Each query reads the grid and writes only its own receiver: the same
   // receivers on any number of threads (test: FindReceivers.OneAndTwoThreads...).
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t slot = 0; slot < static_cast<std::ptrdiff_t>(count); ++slot) {
-    const auto a = static_cast<std::size_t>(slot);
-    receiver[static_cast<std::size_t>(members[a])] = members[nearestInGrid(grid, x.data(), y.data(), z.data(), a)];
+  for (std::ptrdiff_t q = 0; q < static_cast<std::ptrdiff_t>(count); ++q) {
+    const auto own = static_cast<std::size_t>(q);
+    const auto a = static_cast<std::size_t>(grid.slot[own]);
+    receiver[static_cast<std::size_t>(members[a])] = members[nearestInGrid(grid, own)];
   }
 }
 

@@ -65,4 +65,59 @@ SWARMTRACK_CPU_CLONES double sumReceivedPower(const double* x, const double* y, 
   return total;
 }
 
+namespace {
+
+// One far node's two terms; `gain` maps the clamped r^2 to g. Inlined into
+// one loop per exponent, so alpha = 4 never evaluates pow (a vector select
+// would compute both sides).
+template <typename Gain>
+inline void sumFarTermsWith(const FarNodeColumns& n, double rx, double ry, double rz, double alpha, double dRef,
+                            Gain gain, double& s1, double& s2) {
+  const double dRef2 = dRef * dRef;
+  const double* cx = n.x;
+  const double* cy = n.y;
+  const double* cz = n.z;
+  const double* w = n.w;
+  const double* w2 = n.w2;
+  const double* mxx = n.moment[0];
+  const double* mxy = n.moment[1];
+  const double* mxz = n.moment[2];
+  const double* myy = n.moment[3];
+  const double* myz = n.moment[4];
+  const double* mzz = n.moment[5];
+  const double* trace = n.trace;
+  double a = 0.0;
+  double b = 0.0;
+#pragma omp simd reduction(+ : a, b)
+  for (std::size_t k = 0; k < n.count; ++k) {
+    const double dx = cx[k] - rx;
+    const double dy = cy[k] - ry;
+    const double dz = cz[k] - rz;
+    const double r2 = std::fmax(dx * dx + dy * dy + dz * dz, dRef2);
+    const double inv = 1.0 / r2;
+    const double g = gain(r2, inv);
+    const double quad = mxx[k] * dx * dx + myy[k] * dy * dy + mzz[k] * dz * dz +
+                        2.0 * (mxy[k] * dx * dy + mxz[k] * dx * dz + myz[k] * dy * dz);
+    a += w[k] * g + 0.5 * alpha * g * inv * ((alpha + 2.0) * quad * inv - trace[k]);
+    b += w2[k] * g * g;
+  }
+  s1 = a;
+  s2 = b;
+}
+
+}  // namespace
+
+SWARMTRACK_CPU_CLONES void sumFarTerms(const FarNodeColumns& nodes, double receiverX, double receiverY,
+                                       double receiverZ, double alpha, double dRef, double& s1, double& s2) {
+  if (alpha == 4.0) {
+    sumFarTermsWith(
+        nodes, receiverX, receiverY, receiverZ, alpha, dRef, [](double, double inv) { return inv * inv; }, s1, s2);
+    return;
+  }
+  const double halfAlpha = -0.5 * alpha;
+  sumFarTermsWith(
+      nodes, receiverX, receiverY, receiverZ, alpha, dRef,
+      [halfAlpha](double r2, double) { return std::pow(r2, halfAlpha); }, s1, s2);
+}
+
 }  // namespace swarmtrack

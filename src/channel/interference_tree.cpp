@@ -67,6 +67,9 @@ void SourceTree::sortByMorton(const double* x, const double* y, const double* z,
   const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   side_ = std::max(extent * (1.0 + 1e-9), 1e-9);
   originX_ = lo[0], originY_ = lo[1], originZ_ = lo[2];
+  for (std::size_t level = 0; level < levelSide_.size(); ++level) {
+    levelSide_[level] = side_ / static_cast<double>(std::uint64_t{1} << level);
+  }
   const double scale = static_cast<double>(kCells) / side_;
   code_.resize(count);
   order_.resize(count);
@@ -194,11 +197,6 @@ void SourceTree::secondMoments() {
   }
 }
 
-Cube SourceTree::cube(int node) const {
-  const auto q = static_cast<std::size_t>(node);
-  return {lowX_[q], lowY_[q], lowZ_[q], side_ / static_cast<double>(std::uint64_t{1} << level_[q])};
-}
-
 namespace {
 
 // The leaf's traversal from the nodes on out.stack (popped first to last):
@@ -301,6 +299,30 @@ void groupInteractions(const Cube& group, double leafSide, const SourceTree& sou
     }
     for (int k = sources.childCount(node); k-- > 0;) out.stack.push_back(sources.firstChild(node) + k);
   }
+}
+
+void FarNodeBuffer::gather(const SourceTree& tree, std::span<const int> nodes, std::size_t keep) {
+  const std::size_t total = std::min(keep, size()) + nodes.size();
+  for (auto& column : columns_) column.resize(total);
+  std::size_t k = total - nodes.size();
+  for (const int node : nodes) {
+    const double* m = tree.moment(node);
+    columns_[0][k] = tree.centroidX(node), columns_[1][k] = tree.centroidY(node), columns_[2][k] = tree.centroidZ(node);
+    columns_[3][k] = tree.sumW(node), columns_[4][k] = tree.sumW2(node);
+    for (std::size_t a = 0; a < 6; ++a) columns_[5 + a][k] = m[a];
+    columns_[11][k] = m[0] + m[3] + m[5];
+    ++k;
+  }
+}
+
+FarNodeColumns FarNodeBuffer::columns() const {
+  FarNodeColumns c;
+  c.x = columns_[0].data(), c.y = columns_[1].data(), c.z = columns_[2].data();
+  c.w = columns_[3].data(), c.w2 = columns_[4].data();
+  for (std::size_t a = 0; a < 6; ++a) c.moment[a] = columns_[5 + a].data();
+  c.trace = columns_[11].data();
+  c.count = size();
+  return c;
 }
 
 double farErrorBound(const SourceTree& sources, std::span<const int> far, double x, double y, double z, double alpha,

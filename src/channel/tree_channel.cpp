@@ -21,30 +21,12 @@ struct TreeChannel::Receiver {
 
 namespace {
 
-// Sum of the far nodes' terms (farTerm: monopole and quadrupole) and
-// Sum W2 g^2, the second moment's geometric factor. Fixed order: the same
-// numbers whatever the thread count. farTerm's sum with one clamp and one
-// division per node (alpha = 4; else one pow): this is the per-receiver loop.
-void farMoments(const SourceTree& tree, const std::vector<int>& far, double rx, double ry, double rz, double alpha,
-                double dRef, double& s1, double& s2) {
-  const double dRef2 = dRef * dRef;
-  const bool four = alpha == 4.0;
-  double a = 0.0;
-  double b = 0.0;
-  for (int node : far) {
-    const double dx = tree.centroidX(node) - rx, dy = tree.centroidY(node) - ry, dz = tree.centroidZ(node) - rz;
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    const double r2 = d2 > dRef2 ? d2 : dRef2;
-    const double inv = 1.0 / r2;
-    const double g = four ? inv * inv : std::pow(r2, -0.5 * alpha);
-    const double* m = tree.moment(node);
-    const double quad =
-        m[0] * dx * dx + m[3] * dy * dy + m[5] * dz * dz + 2.0 * (m[1] * dx * dy + m[2] * dx * dz + m[4] * dy * dz);
-    a += tree.sumW(node) * g + 0.5 * alpha * g * inv * ((alpha + 2.0) * quad * inv - (m[0] + m[3] + m[5]));
-    b += tree.sumW2(node) * g * g;
-  }
-  s1 = std::max(a, 0.0);
-  s2 = b;
+// Sum of the far nodes' terms (monopole and quadrupole) and Sum w^2 g^2,
+// the second moment's geometric factor; the first clamped at 0.
+void farMoments(const FarNodeBuffer& far, double rx, double ry, double rz, double alpha, double dRef, double& s1,
+                double& s2) {
+  sumFarTerms(far.columns(), rx, ry, rz, alpha, dRef, s1, s2);
+  s1 = std::max(s1, 0.0);
 }
 
 // The largest nodes of at most groupSize sources (or leaves), in tree order.
@@ -100,6 +82,13 @@ double fadedFar(double s1, double s2, bool fading, const ChannelParams& p, Rng& 
   if (!fading || !p.momentMatched || !(s1 > 0.0) || !(s2 > 0.0)) return mean;
   const double second = p.nakagamiOmega * p.nakagamiOmega * s2;
   return GammaSampler(p.nakagamiM * mean * mean / second, second / (p.nakagamiM * mean))(rng);
+}
+
+// The leaf's far list starts with its group's (gathered once per group): only the rest is gathered.
+void gatherLeafFar(const SourceTree& tree, const GroupInteractions& group, const Interactions& leaf,
+                   FarNodeBuffer& far) {
+  const std::size_t shared = group.far.size();
+  far.gather(tree, std::span<const int>(leaf.far).subspan(shared), shared);
 }
 
 // Where tree position `position` sits in the ranges' draw layout, or -1.
@@ -191,7 +180,11 @@ void TreeChannel::evaluateGroup(const ChannelSources& c, int group, const LinksB
   if (!any) return;
   const Cube box = c.tree.cube(group);
   groupInteractions(box, leafSide, c.tree, tree_, s.uavGroup);
-  if (jammers_.size() > kExactJammers) groupInteractions(box, leafSide, jammers_, jammerTree_, s.jamGroup);
+  s.uavFar.gather(c.tree, s.uavGroup.far, 0);
+  if (jammers_.size() > kExactJammers) {
+    groupInteractions(box, leafSide, jammers_, jammerTree_, s.jamGroup);
+    s.jamFar.gather(jammers_, s.jamGroup.far, 0);
+  }
   for (int p = range.begin; p < range.end;) {
     const int leaf = c.tree.leafAt(p);
     evaluateLeaf(c, leaf, grouped, uavs, fading, stepSeed, s, links);
@@ -202,11 +195,14 @@ void TreeChannel::evaluateGroup(const ChannelSources& c, int group, const LinksB
 void TreeChannel::prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) const {
   const Cube box = c.tree.cube(leaf);
   interactions(box, c.tree, tree_, s.uavGroup, s.uav);
+  gatherLeafFar(c.tree, s.uavGroup, s.uav, s.uavFar);
   s.jam.clear();
   if (jammers_.size() <= kExactJammers) {
     if (jammers_.size() > 0) s.jam.near.push_back({0, static_cast<int>(jammers_.size())});
+    s.jamFar.gather(jammers_, {}, 0);
   } else {
     interactions(box, jammers_, jammerTree_, s.jamGroup, s.jam);
+    gatherLeafFar(jammers_, s.jamGroup, s.jam, s.jamFar);
   }
 }
 
@@ -247,7 +243,7 @@ void TreeChannel::sumReceiver(const ChannelSources& c, int position, bool fading
   r.nearSum = sumRanges(c.tree, s.uav.near, draws, position, r.x, r.y, r.z, params_);
   if (!fading) r.nearSum *= params_.nakagamiOmega;
   double s2 = 0.0;
-  farMoments(c.tree, s.uav.far, r.x, r.y, r.z, params_.alpha, params_.dRef, r.farMean, s2);
+  farMoments(s.uavFar, r.x, r.y, r.z, params_.alpha, params_.dRef, r.farMean, s2);
   r.farSum = fadedFar(r.farMean, s2, fading, params_, rng);
 }
 
@@ -262,7 +258,7 @@ void TreeChannel::sumJamming(double rx, double ry, double rz, bool fading, Rng& 
   if (!fading) jam *= params_.nakagamiOmega;
   double s1 = 0.0;
   double s2 = 0.0;
-  farMoments(jammers_, s.jam.far, rx, ry, rz, params_.alpha, params_.dRef, s1, s2);
+  farMoments(s.jamFar, rx, ry, rz, params_.alpha, params_.dRef, s1, s2);
   r.jamming = jam + fadedFar(s1, s2, fading, params_, rng);
 }
 

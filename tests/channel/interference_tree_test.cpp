@@ -94,11 +94,17 @@ void expectTreeMatchesExact(const Swarm& s) {
     const Index j = exact.receiver[i];
     ASSERT_EQ(j, tree.receiver[i]);
     EXPECT_DOUBLE_EQ(tree.signal[i], exact.signal[i]);
-    // Exact up to kExactJammers jammers, then a tree of their own.
-    const double jamTolerance = s.jammers.rows() <= 64 ? 1e-12 : 2e-3;
-    EXPECT_NEAR(tree.jamming[i], exact.jamming[i], jamTolerance * exact.jamming[i]);
     // The far nodes of the receiver's leaf (its group pass gives the same sets, test above).
-    interactions(t.cube(t.leafAt(t.positionOf(j))), t, TreeParams{}, lists);
+    const Cube leaf = t.cube(t.leafAt(t.positionOf(j)));
+    // Jammers: exact up to kExactJammers, then a tree of their own, within its bound.
+    double jamBound = 1e-12 * exact.jamming[i];
+    if (s.jammers.rows() > static_cast<Index>(TreeChannel::kExactJammers)) {
+      interactions(leaf, probe.jammerTree(), TreeParams{}, lists);
+      jamBound = farErrorBound(probe.jammerTree(), lists.far, s.uavs(j, 0), s.uavs(j, 1), s.uavs(j, 2), 4.0, 1.0) +
+                 1e-9 * exact.jamming[i];
+    }
+    EXPECT_NEAR(tree.jamming[i], exact.jamming[i], jamBound) << "link " << i;
+    interactions(leaf, t, TreeParams{}, lists);
     const double bound = farErrorBound(t, lists.far, s.uavs(j, 0), s.uavs(j, 1), s.uavs(j, 2), 4.0, 1.0);
     const double error = std::abs(tree.interferenceUav[i] - exact.interferenceUav[i]);
     EXPECT_LE(error, bound + 1e-9 * exact.interferenceUav[i]) << "link " << i;
@@ -129,6 +135,39 @@ TEST(InterferenceTree, AggregatesAreSumsOverTheirSources) {
       EXPECT_GE(t.x()[p], c.x - 1e-9);
       EXPECT_LE(t.x()[p], c.x + c.side + 1e-9);
     }
+  }
+}
+
+// The gathered far columns and the vectorised kernel give farTerm's sum, with
+// a kept prefix (a group's part) followed by each leaf's own nodes.
+TEST(InterferenceTree, GatheredFarTermsSumToTheNodesTerms) {
+  const Swarm s = clusteredSwarm(20, 0, 9);
+  const auto n = static_cast<std::size_t>(s.uavs.rows());
+  SourceTree t;
+  t.build(s.uavs.col(0).data(), s.uavs.col(1).data(), s.uavs.col(2).data(), s.power.data(), n, 8);
+  ASSERT_GT(t.nodeCount(), 40U);
+  std::vector<int> shared, own;
+  for (int node = 1; node < 40; ++node) (node % 3 == 0 ? own : shared).push_back(node);
+  FarNodeBuffer buffer;
+  buffer.gather(t, shared, 0);
+  buffer.gather(t, std::vector<int>{1, 2}, shared.size());  // another leaf's nodes, then replaced
+  buffer.gather(t, own, shared.size());
+  ASSERT_EQ(buffer.size(), shared.size() + own.size());
+  for (const double alpha : {4.0, 3.0}) {
+    const double rx = 900.0, ry = -300.0, rz = 45.0;
+    double terms = 0.0, squares = 0.0;
+    for (const auto* list : {&shared, &own}) {
+      for (int node : *list) {
+        const double dx = t.centroidX(node) - rx, dy = t.centroidY(node) - ry, dz = t.centroidZ(node) - rz;
+        terms += farTerm(t.sumW(node), t.moment(node), dx, dy, dz, alpha, 1.0);
+        const double g = pathGainFromSquared(dx * dx + dy * dy + dz * dz, alpha, 1.0);
+        squares += t.sumW2(node) * g * g;
+      }
+    }
+    double s1 = 0.0, s2 = 0.0;
+    sumFarTerms(buffer.columns(), rx, ry, rz, alpha, 1.0, s1, s2);
+    EXPECT_NEAR(s1, terms, 1e-12 * std::abs(terms)) << "alpha " << alpha;
+    EXPECT_NEAR(s2, squares, 1e-12 * squares) << "alpha " << alpha;
   }
 }
 
@@ -243,7 +282,7 @@ TEST(InterferenceTree, MomentMatchedFarFieldHasTheFadedSumsTwoMoments) {
   probe.evaluate(s.uavs, s.jammers, s.power, 0.4, s.channel, {start, by}, false, 0, scratch);
   const SourceTree& t = probe.uavTree(0);
   Interactions lists;
-  interactions(t.cube(t.leafAt(t.positionOf(j))), t, TreeParams{0, 0.5, 8}, lists);
+  interactions(t.cube(t.leafAt(t.positionOf(j))), t, TreeParams{0, p.theta, 8}, lists);
   // The tree's far sum has mean Sum_c farTerm_c (one term per node at its
   // centroid with its quadrupole) and variance Sum_c W2_c g_c^2 / m; the
   // exact far sources' mean is within the opening criterion's error of it.

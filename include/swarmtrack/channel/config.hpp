@@ -55,7 +55,7 @@ struct ChannelConfig {
   Interference interference = Interference::kAuto;             ///< exact | tree | auto
   int tree_above = 5000;                                       ///< auto: the tree from this many UAVs on
   int near_cells = 2;                                          ///< tree: leaf widths summed exactly around a receiver
-  double theta = 0.5;                                ///< tree: a far cell is one term when size/distance < theta
+  double theta = 1.0;                                ///< tree: a far cell is one term when size/distance < theta
   int leaf_size = 8;                                 ///< tree: most sources in a leaf cell
   FarFading far_fading = FarFading::kMomentMatched;  ///< tree: mean | moment_matched
 

@@ -26,7 +26,7 @@ struct ChannelParams {
   config::Interference interference = config::Interference::kExact;  ///< exact | tree | auto
   int treeAbove = 5000;                                              ///< auto: tree from this many UAVs on
   int nearCells = 2;                                                 ///< tree: leaf widths summed exactly
-  double theta = 0.5;                                                ///< tree: opening criterion
+  double theta = 1.0;                                                ///< tree: opening criterion
   int leafSize = 8;                                                  ///< tree: sources per leaf
   bool momentMatched = true;                                         ///< tree: far_fading moment_matched (else mean)
 
@@ -60,5 +60,25 @@ inline double pathGainFromSquared(double squaredDistance, double alpha, double d
 double sumReceivedPower(const double* x, const double* y, const double* z, const double* power, const double* fading,
                         std::size_t count, double receiverX, double receiverY, double receiverZ, double alpha,
                         double dRef);
+
+/// Far nodes of an interference tree in structure-of-arrays form: centroid,
+/// Sum w, Sum w^2 and the second moment about the centroid (xx, xy, xz, yy,
+/// yz, zz) with its trace, one entry per node.
+struct FarNodeColumns {
+  const double* x = nullptr;
+  const double* y = nullptr;
+  const double* z = nullptr;
+  const double* w = nullptr;
+  const double* w2 = nullptr;
+  const double* moment[6] = {};
+  const double* trace = nullptr;
+  std::size_t count = 0;
+};
+
+/// Over the nodes, s1 = Sum of the monopole-and-quadrupole terms
+/// (interference_tree.hpp, farTerm) and s2 = Sum w^2 g^2, at the receiver.
+/// Vectorised like sumReceivedPower: fixed order for a given binary and CPU.
+void sumFarTerms(const FarNodeColumns& nodes, double receiverX, double receiverY, double receiverZ, double alpha,
+                 double dRef, double& s1, double& s2);
 
 }  // namespace swarmtrack

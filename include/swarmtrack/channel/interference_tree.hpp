@@ -12,8 +12,10 @@
 // error is at most Sum w (g(d_min) - g(d_max)) over its cube: interactions()
 // reports that bound.
 
+#include "swarmtrack/channel/gain.hpp"
 #include "swarmtrack/core/types.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -25,7 +27,7 @@ namespace swarmtrack {
 /// The tree's tunables (config: channel.near_cells, theta, leaf_size).
 struct TreeParams {
   int nearCells = 2;
-  double theta = 0.5;
+  double theta = 1.0;
   int leafSize = 8;
   /// Receivers are traversed in groups: the largest nodes of at most this
   /// many sources walk the source tree once for all their leaves.
@@ -66,7 +68,10 @@ class SourceTree {
   [[nodiscard]] SourceRange range(int node) const {
     return {begin_[static_cast<std::size_t>(node)], end_[static_cast<std::size_t>(node)]};
   }
-  [[nodiscard]] Cube cube(int node) const;
+  [[nodiscard]] Cube cube(int node) const {
+    const auto q = static_cast<std::size_t>(node);
+    return {lowX_[q], lowY_[q], lowZ_[q], levelSide_[static_cast<std::size_t>(level_[q])]};
+  }
   [[nodiscard]] bool isLeaf(int node) const { return firstChild_[static_cast<std::size_t>(node)] < 0; }
   [[nodiscard]] double sumW(int node) const { return sumW_[static_cast<std::size_t>(node)]; }
   [[nodiscard]] double sumW2(int node) const { return sumW2_[static_cast<std::size_t>(node)]; }
@@ -85,6 +90,7 @@ class SourceTree {
   void secondMoments();
 
   double originX_ = 0.0, originY_ = 0.0, originZ_ = 0.0, side_ = 0.0;
+  std::array<double, 22> levelSide_{};  // side_ / 2^level, one per level
   std::vector<std::uint64_t> code_;
   std::vector<std::uint64_t> keyed_;  // scratch for the sort: (code, source) packed
   std::vector<int> order_, positionOf_, leafOf_, leaves_;
@@ -143,6 +149,21 @@ void groupInteractions(const Cube& group, double leafSide, const SourceTree& sou
 /// own traversal of the deferred nodes.
 void interactions(const Cube& receivers, const SourceTree& sources, const TreeParams& params,
                   const GroupInteractions& group, Interactions& out);
+
+/// Far nodes' centroids, weights and moments gathered in list order as the
+/// columns sumFarTerms reads: a receiver leaf gathers its far list once for
+/// all its receivers, and its group's part once for all the group's leaves.
+class FarNodeBuffer {
+ public:
+  /// Keeps the first `keep` nodes gathered and appends `nodes`.
+  void gather(const SourceTree& tree, std::span<const int> nodes, std::size_t keep);
+  [[nodiscard]] std::size_t size() const { return columns_[0].size(); }
+  [[nodiscard]] FarNodeColumns columns() const;
+
+ private:
+  // x, y, z, Sum w, Sum w^2, the six moments, their trace.
+  std::array<std::vector<double>, 12> columns_;
+};
 
 /// Bound on |far sum - exact far sum| at a receiver at (x, y, z) for unit
 /// fading: Sum over far nodes of Sum w (g(d_min) - g(d_max)) over the node's cube.

@@ -47,6 +47,8 @@ class TreeChannel {
 
   /// The UAV tree of channel c from the last evaluate (tests, diagnostics).
   [[nodiscard]] const SourceTree& uavTree(int c) const { return channels_[static_cast<std::size_t>(c)].tree; }
+  /// The jammers' tree from the last evaluate (weights: the jammer power).
+  [[nodiscard]] const SourceTree& jammerTree() const { return jammers_; }
 
  private:
   struct ChannelSources {
@@ -58,6 +60,7 @@ class TreeChannel {
   struct Scratch {
     GroupInteractions uavGroup, jamGroup;
     Interactions uav, jam;
+    FarNodeBuffer uavFar, jamFar;  // the leaf's far lists, gathered
     std::vector<double> draws, jamDraws;
   };
   struct Receiver;  // one receiver's sums (tree_channel.cpp)
