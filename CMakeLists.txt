@@ -175,16 +175,20 @@ if(SWARMTRACK_PCH AND NOT SWARMTRACK_FUZZ)
   # compile without the PCH (a file that reports it joins this list).
   target_compile_options(swarmtrack_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow>)
   set(SWARMTRACK_PCH_SKIPPED src/core/archive.cpp src/engine/sweep.cpp experiments/fig6_9_solve.cpp
-      experiments/process.cpp experiments/report.cpp tests/e2e/sweep_backends_test.cpp tests/world/geojson_test.cpp)
+      experiments/process.cpp experiments/report.cpp)
+  set(SWARMTRACK_PCH_SKIPPED_TESTS tests/e2e/sweep_backends_test.cpp tests/world/geojson_test.cpp)
   list(TRANSFORM SWARMTRACK_PCH_SKIPPED PREPEND ${PROJECT_SOURCE_DIR}/)
-  set_source_files_properties(${SWARMTRACK_PCH_SKIPPED} DIRECTORY ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests
-                              PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  list(TRANSFORM SWARMTRACK_PCH_SKIPPED_TESTS PREPEND ${PROJECT_SOURCE_DIR}/)
+  set_source_files_properties(${SWARMTRACK_PCH_SKIPPED} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   target_precompile_headers(swarmtrack_experiments PRIVATE ${SWARMTRACK_PCH_HEADERS} <nlohmann/json.hpp>)
   target_precompile_headers(swarmtrack PRIVATE ${SWARMTRACK_PCH_HEADERS} <CLI/CLI.hpp>)
   if(SWARMTRACK_BUILD_TESTS)
     foreach(target ${SWARMTRACK_TEST_TARGETS})
       target_precompile_headers(${target} PRIVATE ${SWARMTRACK_PCH_HEADERS} <gtest/gtest.h>)
     endforeach()
+    # Test sources' properties live in tests/' directory scope.
+    set_source_files_properties(${SWARMTRACK_PCH_SKIPPED_TESTS} DIRECTORY ${PROJECT_SOURCE_DIR}/tests
+                                PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
 endif()
 
