@@ -162,7 +162,7 @@ void SourceTree::aggregate() {
   }
   // Sums to centroids; a node without weight sits at its cube's centre (it adds nothing).
   for (std::size_t q = 0; q < nodes; ++q) {
-    const double half = 0.5 * side_ / static_cast<double>(std::uint64_t{1} << level_[q]);
+    const double half = 0.5 * levelSide_[static_cast<std::size_t>(level_[q])];
     const bool weighted = sumW_[q] > 0.0;
     cx_[q] = weighted ? cx_[q] / sumW_[q] : lowX_[q] + half;
     cy_[q] = weighted ? cy_[q] / sumW_[q] : lowY_[q] + half;

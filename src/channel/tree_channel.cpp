@@ -184,6 +184,8 @@ void TreeChannel::evaluateGroup(const ChannelSources& c, int group, const LinksB
   if (jammers_.size() > kExactJammers) {
     groupInteractions(box, leafSide, jammers_, jammerTree_, s.jamGroup);
     s.jamFar.gather(jammers_, s.jamGroup.far, 0);
+  } else {
+    s.jamFar.gather(jammers_, {}, 0);  // jammers summed one by one: no far nodes
   }
   for (int p = range.begin; p < range.end;) {
     const int leaf = c.tree.leafAt(p);
@@ -199,7 +201,6 @@ void TreeChannel::prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) con
   s.jam.clear();
   if (jammers_.size() <= kExactJammers) {
     if (jammers_.size() > 0) s.jam.near.push_back({0, static_cast<int>(jammers_.size())});
-    s.jamFar.gather(jammers_, {}, 0);
   } else {
     interactions(box, jammers_, jammerTree_, s.jamGroup, s.jam);
     gatherLeafFar(jammers_, s.jamGroup, s.jam, s.jamFar);
