@@ -201,48 +201,39 @@ namespace {
 
 // The leaf's traversal from the nodes on out.stack (popped first to last):
 // a node touching the leaf's near region is opened, a node passing the
-// criterion is far, an opened leaf is near. The cube tests are gap() == 0
-// and gap() written out with each interval's end computed once.
+// criterion is far, an opened leaf is near.
 void traverse(const Cube& receivers, const SourceTree& sources, const TreeParams& params, Interactions& out) {
   const double reach = params.nearCells * receivers.side;
   const Cube nearRegion{receivers.x - reach, receivers.y - reach, receivers.z - reach, receivers.side + 2.0 * reach};
-  const double nearEnd[3] = {nearRegion.x + nearRegion.side, nearRegion.y + nearRegion.side,
-                             nearRegion.z + nearRegion.side};
-  const double end[3] = {receivers.x + receivers.side, receivers.y + receivers.side, receivers.z + receivers.side};
-  const double theta2 = params.theta * params.theta;
-  std::vector<int>& stack = out.stack;
-  const SourceTree::Nodes nodes = sources.nodes();
-  while (!stack.empty()) {
-    const int node = stack.back();
-    stack.pop_back();
-    const Cube c = nodes.cube(node);
-    const double cEndX = c.x + c.side, cEndY = c.y + c.side, cEndZ = c.z + c.side;
-    const bool touches = c.x <= nearEnd[0] && nearRegion.x <= cEndX && c.y <= nearEnd[1] && nearRegion.y <= cEndY &&
-                         c.z <= nearEnd[2] && nearRegion.z <= cEndZ;
-    if (!touches) {
-      const double dx = std::max(0.0, std::max(c.x - end[0], receivers.x - cEndX));
-      const double dy = std::max(0.0, std::max(c.y - end[1], receivers.y - cEndY));
-      const double dz = std::max(0.0, std::max(c.z - end[2], receivers.z - cEndZ));
-      if (c.side * c.side < theta2 * (dx * dx + dy * dy + dz * dz)) {
+  while (!out.stack.empty()) {
+    const int node = out.stack.back();
+    out.stack.pop_back();
+    const Cube c = sources.cube(node);
+    const double gx = gap(nearRegion.x, nearRegion.side, c.x, c.side);
+    const double gy = gap(nearRegion.y, nearRegion.side, c.y, c.side);
+    const double gz = gap(nearRegion.z, nearRegion.side, c.z, c.side);
+    bool open = gx == 0.0 && gy == 0.0 && gz == 0.0;  // touches the near region
+    if (!open) {
+      const double dx = gap(receivers.x, receivers.side, c.x, c.side);
+      const double dy = gap(receivers.y, receivers.side, c.y, c.side);
+      const double dz = gap(receivers.z, receivers.side, c.z, c.side);
+      if (c.side * c.side < params.theta * params.theta * (dx * dx + dy * dy + dz * dz)) {
         out.far.push_back(node);
         continue;
       }
+      open = true;
     }
-    const int first = nodes.firstChild[node];
-    if (first < 0) {  // a leaf
-      const int begin = nodes.begin[node];
-      if (!out.near.empty() && out.near.back().end == begin) {
-        out.near.back().end = nodes.end[node];  // adjacent in tree order: one run
+    if (sources.isLeaf(node)) {
+      const SourceRange r = sources.range(node);
+      if (!out.near.empty() && out.near.back().end == r.begin) {
+        out.near.back().end = r.end;  // adjacent in tree order: one run
       } else {
-        out.near.push_back({begin, nodes.end[node]});
+        out.near.push_back(r);
       }
       continue;
     }
     // Children pushed last-first, so they are visited in octant (tree) order.
-    const int count = nodes.childCount[node];
-    const std::size_t top = stack.size();
-    stack.resize(top + static_cast<std::size_t>(count));
-    for (int k = 0; k < count; ++k) stack[top + static_cast<std::size_t>(k)] = first + count - 1 - k;
+    for (int k = sources.childCount(node); k-- > 0;) out.stack.push_back(sources.firstChild(node) + k);
   }
 }
 
@@ -268,21 +259,21 @@ void interactions(const Cube& receivers, const SourceTree& sources, const TreePa
   traverse(receivers, sources, params, out);
 }
 
-namespace {
-
-// The group pass from the nodes on out.stack (popped first to last),
-// appending to out.far and out.deferred. A node every leaf L of the group
-// accepts: outside the group grown by the largest leaf's near reach (so
-// outside each L's near region) and side < theta gap(group, node) <=
-// theta gap(L, node). A node no leaf accepts: side >= theta (gap(group,
-// node) + group side) per axis, an upper bound of gap(L, node). Anything
-// else is decided leaf by leaf.
-void groupPass(const Cube& group, double leafSide, const SourceTree& sources, const TreeParams& params,
-               GroupInteractions& out) {
+// A node every leaf L of the group accepts: outside the group grown by the
+// largest leaf's near reach (so outside each L's near region) and
+// side < theta gap(group, node) <= theta gap(L, node). A node no leaf
+// accepts: side >= theta (gap(group, node) + group side) per axis, an upper
+// bound of gap(L, node). Anything else is decided leaf by leaf.
+void groupInteractions(const Cube& group, double leafSide, const SourceTree& sources, const TreeParams& params,
+                       GroupInteractions& out) {
+  out.far.clear();
+  out.deferred.clear();
+  if (sources.size() == 0) return;
   const double slack = kSlack * (group.side + 1.0);
   const double reach = params.nearCells * leafSide * (1.0 + kSlack) + slack;
   const Cube nearRegion{group.x - reach, group.y - reach, group.z - reach, group.side + 2.0 * reach};
   const double theta2 = params.theta * params.theta;
+  out.stack.assign(1, 0);
   while (!out.stack.empty()) {
     const int node = out.stack.back();
     out.stack.pop_back();
@@ -308,29 +299,6 @@ void groupPass(const Cube& group, double leafSide, const SourceTree& sources, co
     }
     for (int k = sources.childCount(node); k-- > 0;) out.stack.push_back(sources.firstChild(node) + k);
   }
-}
-
-}  // namespace
-
-void groupInteractions(const Cube& group, double leafSide, const SourceTree& sources, const TreeParams& params,
-                       GroupInteractions& out) {
-  out.far.clear();
-  out.deferred.clear();
-  if (sources.size() == 0) return;
-  out.stack.assign(1, 0);
-  groupPass(group, leafSide, sources, params, out);
-}
-
-// Every leaf under `group` lies under the parent's group too: the parent's
-// far nodes are far for it, the parent's opened ones opened, and only the
-// parent's deferred nodes need deciding again, with the smaller cube.
-void groupInteractions(const Cube& group, double leafSide, const SourceTree& sources, const TreeParams& params,
-                       const GroupInteractions& parent, GroupInteractions& out) {
-  out.far.assign(parent.far.begin(), parent.far.end());
-  out.deferred.clear();
-  if (sources.size() == 0) return;
-  out.stack.assign(parent.deferred.rbegin(), parent.deferred.rend());  // popped in tree order
-  groupPass(group, leafSide, sources, params, out);
 }
 
 void FarNodeBuffer::gather(const SourceTree& tree, std::span<const int> nodes, std::size_t keep) {

@@ -166,36 +166,10 @@ void TreeChannel::evaluate(const Points& uavs, const Points& jammers, std::span<
   }
 }
 
-// The group's pass over each source tree, then its nodes' nested passes
-// down to its leaves (each leaf traverses only what its parent's pass left).
+// One traversal of each source tree for the group, then its leaves in tree order.
 void TreeChannel::evaluateGroup(const ChannelSources& c, int group, const LinksByReceiver& grouped, const Points& uavs,
                                 bool fading, std::uint64_t stepSeed, Scratch& s, LinkState& links) const {
-  if (passNode(c, group, 0, grouped, s)) evaluateBelow(c, group, 0, grouped, uavs, fading, stepSeed, s, links);
-}
-
-void TreeChannel::evaluateBelow(const ChannelSources& c, int node, std::size_t depth, const LinksByReceiver& grouped,
-                                const Points& uavs, bool fading, std::uint64_t stepSeed, Scratch& s,
-                                LinkState& links) const {
-  if (c.tree.isLeaf(node)) {
-    evaluateLeaf(c, node, depth, grouped, uavs, fading, stepSeed, s, links);
-    return;
-  }
-  for (int k = 0; k < c.tree.childCount(node); ++k) {
-    const int child = c.tree.firstChild(node) + k;
-    if (c.tree.isLeaf(child)) {
-      evaluateLeaf(c, child, depth, grouped, uavs, fading, stepSeed, s, links);
-    } else if (passNode(c, child, depth + 1, grouped, s)) {
-      evaluateBelow(c, child, depth + 1, grouped, uavs, fading, stepSeed, s, links);
-    }
-  }
-}
-
-// The pass of `node` at `depth` (from the root at depth 0, else from the
-// lists one level up) and its far nodes gathered after the parent's; false
-// (and nothing done) when no UAV under the node receives a link.
-bool TreeChannel::passNode(const ChannelSources& c, int node, std::size_t depth, const LinksByReceiver& grouped,
-                           Scratch& s) const {
-  const SourceRange range = c.tree.range(node);
+  const SourceRange range = c.tree.range(group);
   bool any = false;
   double leafSide = 0.0;
   for (int p = range.begin; p < range.end; ++p) {
@@ -203,46 +177,38 @@ bool TreeChannel::passNode(const ChannelSources& c, int node, std::size_t depth,
     any = any || grouped.start[j] != grouped.start[j + 1];
     leafSide = std::max(leafSide, c.tree.cube(c.tree.leafAt(p)).side);
   }
-  if (!any) return false;
-  if (s.uavLevels.size() <= depth) s.uavLevels.resize(depth + 1), s.jamLevels.resize(depth + 1);
-  const Cube box = c.tree.cube(node);
-  const bool jammerTree = jammers_.size() > kExactJammers;
-  auto pass = [&](const SourceTree& sources, const TreeParams& params, std::vector<GroupInteractions>& levels,
-                  FarNodeBuffer& far) {
-    if (depth == 0) {
-      groupInteractions(box, leafSide, sources, params, levels[0]);
-      far.gather(sources, levels[0].far, 0);
-      return;
-    }
-    groupInteractions(box, leafSide, sources, params, levels[depth - 1], levels[depth]);
-    const std::size_t kept = levels[depth - 1].far.size();
-    far.gather(sources, std::span<const int>(levels[depth].far).subspan(kept), kept);
-  };
-  pass(c.tree, tree_, s.uavLevels, s.uavFar);
-  if (jammerTree) {
-    pass(jammers_, jammerTree_, s.jamLevels, s.jamFar);
-  } else if (depth == 0) {
+  if (!any) return;
+  const Cube box = c.tree.cube(group);
+  groupInteractions(box, leafSide, c.tree, tree_, s.uavGroup);
+  s.uavFar.gather(c.tree, s.uavGroup.far, 0);
+  if (jammers_.size() > kExactJammers) {
+    groupInteractions(box, leafSide, jammers_, jammerTree_, s.jamGroup);
+    s.jamFar.gather(jammers_, s.jamGroup.far, 0);
+  } else {
     s.jamFar.gather(jammers_, {}, 0);  // jammers summed one by one: no far nodes
   }
-  return true;
+  for (int p = range.begin; p < range.end;) {
+    const int leaf = c.tree.leafAt(p);
+    evaluateLeaf(c, leaf, grouped, uavs, fading, stepSeed, s, links);
+    p = c.tree.range(leaf).end;
+  }
 }
 
-void TreeChannel::prepareLeaf(const ChannelSources& c, int leaf, std::size_t depth, Scratch& s) const {
+void TreeChannel::prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) const {
   const Cube box = c.tree.cube(leaf);
-  interactions(box, c.tree, tree_, s.uavLevels[depth], s.uav);
-  gatherLeafFar(c.tree, s.uavLevels[depth], s.uav, s.uavFar);
+  interactions(box, c.tree, tree_, s.uavGroup, s.uav);
+  gatherLeafFar(c.tree, s.uavGroup, s.uav, s.uavFar);
   s.jam.clear();
   if (jammers_.size() <= kExactJammers) {
     if (jammers_.size() > 0) s.jam.near.push_back({0, static_cast<int>(jammers_.size())});
   } else {
-    interactions(box, jammers_, jammerTree_, s.jamLevels[depth], s.jam);
-    gatherLeafFar(jammers_, s.jamLevels[depth], s.jam, s.jamFar);
+    interactions(box, jammers_, jammerTree_, s.jamGroup, s.jam);
+    gatherLeafFar(jammers_, s.jamGroup, s.jam, s.jamFar);
   }
 }
 
-void TreeChannel::evaluateLeaf(const ChannelSources& c, int leaf, std::size_t depth, const LinksByReceiver& grouped,
-                               const Points& uavs, bool fading, std::uint64_t stepSeed, Scratch& s,
-                               LinkState& links) const {
+void TreeChannel::evaluateLeaf(const ChannelSources& c, int leaf, const LinksByReceiver& grouped, const Points& uavs,
+                               bool fading, std::uint64_t stepSeed, Scratch& s, LinkState& links) const {
   bool any = false;
   const SourceRange range = c.tree.range(leaf);
   for (int p = range.begin; p < range.end && !any; ++p) {
@@ -250,7 +216,7 @@ void TreeChannel::evaluateLeaf(const ChannelSources& c, int leaf, std::size_t de
     any = grouped.start[j] != grouped.start[j + 1];
   }
   if (!any) return;
-  prepareLeaf(c, leaf, depth, s);
+  prepareLeaf(c, leaf, s);
   const Rng base(stepSeed);
   for (int p = range.begin; p < range.end; ++p) {
     const Index j = c.members[static_cast<std::size_t>(c.tree.sourceAt(p))];

@@ -236,64 +236,6 @@ TEST(InterferenceTree, GroupPassGivesEachLeafItsOwnLists) {
   }
 }
 
-TEST(InterferenceTree, NestedGroupPassesGiveEachLeafItsOwnLists) {
-  // A pass per node on the way from the group down to the leaf's parent,
-  // each from the one above: the leaf still gets its traversal's lists.
-  int deepestOfAll = 0;
-  for (const Swarm& s : {clusteredSwarm(60, 0, 8), randomSwarm(1500, 0, 9)}) {
-    SourceTree t;
-    t.build(s.uavs.col(0).data(), s.uavs.col(1).data(), s.uavs.col(2).data(), s.power.data(), s.power.size(), 8);
-    for (int groupSize : {64, 1024}) {
-      for (int nearCells : {0, 1, 2}) {
-        const TreeParams params{nearCells, 0.7, 8, groupSize};
-        Interactions direct;
-        Interactions nested;
-        int deepest = 0;
-        for (int leaf : t.leaves()) {
-          std::vector<GroupInteractions> levels(1);
-          int node = 0;
-          bool grouped = false;
-          while (!t.isLeaf(node)) {
-            const SourceRange r = t.range(node);
-            if (grouped || r.end - r.begin <= groupSize) {
-              double leafSide = 0.0;
-              for (int p = r.begin; p < r.end; ++p) leafSide = std::max(leafSide, t.cube(t.leafAt(p)).side);
-              if (!grouped) {
-                groupInteractions(t.cube(node), leafSide, t, params, levels.back());
-              } else {
-                levels.emplace_back();
-                groupInteractions(t.cube(node), leafSide, t, params, levels[levels.size() - 2], levels.back());
-              }
-              grouped = true;
-            }
-            int child = t.firstChild(node);
-            while (t.range(child).end <= t.range(leaf).begin) ++child;
-            node = child;
-          }
-          if (!grouped) groupInteractions(t.cube(leaf), t.cube(leaf).side, t, params, levels.back());
-          deepest = std::max(deepest, static_cast<int>(levels.size()));
-          interactions(t.cube(leaf), t, params, direct);
-          interactions(t.cube(leaf), t, params, levels.back(), nested);
-          ASSERT_EQ(direct.near.size(), nested.near.size());
-          for (std::size_t k = 0; k < direct.near.size(); ++k) {
-            EXPECT_EQ(direct.near[k].begin, nested.near[k].begin);
-            EXPECT_EQ(direct.near[k].end, nested.near[k].end);
-          }
-          std::vector<int> a = direct.far;
-          std::vector<int> b = nested.far;
-          std::sort(a.begin(), a.end());
-          std::sort(b.begin(), b.end());
-          ASSERT_EQ(a, b) << "leaf " << leaf << " group size " << groupSize;
-          EXPECT_EQ(std::adjacent_find(b.begin(), b.end()), b.end()) << "a far node taken twice";
-        }
-        EXPECT_GE(deepest, 2);  // the passes do nest
-        deepestOfAll = std::max(deepestOfAll, deepest);
-      }
-    }
-  }
-  EXPECT_GE(deepestOfAll, 4);
-}
-
 TEST(InterferenceTree, NoFadingRandomSwarmWithinBoundOfExact) { expectTreeMatchesExact(randomSwarm(3000, 5, 11)); }
 
 TEST(InterferenceTree, NoFadingClusteredSwarmWithinBoundOfExact) {

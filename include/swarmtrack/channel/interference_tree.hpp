@@ -31,7 +31,7 @@ struct TreeParams {
   int leafSize = 8;
   /// Receivers are traversed in groups: the largest nodes of at most this
   /// many sources walk the source tree once for all their leaves.
-  int groupSize = 256;
+  int groupSize = 64;
 };
 
 /// A contiguous run of sources in the tree's (Morton) order.
@@ -82,18 +82,6 @@ class SourceTree {
   [[nodiscard]] const double* moment(int node) const { return &moment_[6 * static_cast<std::size_t>(node)]; }
   [[nodiscard]] int firstChild(int node) const { return firstChild_[static_cast<std::size_t>(node)]; }
   [[nodiscard]] int childCount(int node) const { return childCount_[static_cast<std::size_t>(node)]; }
-
-  /// The nodes' columns as plain pointers, valid until the next build: a
-  /// traversal's own copies, which its stack's stores cannot alias.
-  struct Nodes {
-    const double *lowX, *lowY, *lowZ, *levelSide;
-    const int *level, *firstChild, *childCount, *begin, *end;
-    [[nodiscard]] Cube cube(int node) const { return {lowX[node], lowY[node], lowZ[node], levelSide[level[node]]}; }
-  };
-  [[nodiscard]] Nodes nodes() const {
-    return {lowX_.data(),       lowY_.data(),       lowZ_.data(),  levelSide_.data(), level_.data(),
-            firstChild_.data(), childCount_.data(), begin_.data(), end_.data()};
-  }
 
  private:
   void sortByMorton(const double* x, const double* y, const double* z, const double* w, std::size_t count);
@@ -156,13 +144,6 @@ struct GroupInteractions {
 /// The group pass for receiver leaves inside `group` whose sides are at most `leafSide`.
 void groupInteractions(const Cube& group, double leafSide, const SourceTree& sources, const TreeParams& params,
                        GroupInteractions& out);
-
-/// The same pass for a group inside `parent`'s group (a descendant node of
-/// the receivers' tree): it decides only the parent's deferred nodes, and
-/// out.far is the parent's far nodes followed by its own. Nested passes give
-/// each leaf the same lists as one pass (and its traversal from the root).
-void groupInteractions(const Cube& group, double leafSide, const SourceTree& sources, const TreeParams& params,
-                       const GroupInteractions& parent, GroupInteractions& out);
 
 /// A leaf's lists from its group's: the group's far nodes, then the leaf's
 /// own traversal of the deferred nodes.

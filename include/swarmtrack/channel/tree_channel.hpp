@@ -58,8 +58,7 @@ class TreeChannel {
     std::vector<int> groups;  // receiver groups (TreeParams::groupSize), tree order
   };
   struct Scratch {
-    // Nested group passes: [0] the receiver group's, [d] its descendants' at depth d.
-    std::vector<GroupInteractions> uavLevels, jamLevels;
+    GroupInteractions uavGroup, jamGroup;
     Interactions uav, jam;
     FarNodeBuffer uavFar, jamFar;  // the leaf's far lists, gathered
     std::vector<double> draws, jamDraws;
@@ -70,12 +69,9 @@ class TreeChannel {
   void buildJammers(const Points& jammers, double jammerPower);
   void evaluateGroup(const ChannelSources& c, int group, const LinksByReceiver& grouped, const Points& uavs,
                      bool fading, std::uint64_t stepSeed, Scratch& s, LinkState& links) const;
-  void evaluateBelow(const ChannelSources& c, int node, std::size_t depth, const LinksByReceiver& grouped,
-                     const Points& uavs, bool fading, std::uint64_t stepSeed, Scratch& s, LinkState& links) const;
-  bool passNode(const ChannelSources& c, int node, std::size_t depth, const LinksByReceiver& grouped, Scratch& s) const;
-  void evaluateLeaf(const ChannelSources& c, int leaf, std::size_t depth, const LinksByReceiver& grouped,
-                    const Points& uavs, bool fading, std::uint64_t stepSeed, Scratch& s, LinkState& links) const;
-  void prepareLeaf(const ChannelSources& c, int leaf, std::size_t depth, Scratch& s) const;
+  void evaluateLeaf(const ChannelSources& c, int leaf, const LinksByReceiver& grouped, const Points& uavs, bool fading,
+                    std::uint64_t stepSeed, Scratch& s, LinkState& links) const;
+  void prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) const;
 
   void sumReceiver(const ChannelSources& c, int position, bool fading, Rng& rng, Scratch& s, Receiver& r) const;
   void sumJamming(double rx, double ry, double rz, bool fading, Rng& rng, Scratch& s, Receiver& r) const;
