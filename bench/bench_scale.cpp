@@ -68,6 +68,21 @@ BENCHMARK_CAPTURE(channelStep, exact, config::Interference::kExact)
     ->Arg(4000)
     ->Unit(benchmark::kMillisecond);
 
+// The nearest receivers of one step (one shared channel) on the large scenario's initial world.
+void receivers(benchmark::State& state) {
+  const Scenario scenario(largeScenario(static_cast<int>(state.range(0)), 1));
+  const WorldState world = makeInitialState(scenario, 1, 0);
+  const std::vector<int> channel(static_cast<std::size_t>(world.uavs.rows()), 0);
+  std::vector<Index> receiver;
+  ReceiverScratch scratch;  // as the engine keeps it
+  for (auto _ : state) {
+    findReceivers(world.uavs, channel, receiver, scratch);
+    benchmark::DoNotOptimize(receiver.data());
+  }
+  state.SetItemsProcessed(state.iterations() * world.uavs.rows());  // UAVs per second
+}
+BENCHMARK(receivers)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

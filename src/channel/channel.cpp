@@ -100,29 +100,6 @@ std::vector<int> spatialColours(const Points& uavs, std::span<const int> group, 
   return colour;
 }
 
-namespace {
-
-// Below this many members a brute-force scan beats building a grid
-// (N = 100: the scan was ~10x faster than building and querying a KD-tree).
-constexpr std::size_t kTreeThreshold = 512;
-
-// A uniform grid over a channel's members (slots in cell order, counting
-// sort: slot order kept inside a cell), with at most ~2 cells per member.
-struct MemberGrid {
-  double lo[3] = {0.0, 0.0, 0.0};
-  double side = 1.0;
-  long cells[3] = {1, 1, 1};
-  std::vector<int> start;  // CSR: cell k holds slot[start[k], start[k + 1])
-  std::vector<int> slot;
-  std::vector<double> px, py, pz;  // the points in the grid's order (cell by cell)
-
-  [[nodiscard]] long cellOf(double v, int axis) const {
-    const double c = std::floor((v - lo[axis]) / side);
-    return std::clamp(static_cast<long>(c > 0.0 ? c : 0.0), 0L, cells[axis] - 1);
-  }
-  void build(const double* x, const double* y, const double* z, std::size_t count);
-};
-
 void MemberGrid::build(const double* x, const double* y, const double* z, std::size_t count) {
   const double* axis[3] = {x, y, z};
   double extent[3];
@@ -142,7 +119,7 @@ void MemberGrid::build(const double* x, const double* y, const double* z, std::s
   for (int k = 0; k < 3; ++k) cells[k] = static_cast<long>(std::floor(extent[k] / side)) + 1;
   const auto total = static_cast<std::size_t>(cells[0] * cells[1] * cells[2]);
   start.assign(total + 1, 0);
-  std::vector<std::size_t> cellOfSlot(count);
+  cellOfSlot.resize(count);
   for (std::size_t a = 0; a < count; ++a) {
     cellOfSlot[a] =
         static_cast<std::size_t>((cellOf(x[a], 0) * cells[1] + cellOf(y[a], 1)) * cells[2] + cellOf(z[a], 2));
@@ -150,13 +127,35 @@ void MemberGrid::build(const double* x, const double* y, const double* z, std::s
   }
   for (std::size_t k = 0; k < total; ++k) start[k + 1] += start[k];
   slot.resize(count);
-  std::vector<int> fill(start.begin(), start.end() - 1);
+  fill.assign(start.begin(), start.end() - 1);
   for (std::size_t a = 0; a < count; ++a) slot[static_cast<std::size_t>(fill[cellOfSlot[a]]++)] = static_cast<int>(a);
   px.resize(count), py.resize(count), pz.resize(count);
   for (std::size_t q = 0; q < count; ++q) {
     const auto a = static_cast<std::size_t>(slot[q]);
     px[q] = x[a], py[q] = y[a], pz[q] = z[a];
   }
+}
+
+namespace {
+
+// Below this many members a brute-force scan beats building a grid
+// (N = 100: the scan was ~10x faster than building and querying a KD-tree).
+constexpr std::size_t kTreeThreshold = 512;
+
+// Whether the block of cells within Chebyshev distance s of p's cell c
+// settles p's search, `best` being the least squared distance in it: the
+// block is the whole grid, or every point beyond its open faces is farther.
+bool blockSettles(const MemberGrid& g, const double p[3], const long c[3], long s, double best) {
+  double open = std::numeric_limits<double>::infinity();  // distance to the block's faces with cells beyond
+  bool whole = true;
+  for (int k = 0; k < 3; ++k) {
+    if (c[k] - s > 0) open = std::min(open, p[k] - (g.lo[k] + static_cast<double>(c[k] - s) * g.side)), whole = false;
+    if (c[k] + s < g.cells[k] - 1)
+      open = std::min(open, g.lo[k] + static_cast<double>(c[k] + s + 1) * g.side - p[k]), whole = false;
+  }
+  if (whole) return true;
+  const double margin = std::max(0.0, open * (1.0 - 1e-9) - 1e-9 * g.side);  // rounding of the cell indices
+  return best < margin * margin;
 }
 
 // The slot of a's nearest other member, the lowest slot on a tie: shells of
@@ -192,16 +191,81 @@ std::size_t nearestInGrid(const MemberGrid& g, std::size_t own) {
         for (long k = std::max(0L, c[2] - s); k <= std::min(g.cells[2] - 1, c[2] + s); ++k) visit(i, j, k);
       }
     }
-    double open = std::numeric_limits<double>::infinity();  // distance to the block's faces with cells beyond
-    bool whole = true;
-    for (int k = 0; k < 3; ++k) {
-      if (c[k] - s > 0) open = std::min(open, p[k] - (g.lo[k] + static_cast<double>(c[k] - s) * g.side)), whole = false;
-      if (c[k] + s < g.cells[k] - 1)
-        open = std::min(open, g.lo[k] + static_cast<double>(c[k] + s + 1) * g.side - p[k]), whole = false;
+    if (blockSettles(g, p, c, s, best)) return bestSlot;
+  }
+}
+
+// The points of the block of cells within Chebyshev distance 1 of a cell, in cell order.
+struct BlockPoints {
+  std::vector<double> x, y, z, d2;
+  std::vector<int> slot;
+  std::size_t ownFirst = 0;  // where the centre cell's points start
+};
+
+void gatherBlock(const MemberGrid& g, const long c[3], BlockPoints& block) {
+  block.x.clear(), block.y.clear(), block.z.clear(), block.slot.clear();
+  for (long i = std::max(0L, c[0] - 1); i <= std::min(g.cells[0] - 1, c[0] + 1); ++i) {
+    for (long j = std::max(0L, c[1] - 1); j <= std::min(g.cells[1] - 1, c[1] + 1); ++j) {
+      for (long k = std::max(0L, c[2] - 1); k <= std::min(g.cells[2] - 1, c[2] + 1); ++k) {
+        const auto cell = static_cast<std::size_t>((i * g.cells[1] + j) * g.cells[2] + k);
+        if (i == c[0] && j == c[1] && k == c[2]) block.ownFirst = block.x.size();
+        for (auto q = static_cast<std::size_t>(g.start[cell]); q < static_cast<std::size_t>(g.start[cell + 1]); ++q) {
+          block.x.push_back(g.px[q]), block.y.push_back(g.py[q]), block.z.push_back(g.pz[q]);
+          block.slot.push_back(g.slot[q]);
+        }
+      }
     }
-    if (whole) return bestSlot;
-    const double margin = std::max(0.0, open * (1.0 - 1e-9) - 1e-9 * g.side);  // rounding of the cell indices
-    if (best < margin * margin) return bestSlot;
+  }
+  block.d2.resize(block.x.size());
+}
+
+// The nearest of the block's points to its point `self` (not itself), the
+// lowest slot on a tie, and its squared distance; count when there is none.
+std::size_t nearestInBlock(BlockPoints& b, std::size_t self, double& best) {
+  const std::size_t n = b.x.size();
+  const double px = b.x[self], py = b.y[self], pz = b.z[self];
+  for (std::size_t t = 0; t < n; ++t) {
+    const double dx = b.x[t] - px, dy = b.y[t] - py, dz = b.z[t] - pz;
+    b.d2[t] = dx * dx + dy * dy + dz * dz;
+  }
+  b.d2[self] = std::numeric_limits<double>::infinity();
+  constexpr std::size_t kLanes = 8;
+  double lane[kLanes];
+  for (double& v : lane) v = std::numeric_limits<double>::infinity();
+  const std::size_t whole = n - n % kLanes;
+  for (std::size_t t = 0; t < whole; t += kLanes) {
+    for (std::size_t l = 0; l < kLanes; ++l) lane[l] = std::min(lane[l], b.d2[t + l]);
+  }
+  best = std::numeric_limits<double>::infinity();
+  for (double v : lane) best = std::min(best, v);
+  for (std::size_t t = whole; t < n; ++t) best = std::min(best, b.d2[t]);
+  std::size_t slot = std::numeric_limits<std::size_t>::max();
+  for (std::size_t t = 0; t < n; ++t) {
+    if (b.d2[t] == best) slot = std::min(slot, static_cast<std::size_t>(b.slot[t]));
+  }
+  return slot;
+}
+
+// The receivers of one cell's members: the points of the 3 x 3 x 3 block
+// around it are gathered once for all of them; a member whose block does not
+// settle its search (a nearer point may lie beyond) takes the shell search.
+// Either way the answer is the exact nearest, the lowest slot on a tie.
+void nearestInCell(const MemberGrid& g, std::size_t cell, BlockPoints& block, const std::vector<Index>& members,
+                   std::vector<Index>& receiver) {
+  const auto first = static_cast<std::size_t>(g.start[cell]);
+  const auto end = static_cast<std::size_t>(g.start[cell + 1]);
+  if (first == end) return;
+  const auto cellsJK = static_cast<std::size_t>(g.cells[1] * g.cells[2]);
+  const long c[3] = {static_cast<long>(cell / cellsJK), static_cast<long>(cell % cellsJK) / g.cells[2],
+                     static_cast<long>(cell % static_cast<std::size_t>(g.cells[2]))};
+  gatherBlock(g, c, block);
+  for (std::size_t own = first; own < end; ++own) {
+    const auto a = static_cast<std::size_t>(g.slot[own]);
+    const double p[3] = {g.px[own], g.py[own], g.pz[own]};
+    double best = 0.0;
+    std::size_t slot = nearestInBlock(block, block.ownFirst + (own - first), best);
+    if (!blockSettles(g, p, c, 1, best)) slot = nearestInGrid(g, own);
+    receiver[static_cast<std::size_t>(members[a])] = members[slot];
   }
 }
 
@@ -258,7 +322,8 @@ SWARMTRACK_CPU_CLONES void nearestSlots(const double* x, const double* y, const 
   }
 }
 
-void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::vector<Index>& receiver) {
+void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::vector<Index>& receiver,
+                   ReceiverScratch& scratch) {
   const std::size_t count = members.size();
   if (count < 2) {
     for (Index i : members) receiver[static_cast<std::size_t>(i)] = kNoIndex;
@@ -278,27 +343,39 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
     for (std::size_t a = 0; a < count; ++a) receiver[static_cast<std::size_t>(members[a])] = members[nearest[a]];
     return;
   }
-  std::vector<double> x(count), y(count), z(count);
+  std::vector<double>& x = scratch.x;
+  std::vector<double>& y = scratch.y;
+  std::vector<double>& z = scratch.z;
+  x.resize(count), y.resize(count), z.resize(count);
   for (std::size_t a = 0; a < count; ++a) {
     x[a] = uavs(members[a], 0);
     y[a] = uavs(members[a], 1);
     z[a] = uavs(members[a], 2);
   }
-  MemberGrid grid;
+  MemberGrid& grid = scratch.grid;
   grid.build(x.data(), y.data(), z.data(), count);
-  // Each query reads the grid and writes only its own receiver: the same
+  // Each cell reads the grid and writes only its members' receivers: the same
   // receivers on any number of threads (test: FindReceivers.OneAndTwoThreads...).
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t q = 0; q < static_cast<std::ptrdiff_t>(count); ++q) {
-    const auto own = static_cast<std::size_t>(q);
-    const auto a = static_cast<std::size_t>(grid.slot[own]);
-    receiver[static_cast<std::size_t>(members[a])] = members[nearestInGrid(grid, own)];
+  const auto cells = static_cast<std::ptrdiff_t>(grid.start.size() - 1);
+#pragma omp parallel
+  {
+    BlockPoints block;
+#pragma omp for schedule(dynamic, 256)
+    for (std::ptrdiff_t cell = 0; cell < cells; ++cell) {
+      nearestInCell(grid, static_cast<std::size_t>(cell), block, members, receiver);
+    }
   }
 }
 
 }  // namespace
 
 void findReceivers(const Points& uavs, std::span<const int> channel, std::vector<Index>& receiver) {
+  ReceiverScratch scratch;
+  findReceivers(uavs, channel, receiver, scratch);
+}
+
+void findReceivers(const Points& uavs, std::span<const int> channel, std::vector<Index>& receiver,
+                   ReceiverScratch& scratch) {
   const auto n = static_cast<std::size_t>(uavs.rows());
   SWARMTRACK_CHECK(channel.size() == n, "findReceivers: one channel label per UAV needed");
   for (std::size_t i = 0; i < n; ++i) {
@@ -308,12 +385,14 @@ void findReceivers(const Points& uavs, std::span<const int> channel, std::vector
   }
   receiver.assign(n, kNoIndex);
   const int channels = n == 0 ? 0 : *std::max_element(channel.begin(), channel.end()) + 1;
-  std::vector<std::vector<Index>> members(static_cast<std::size_t>(std::max(channels, 0)));
+  std::vector<std::vector<Index>>& members = scratch.members;
+  members.resize(static_cast<std::size_t>(std::max(channels, 0)));
+  for (auto& group : members) group.clear();
   for (std::size_t i = 0; i < n; ++i) {
     SWARMTRACK_CHECK(channel[i] >= 0, "findReceivers: negative channel label");
     members[static_cast<std::size_t>(channel[i])].push_back(static_cast<Index>(i));
   }
-  for (const auto& group : members) nearestWithin(uavs, group, receiver);
+  for (const auto& group : members) nearestWithin(uavs, group, receiver, scratch);
 }
 
 ChannelModel::ChannelModel(const ChannelParams& params)
@@ -346,7 +425,7 @@ void ChannelModel::evaluate(const Points& uavs, const Points& jammers, std::span
                             std::span<const int> channel, Rng& rng, LinkState& links) {
   const auto n = static_cast<std::size_t>(uavs.rows());
   if (links.size() != n) links.resize(n);
-  findReceivers(uavs, channel, links.receiver);
+  findReceivers(uavs, channel, links.receiver, receiverScratch_);
   evaluateWithReceivers(uavs, jammers, power, channel, rng, links);
 }
 

@@ -77,7 +77,8 @@ struct RunState {
   std::optional<ChannelModel> channelModel;
   std::optional<MeanGainScratch> meanGainScratch;  ///< the prediction's tree mean gains
   CellList collisionCells;
-  Points next;  ///< scratch: the planner's output
+  ReceiverScratch receiverScratch;  ///< findReceivers' buffers
+  Points next;                      ///< scratch: the planner's output
   planning::SafetyScratch safetyScratch;
   std::vector<unsigned char> received;  ///< scratch (stale_on_outage): received a packet this step
   int step = 0;

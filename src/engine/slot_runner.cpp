@@ -160,7 +160,7 @@ void SlotRunner::predictInputs(int y, const WorldState& ahead, std::vector<SlotG
   PredictionCache& cache = c_.cache;
   {
     ScopedSeconds timer(c_.result.phases.predictReceivers);
-    findReceivers(cache.positionsBefore(y), s_.channel, cache.receivers(y));
+    findReceivers(cache.positionsBefore(y), s_.channel, cache.receivers(y), s_.receiverScratch);
   }
   predictGeometry(y, ahead.jammers, geometry);
   goalsOf(s_.association, ahead.targets, cache.goals(y));
@@ -255,7 +255,7 @@ void SlotRunner::transmit(int y, StepRecord& record) {
     if (c_.cache.following()) {
       s_.links.receiver = c_.cache.predictedReceivers(y);
     } else {
-      findReceivers(s_.world.uavs, s_.channel, s_.links.receiver);
+      findReceivers(s_.world.uavs, s_.channel, s_.links.receiver, s_.receiverScratch);
     }
   }
   ScopedSeconds timer(c_.result.phases.channel);

@@ -69,9 +69,39 @@ std::vector<int> spatialColours(const Points& uavs, std::span<const int> group, 
 /// per_subswarm, min(K, M) when k_channels.
 int channelCount(const ChannelParams& params, int subswarms);
 
+/// A uniform grid over a channel's members (slots in cell order, counting
+/// sort: slot order kept inside a cell), with at most ~2 cells per member;
+/// findReceivers' search structure, its buffers kept between builds.
+struct MemberGrid {
+  double lo[3] = {0.0, 0.0, 0.0};
+  double side = 1.0;
+  long cells[3] = {1, 1, 1};
+  std::vector<int> start;  ///< CSR: cell k holds slot[start[k], start[k + 1])
+  std::vector<int> slot;
+  std::vector<double> px, py, pz;  ///< the points in the grid's order (cell by cell)
+  std::vector<std::size_t> cellOfSlot;
+  std::vector<int> fill;  ///< the counting sort's cursors
+
+  [[nodiscard]] long cellOf(double v, int axis) const {
+    const double c = std::floor((v - lo[axis]) / side);
+    return std::clamp(static_cast<long>(c > 0.0 ? c : 0.0), 0L, cells[axis] - 1);
+  }
+  void build(const double* x, const double* y, const double* z, std::size_t count);
+};
+
+/// findReceivers' buffers: kept between calls, no allocation once sizes are stable.
+struct ReceiverScratch {
+  std::vector<std::vector<Index>> members;  ///< per channel, ascending
+  std::vector<double> x, y, z;              ///< one channel's members
+  MemberGrid grid;
+};
+
 /// The nearest UAV on the same channel for every UAV, the lower index on a tie
 /// (an all-pairs scan below 512 members, a uniform grid searched in shells above).
 void findReceivers(const Points& uavs, std::span<const int> channel, std::vector<Index>& receiver);
+/// The same with buffers kept by the caller (the engine's step).
+void findReceivers(const Points& uavs, std::span<const int> channel, std::vector<Index>& receiver,
+                   ReceiverScratch& scratch);
 
 /// Evaluates every link. Keeps its buffers between calls: no allocation once
 /// sizes are stable.
@@ -109,6 +139,7 @@ class ChannelModel {
 
   ChannelParams params_;
   std::optional<TreeChannel> tree_;  // channel.interference: tree (or auto above tree_above)
+  ReceiverScratch receiverScratch_;
   GammaSampler fadingSampler_;
   std::vector<ChannelMembers> channels_;
   std::vector<int> slotInChannel_;  // position of UAV i in its channel's arrays
