@@ -56,7 +56,7 @@ struct ChannelConfig {
   int tree_above = 5000;                                       ///< auto: the tree from this many UAVs on
   int near_cells = 2;                                          ///< tree: leaf widths summed exactly around a receiver
   double theta = 1.0;                                ///< tree: a far cell is one term when size/distance < theta
-  int leaf_size = 8;                                 ///< tree: most sources in a leaf cell
+  int leaf_size = 16;                                ///< tree: most sources in a leaf cell
   FarFading far_fading = FarFading::kMomentMatched;  ///< tree: mean | moment_matched
 
   template <class A>

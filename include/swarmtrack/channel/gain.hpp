@@ -27,7 +27,7 @@ struct ChannelParams {
   int treeAbove = 5000;                                              ///< auto: tree from this many UAVs on
   int nearCells = 2;                                                 ///< tree: leaf widths summed exactly
   double theta = 1.0;                                                ///< tree: opening criterion
-  int leafSize = 8;                                                  ///< tree: sources per leaf
+  int leafSize = 16;                                                 ///< tree: sources per leaf
   bool momentMatched = true;                                         ///< tree: far_fading moment_matched (else mean)
 
   /// Whether a channel with `uavs` UAVs sums I^U with the tree.

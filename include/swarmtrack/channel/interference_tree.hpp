@@ -28,10 +28,10 @@ namespace swarmtrack {
 struct TreeParams {
   int nearCells = 2;
   double theta = 1.0;
-  int leafSize = 8;
+  int leafSize = 16;
   /// Receivers are traversed in groups: the largest nodes of at most this
   /// many sources walk the source tree once for all their leaves.
-  int groupSize = 64;
+  int groupSize = 128;
 };
 
 /// A contiguous run of sources in the tree's (Morton) order.
