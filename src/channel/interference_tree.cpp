@@ -315,6 +315,16 @@ void FarNodeBuffer::gather(const SourceTree& tree, std::span<const int> nodes, s
   }
 }
 
+void NearSourceBuffer::gather(const SourceTree& tree, const std::vector<SourceRange>& ranges) {
+  x_.clear(), y_.clear(), z_.clear(), w_.clear();
+  for (const SourceRange& r : ranges) {
+    x_.insert(x_.end(), tree.x() + r.begin, tree.x() + r.end);
+    y_.insert(y_.end(), tree.y() + r.begin, tree.y() + r.end);
+    z_.insert(z_.end(), tree.z() + r.begin, tree.z() + r.end);
+    w_.insert(w_.end(), tree.w() + r.begin, tree.w() + r.end);
+  }
+}
+
 FarNodeColumns FarNodeBuffer::columns() const {
   FarNodeColumns c;
   c.x = columns_[0].data(), c.y = columns_[1].data(), c.z = columns_[2].data();

@@ -52,26 +52,16 @@ std::size_t totalLength(const std::vector<SourceRange>& ranges) {
   return n;
 }
 
-// Sum over the ranges of w h g at (rx, ry, rz), skipping tree position `skip`
-// (-1: none); h from `draws` laid out range after range (null: h = 1).
-double sumRanges(const SourceTree& t, const std::vector<SourceRange>& ranges, const double* draws, int skip, double rx,
-                 double ry, double rz, const ChannelParams& p) {
-  double total = 0.0;
-  std::size_t offset = 0;
-  auto part = [&](int b, int e, std::size_t at) {
-    const auto k = static_cast<std::size_t>(b);
-    total += sumReceivedPower(t.x() + k, t.y() + k, t.z() + k, t.w() + k, draws == nullptr ? nullptr : draws + at,
-                              static_cast<std::size_t>(e - b), rx, ry, rz, p.alpha, p.dRef);
-  };
-  for (const SourceRange& r : ranges) {
-    if (skip >= r.begin && skip < r.end) {
-      part(r.begin, skip, offset);
-      part(skip + 1, r.end, offset + static_cast<std::size_t>(skip + 1 - r.begin));
-    } else {
-      part(r.begin, r.end, offset);
-    }
-    offset += static_cast<std::size_t>(r.end - r.begin);
-  }
+// Sum over the gathered near sources of w h g at (rx, ry, rz) without entry
+// `skip` (-1: none), whose weight counts as zero; h from `draws` (null: h = 1).
+double sumNear(NearSourceBuffer& near, const double* draws, long skip, double rx, double ry, double rz,
+               const ChannelParams& p) {
+  double* w = near.w();
+  const double kept = skip >= 0 ? w[skip] : 0.0;
+  if (skip >= 0) w[skip] = 0.0;
+  const double total =
+      sumReceivedPower(near.x(), near.y(), near.z(), w, draws, near.size(), rx, ry, rz, p.alpha, p.dRef);
+  if (skip >= 0) w[skip] = kept;
   return total;
 }
 
@@ -198,6 +188,7 @@ void TreeChannel::prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) con
   const Cube box = c.tree.cube(leaf);
   interactions(box, c.tree, tree_, s.uavGroup, s.uav);
   gatherLeafFar(c.tree, s.uavGroup, s.uav, s.uavFar);
+  s.uavNear.gather(c.tree, s.uav.near);
   s.jam.clear();
   if (jammers_.size() <= kExactJammers) {
     if (jammers_.size() > 0) s.jam.near.push_back({0, static_cast<int>(jammers_.size())});
@@ -205,6 +196,7 @@ void TreeChannel::prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) con
     interactions(box, jammers_, jammerTree_, s.jamGroup, s.jam);
     gatherLeafFar(jammers_, s.jamGroup, s.jam, s.jamFar);
   }
+  s.jamNear.gather(jammers_, s.jam.near);
 }
 
 void TreeChannel::evaluateLeaf(const ChannelSources& c, int leaf, const LinksByReceiver& grouped, const Points& uavs,
@@ -225,7 +217,7 @@ void TreeChannel::evaluateLeaf(const ChannelSources& c, int leaf, const LinksByR
     Rng rng = base.derive(tj);  // the receiver's own stream
     Receiver r;
     r.x = uavs(j, 0), r.y = uavs(j, 1), r.z = uavs(j, 2), r.position = p;
-    sumReceiver(c, p, fading, rng, s, r);
+    sumReceiver(p, fading, rng, s, r);
     sumJamming(r.x, r.y, r.z, fading, rng, s, r);
     for (int k = grouped.start[tj]; k < grouped.start[tj + 1]; ++k) {
       completeLink(c, grouped.byReceiver[static_cast<std::size_t>(k)], uavs, j, fading, rng, s, r, links);
@@ -233,15 +225,14 @@ void TreeChannel::evaluateLeaf(const ChannelSources& c, int leaf, const LinksByR
   }
 }
 
-void TreeChannel::sumReceiver(const ChannelSources& c, int position, bool fading, Rng& rng, Scratch& s,
-                              Receiver& r) const {
+void TreeChannel::sumReceiver(int position, bool fading, Rng& rng, Scratch& s, Receiver& r) const {
   const double* draws = nullptr;
   if (fading) {
     s.draws.resize(totalLength(s.uav.near));
     fadingSampler_.fillBulk(rng, s.draws);
     draws = s.draws.data();
   }
-  r.nearSum = sumRanges(c.tree, s.uav.near, draws, position, r.x, r.y, r.z, params_);
+  r.nearSum = sumNear(s.uavNear, draws, offsetIn(s.uav.near, position), r.x, r.y, r.z, params_);
   if (!fading) r.nearSum *= params_.nakagamiOmega;
   double s2 = 0.0;
   farMoments(s.uavFar, r.x, r.y, r.z, params_.alpha, params_.dRef, r.farMean, s2);
@@ -255,7 +246,7 @@ void TreeChannel::sumJamming(double rx, double ry, double rz, bool fading, Rng& 
     fadingSampler_.fillBulk(rng, s.jamDraws);
     draws = s.jamDraws.data();
   }
-  double jam = sumRanges(jammers_, s.jam.near, draws, -1, rx, ry, rz, params_);
+  double jam = sumNear(s.jamNear, draws, -1, rx, ry, rz, params_);
   if (!fading) jam *= params_.nakagamiOmega;
   double s1 = 0.0;
   double s2 = 0.0;

@@ -165,6 +165,23 @@ class FarNodeBuffer {
   std::array<std::vector<double>, 12> columns_;
 };
 
+/// A receiver leaf's near sources copied range after range (the layout of
+/// its fading draws): each receiver of the leaf sums them in one loop
+/// instead of one short loop per range.
+class NearSourceBuffer {
+ public:
+  void gather(const SourceTree& tree, const std::vector<SourceRange>& ranges);
+  [[nodiscard]] std::size_t size() const { return x_.size(); }
+  [[nodiscard]] const double* x() const { return x_.data(); }
+  [[nodiscard]] const double* y() const { return y_.data(); }
+  [[nodiscard]] const double* z() const { return z_.data(); }
+  /// Weights; a receiver zeroes its own entry while it sums (and restores it).
+  [[nodiscard]] double* w() { return w_.data(); }
+
+ private:
+  std::vector<double> x_, y_, z_, w_;
+};
+
 /// Bound on |far sum - exact far sum| at a receiver at (x, y, z) for unit
 /// fading: Sum over far nodes of Sum w (g(d_min) - g(d_max)) over the node's cube.
 double farErrorBound(const SourceTree& sources, std::span<const int> far, double x, double y, double z, double alpha,

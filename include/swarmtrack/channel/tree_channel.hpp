@@ -60,7 +60,8 @@ class TreeChannel {
   struct Scratch {
     GroupInteractions uavGroup, jamGroup;
     Interactions uav, jam;
-    FarNodeBuffer uavFar, jamFar;  // the leaf's far lists, gathered
+    FarNodeBuffer uavFar, jamFar;       // the leaf's far lists, gathered
+    NearSourceBuffer uavNear, jamNear;  // the leaf's near sources, gathered
     std::vector<double> draws, jamDraws;
   };
   struct Receiver;  // one receiver's sums (tree_channel.cpp)
@@ -73,7 +74,7 @@ class TreeChannel {
                     std::uint64_t stepSeed, Scratch& s, LinkState& links) const;
   void prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) const;
 
-  void sumReceiver(const ChannelSources& c, int position, bool fading, Rng& rng, Scratch& s, Receiver& r) const;
+  void sumReceiver(int position, bool fading, Rng& rng, Scratch& s, Receiver& r) const;
   void sumJamming(double rx, double ry, double rz, bool fading, Rng& rng, Scratch& s, Receiver& r) const;
   void completeLink(const ChannelSources& c, Index i, const Points& uavs, Index j, bool fading, Rng& rng,
                     const Scratch& s, const Receiver& r, LinkState& links) const;
