@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 namespace swarmtrack {
@@ -40,7 +41,7 @@ void NeighbourLists::append(Index j, double dx, double dy, double dz, double d2)
 
 // Blocks of the cell list's storage order (nearby points one after another:
 // the cells a query reads are mostly in cache), a fixed number whatever the
-// threads; each block's lists (ascending j per point) in its own buffer, with
+// threads; each block's lists (ascending j per point) in its own columns, with
 // where each point's list starts there. The counts give start_, then every
 // list is copied to its place: the lists a point-by-point pass gives.
 void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
@@ -50,19 +51,7 @@ void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
 #pragma omp parallel for schedule(dynamic, 1) if (n >= kBlockLimit)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(kBlocks); ++b) {
     const auto block = static_cast<std::size_t>(b);
-    std::vector<Found>& out = blocks_[block];
-    out.clear();
-    for (std::size_t slot = n * block / kBlocks; slot < n * (block + 1) / kBlocks; ++slot) {
-      const auto i = static_cast<std::size_t>(cells_.pointAt(slot));
-      const std::size_t first = out.size();
-      cells_.forEachNeighbour(static_cast<Index>(i), radius, [&](Index j, double dx, double dy, double dz, double d2) {
-        out.push_back({j, dx, dy, dz, d2});
-      });
-      std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
-                [](const Found& a, const Found& c) { return a.j < c.j; });
-      start_[i + 1] = static_cast<std::uint32_t>(out.size() - first);  // this point's count, for now
-      listAt_[i] = static_cast<std::uint32_t>(first);
-    }
+    queryBlock(n * block / kBlocks, n * (block + 1) / kBlocks, radius, blocks_[block]);
   }
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
   const std::size_t entries = start_[n];
@@ -70,15 +59,66 @@ void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
 #pragma omp parallel for schedule(static) if (n >= kBlockLimit)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(kBlocks); ++b) {
     const auto block = static_cast<std::size_t>(b);
-    const std::vector<Found>& found = blocks_[block];
+    const Block& found = blocks_[block];
     for (std::size_t slot = n * block / kBlocks; slot < n * (block + 1) / kBlocks; ++slot) {
       const auto i = static_cast<std::size_t>(cells_.pointAt(slot));
-      const Found* list = found.data() + listAt_[i];
-      for (std::uint32_t e = start_[i]; e < start_[i + 1]; ++e, ++list) {
-        index_[e] = list->j, dx_[e] = list->dx, dy_[e] = list->dy, dz_[e] = list->dz, d2_[e] = list->d2;
+      for (std::uint32_t e = start_[i], f = listAt_[i]; e < start_[i + 1]; ++e, ++f) {
+        index_[e] = found.index[f], dx_[e] = found.dx[f], dy_[e] = found.dy[f], dz_[e] = found.dz[f];
+        d2_[e] = found.d2[f];
       }
     }
   }
+}
+
+// The slots [first, last): each point's hits in the cells' visiting order,
+// then sorted by index; its count goes to start_[i + 1] for now.
+void NeighbourLists::queryBlock(std::size_t first, std::size_t last, double radius, Block& out) {
+  out.clear();
+  for (std::size_t slot = first; slot < last; ++slot) {
+    const std::size_t begin = out.index.size();
+    cells_.forEachSlotNear(cells_.positionAt(slot), radius,
+                           [&](std::uint32_t k, double dx, double dy, double dz, double d2) {
+                             if (k == slot) return;
+                             out.index.push_back(cells_.pointAt(k));
+                             out.dx.push_back(dx), out.dy.push_back(dy), out.dz.push_back(dz), out.d2.push_back(d2);
+                           });
+    if (out.index.size() - begin > 1) out.sortFrom(begin);
+    const auto i = static_cast<std::size_t>(cells_.pointAt(slot));
+    start_[i + 1] = static_cast<std::uint32_t>(out.index.size() - begin);
+    listAt_[i] = static_cast<std::uint32_t>(begin);
+  }
+}
+
+// Entries [first, end) by index: an insertion sort for the short lists of a
+// step (about one neighbour each at the paper's density: a call to std::sort
+// cost more than the sort), a permutation for long ones.
+void NeighbourLists::Block::sortFrom(std::size_t first) {
+  constexpr std::size_t kInsertionLimit = 16;
+  const std::size_t end = index.size();
+  if (end - first <= kInsertionLimit) {
+    for (std::size_t a = first + 1; a < end; ++a) {
+      const Index j = index[a];
+      const double x = dx[a], y = dy[a], z = dz[a], w = d2[a];
+      std::size_t b = a;
+      for (; b > first && index[b - 1] > j; --b) {
+        index[b] = index[b - 1], dx[b] = dx[b - 1], dy[b] = dy[b - 1], dz[b] = dz[b - 1], d2[b] = d2[b - 1];
+      }
+      index[b] = j, dx[b] = x, dy[b] = y, dz[b] = z, d2[b] = w;
+    }
+    return;
+  }
+  permutation.clear();
+  for (std::size_t e = first; e < end; ++e) {
+    permutation.push_back(static_cast<std::uint64_t>(index[e]) << 32 | (e - first));
+  }
+  std::sort(permutation.begin(), permutation.end());  // the indices are distinct: by index alone
+  const auto permute = [&](auto& column, auto& sorted) {
+    sorted.resize(permutation.size());
+    for (std::size_t e = 0; e < permutation.size(); ++e) sorted[e] = column[first + (permutation[e] & 0xffffffffU)];
+    std::copy(sorted.begin(), sorted.end(), column.begin() + static_cast<std::ptrdiff_t>(first));
+  };
+  permute(index, sortedIndex);
+  for (std::vector<double>* column : {&dx, &dy, &dz, &d2}) permute(*column, sortedValue);
 }
 
 void NeighbourLists::keepWithin(const NeighbourLists& wider, double radius) {

@@ -19,6 +19,7 @@
 
 #include "swarmtrack/core/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -41,29 +42,26 @@ class CellList {
   /// bucket, then by index).
   template <class F>
   void forEachNear(const Vec3& p, double radius, F&& f) const {
+    const Index* order = order_.data();
+    forEachSlotNear(p, radius,
+                    [&](std::uint32_t k, double dx, double dy, double dz, double d2) { f(order[k], dx, dy, dz, d2); });
+  }
+
+  /// As forEachNear, with the slot k of each point found (pointAt(k) is its index).
+  template <class F>
+  void forEachSlotNear(const Vec3& p, double radius, F&& f) const {
     if (order_.empty()) return;
     const double r2 = radius * radius;
     const std::int64_t x0 = cellCoordinate(p.x() - radius), x1 = cellCoordinate(p.x() + radius);
     const std::int64_t y0 = cellCoordinate(p.y() - radius), y1 = cellCoordinate(p.y() + radius);
     const std::int64_t z0 = cellCoordinate(p.z() - radius), z1 = cellCoordinate(p.z() + radius);
-    const std::uint32_t* start = bucketStart_.data();
-    const std::uint64_t* keys = cellKey_.data();
+    const View v = view();
     for (std::int64_t cx = x0; cx <= x1; ++cx) {
-      const std::uint64_t bx = spread(0, cx);
+      const std::uint64_t bx = v.spreadOf(0, cx);
       for (std::int64_t cy = y0; cy <= y1; ++cy) {
-        const std::uint64_t bxy = bx | spread(1, cy);
+        const std::uint64_t bxy = bx | v.spreadOf(1, cy);
         for (std::int64_t cz = z0; cz <= z1; ++cz) {
-          const std::uint64_t key = cellKey(cx, cy, cz);
-          const std::uint64_t bucket = bxy | spread(2, cz);
-          const std::uint32_t end = start[bucket + 1];
-          for (std::uint32_t k = start[bucket]; k < end; ++k) {
-            if (keys[k] != key) continue;
-            const double dx = p.x() - x_[k];
-            const double dy = p.y() - y_[k];
-            const double dz = p.z() - z_[k];
-            const double d2 = dx * dx + dy * dy + dz * dz;
-            if (d2 <= r2) f(order_[k], dx, dy, dz, d2);
-          }
+          scanCell(v, bxy | v.spreadOf(2, cz), cellKey(cx, cy, cz), 0, p, r2, f);
         }
       }
     }
@@ -78,9 +76,44 @@ class CellList {
     });
   }
 
-  /// Every unordered pair {i, j} with distance <= radius, once, as f(i, j, d2) with i < j.
+  /// Calls f(j, d2) for the points j within radius of the point stored at
+  /// `slot` whose pair with it this slot owns: j's cell comes after the
+  /// point's own cell in (x, y, z) order, or is that cell and j is stored
+  /// after it. Each of two points within radius lies in the other's query
+  /// box, and of two opposite cell offsets exactly one comes after, so every
+  /// pair is owned by exactly one of its points: a pass over all slots, in
+  /// any order or split, sees each pair once at about half the cost of
+  /// querying every point.
+  template <class F>
+  void forEachOwnedPair(std::size_t slot, double radius, F&& f) const {
+    const Vec3 p(x_[slot], y_[slot], z_[slot]);
+    const double r2 = radius * radius;
+    const std::int64_t ox = cellCoordinate(p.x()), oy = cellCoordinate(p.y()), oz = cellCoordinate(p.z());
+    const std::int64_t x1 = cellCoordinate(p.x() + radius);
+    const std::int64_t y0 = cellCoordinate(p.y() - radius), y1 = cellCoordinate(p.y() + radius);
+    const std::int64_t z0 = cellCoordinate(p.z() - radius), z1 = cellCoordinate(p.z() + radius);
+    const Index* order = order_.data();
+    const auto found = [&](std::uint32_t k, double, double, double, double d2) { f(order[k], d2); };
+    const View v = view();
+    for (std::int64_t cx = ox; cx <= x1; ++cx) {
+      const std::uint64_t bx = v.spreadOf(0, cx);
+      for (std::int64_t cy = cx == ox ? oy : y0; cy <= y1; ++cy) {
+        const std::uint64_t bxy = bx | v.spreadOf(1, cy);
+        const bool sameColumn = cx == ox && cy == oy;
+        for (std::int64_t cz = sameColumn ? oz : z0; cz <= z1; ++cz) {
+          const auto from = static_cast<std::uint32_t>(sameColumn && cz == oz ? slot + 1 : 0);
+          scanCell(v, bxy | v.spreadOf(2, cz), cellKey(cx, cy, cz), from, p, r2, found);
+        }
+      }
+    }
+  }
+
   /// The point stored at `slot` (0..size-1): storage order keeps nearby points together.
   [[nodiscard]] Index pointAt(std::size_t slot) const { return order_[slot]; }
+  /// The slot of point i of the last build.
+  [[nodiscard]] std::size_t slotOf(Index i) const { return rank_[static_cast<std::size_t>(i)]; }
+  /// The position of the point stored at `slot`.
+  [[nodiscard]] Vec3 positionAt(std::size_t slot) const { return Vec3(x_[slot], y_[slot], z_[slot]); }
 
   /// Calls f(i, p) for every point i at p, in storage order (nearby points one after another).
   template <class F>
@@ -88,14 +121,12 @@ class CellList {
     for (std::size_t k = 0; k < order_.size(); ++k) f(order_[k], Vec3(x_[k], y_[k], z_[k]));
   }
 
-  /// Queries run in storage order (nearby cells after one another: few cache misses).
+  /// Every unordered pair {i, j} with distance <= radius, once, as f(i, j, d2) with i < j.
   template <class F>
   void forEachPair(double radius, F&& f) const {
     for (std::size_t k = 0; k < order_.size(); ++k) {
       const Index i = order_[k];
-      forEachNear(Vec3(x_[k], y_[k], z_[k]), radius, [&](Index j, double, double, double, double d2) {
-        if (i < j) f(i, j, d2);
-      });
+      forEachOwnedPair(k, radius, [&](Index j, double d2) { i < j ? f(i, j, d2) : f(j, i, d2); });
     }
   }
 
@@ -105,9 +136,14 @@ class CellList {
 
  private:
   [[nodiscard]] std::int64_t cellCoordinate(double v) const {
-    // Clamped so that absurd coordinates cannot overflow the conversion.
-    const double c = std::floor(v * inverseCellSize_);
-    return static_cast<std::int64_t>(c < -kCellLimit ? -kCellLimit : (c > kCellLimit ? kCellLimit : c));
+    // Clamped so that absurd coordinates cannot overflow the conversion; the
+    // bounds are integers, so clamping before the floor gives what clamping
+    // after it does. Truncation and a correction are exact below 2^53 and
+    // cost a third of the libm-free floor GCC emits without SSE4.1.
+    double c = v * inverseCellSize_;
+    c = c < -kCellLimit ? -kCellLimit : (c > kCellLimit ? kCellLimit : c);
+    const auto t = static_cast<std::int64_t>(c);
+    return t - (c < static_cast<double>(t) ? 1 : 0);
   }
   /// The cell's three coordinates packed into 21 bits each (cells are
   /// distinct up to 2^21 cells per axis; beyond that two cells may share a
@@ -126,6 +162,51 @@ class CellList {
   [[nodiscard]] std::uint64_t bucketOf(std::int64_t cx, std::int64_t cy, std::int64_t cz) const {
     return spread(0, cx) | spread(1, cy) | spread(2, cz);
   }
+  /// The arrays a query reads, as raw pointers copied at its start: a
+  /// callback's stores (a push_back) then cannot make the compiler reload
+  /// every member for every cell visited.
+  struct View {
+    const std::uint64_t* spread[3];
+    std::uint64_t mask[3];
+    std::int64_t low[3];
+    const std::uint32_t* start;
+    const std::uint64_t* keys;
+    const double* x;
+    const double* y;
+    const double* z;
+    /// As CellList::spread.
+    [[nodiscard]] std::uint64_t spreadOf(int a, std::int64_t c) const {
+      const auto k = static_cast<std::size_t>(a);
+      return spread[k][static_cast<std::uint64_t>(c - low[k]) & mask[k]];
+    }
+  };
+  [[nodiscard]] View view() const {
+    return View{{spread_[0].data(), spread_[1].data(), spread_[2].data()},
+                {spreadMask_[0], spreadMask_[1], spreadMask_[2]},
+                {low_[0], low_[1], low_[2]},
+                bucketStart_.data(),
+                cellKey_.data(),
+                x_.data(),
+                y_.data(),
+                z_.data()};
+  }
+
+  /// Calls f(k, dx, dy, dz, d2) for the slots k >= `from` of `bucket` whose
+  /// point is in the cell `key` and within sqrt(r2) of p.
+  template <class F>
+  static void scanCell(const View& v, std::uint64_t bucket, std::uint64_t key, std::uint32_t from, const Vec3& p,
+                       double r2, F&& f) {
+    const std::uint32_t end = v.start[bucket + 1];
+    for (std::uint32_t k = std::max(from, v.start[bucket]); k < end; ++k) {
+      if (v.keys[k] != key) continue;
+      const double dx = p.x() - v.x[k];
+      const double dy = p.y() - v.y[k];
+      const double dz = p.z() - v.z[k];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 <= r2) f(k, dx, dy, dz, d2);
+    }
+  }
+
   /// Chooses the bits per axis from the points' cell extent and fills the spread tables.
   void chooseBucketBits(const std::int64_t low[3], const std::int64_t high[3], int bits);
 

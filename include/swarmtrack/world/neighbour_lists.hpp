@@ -60,12 +60,21 @@ class NeighbourLists {
   std::vector<double> row_;                            ///< scan: squared distances of one row
   std::vector<std::uint32_t> pairFirst_, pairSecond_;  ///< scan: the pairs within the radius, i < j
   std::vector<std::uint32_t> cursor_;                  ///< scan: counts, then fill cursors
-  struct Found {
-    Index j;
-    double dx, dy, dz, d2;
+  /// Cell list in blocks: each block's lists, one after another in its
+  /// storage order, as columns (no per-entry struct to copy apart later).
+  struct Block {
+    std::vector<Index> index;
+    std::vector<double> dx, dy, dz, d2;
+    void clear() { index.clear(), dx.clear(), dy.clear(), dz.clear(), d2.clear(); }
+    /// Sorts the entries from `first` to the end by index.
+    void sortFrom(std::size_t first);
+    std::vector<std::uint64_t> permutation;  ///< long lists: (index, entry) pairs to sort
+    std::vector<Index> sortedIndex;          ///< long lists: a sorted column before it is copied back
+    std::vector<double> sortedValue;
   };
-  std::vector<std::vector<Found>> blocks_;  ///< cell list in blocks: each block's lists
-  std::vector<std::uint32_t> listAt_;       ///< cell list in blocks: where point i's list starts in its block
+  void queryBlock(std::size_t first, std::size_t last, double radius, Block& out);
+  std::vector<Block> blocks_;
+  std::vector<std::uint32_t> listAt_;  ///< cell list in blocks: where point i's list starts in its block
   CellList cells_;
 };
 
