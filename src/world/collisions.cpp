@@ -63,7 +63,7 @@ int countPairsInCells(const CellList& cells, double rCollide, std::vector<int>* 
   if (perUav == nullptr) {
 #pragma omp parallel for schedule(static) reduction(+ : pairs) if (slots >= kParallelLimit)
     for (std::ptrdiff_t k = 0; k < slots; ++k) {
-      cells.forEachOwnedPair(static_cast<std::size_t>(k), rCollide, [&](Index, double d2) {
+      cells.forEachOwnedPair(static_cast<std::size_t>(k), rCollide, [&](Index, double, double, double, double d2) {
         pairs += d2 < r2 ? 1 : 0;  // "closer than": strictly
       });
     }
@@ -71,7 +71,7 @@ int countPairsInCells(const CellList& cells, double rCollide, std::vector<int>* 
   }
   for (std::ptrdiff_t k = 0; k < slots; ++k) {
     const Index i = cells.pointAt(static_cast<std::size_t>(k));
-    cells.forEachOwnedPair(static_cast<std::size_t>(k), rCollide, [&](Index j, double d2) {
+    cells.forEachOwnedPair(static_cast<std::size_t>(k), rCollide, [&](Index j, double, double, double, double d2) {
       if (d2 >= r2) return;
       ++pairs;
       ++(*perUav)[static_cast<std::size_t>(i)];

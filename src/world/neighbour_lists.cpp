@@ -39,77 +39,93 @@ void NeighbourLists::append(Index j, double dx, double dy, double dz, double d2)
   d2_.push_back(d2);
 }
 
-// Blocks of the cell list's storage order (nearby points one after another:
-// the cells a query reads are mostly in cache), a fixed number whatever the
-// threads; each block's lists (ascending j per point) in its own columns, with
-// where each point's list starts there. The counts give start_, then every
-// list is copied to its place: the lists a point-by-point pass gives.
+// Each pair within the radius is found once, by the point that owns it
+// (CellList::forEachOwnedPair: about half the cells and candidates of a
+// query per point), in blocks of the cell list's storage order (nearby
+// points one after another: the cells a query reads are mostly in cache), a
+// fixed number whatever the threads. Both entries of every pair then go to
+// their lists, which are sorted by index: the lists a query per point gives.
 void NeighbourLists::buildFromCellsInBlocks(std::size_t n, double radius) {
   constexpr std::size_t kBlocks = 16;
   blocks_.resize(kBlocks);
-  listAt_.resize(n);
-#pragma omp parallel for schedule(dynamic, 1) if (n >= kBlockLimit)
+  const bool threaded = n >= kBlockLimit;
+#pragma omp parallel for schedule(dynamic, 1) if (threaded)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(kBlocks); ++b) {
     const auto block = static_cast<std::size_t>(b);
-    queryBlock(n * block / kBlocks, n * (block + 1) / kBlocks, radius, blocks_[block]);
+    findOwnedPairs(n * block / kBlocks, n * (block + 1) / kBlocks, radius, blocks_[block]);
   }
-  for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
-  const std::size_t entries = start_[n];
-  index_.resize(entries), dx_.resize(entries), dy_.resize(entries), dz_.resize(entries), d2_.resize(entries);
-#pragma omp parallel for schedule(static) if (n >= kBlockLimit)
+  scatterPairs(n);
+#pragma omp parallel for schedule(static) if (threaded)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(kBlocks); ++b) {
     const auto block = static_cast<std::size_t>(b);
-    const Block& found = blocks_[block];
-    for (std::size_t slot = n * block / kBlocks; slot < n * (block + 1) / kBlocks; ++slot) {
-      const auto i = static_cast<std::size_t>(cells_.pointAt(slot));
-      for (std::uint32_t e = start_[i], f = listAt_[i]; e < start_[i + 1]; ++e, ++f) {
-        index_[e] = found.index[f], dx_[e] = found.dx[f], dy_[e] = found.dy[f], dz_[e] = found.dz[f];
-        d2_[e] = found.d2[f];
-      }
+    for (std::size_t i = n * block / kBlocks; i < n * (block + 1) / kBlocks; ++i) {
+      if (start_[i + 1] - start_[i] > 1) sortList(start_[i], start_[i + 1], blocks_[block]);
     }
   }
 }
 
-// The slots [first, last): each point's hits in the cells' visiting order,
-// then sorted by index; its count goes to start_[i + 1] for now.
-void NeighbourLists::queryBlock(std::size_t first, std::size_t last, double radius, Block& out) {
+// The pairs the slots [first, last) own, as (owner, j, p_owner - p_j, d2).
+void NeighbourLists::findOwnedPairs(std::size_t first, std::size_t last, double radius, Block& out) {
   out.clear();
   for (std::size_t slot = first; slot < last; ++slot) {
-    const std::size_t begin = out.index.size();
-    cells_.forEachSlotNear(cells_.positionAt(slot), radius,
-                           [&](std::uint32_t k, double dx, double dy, double dz, double d2) {
-                             if (k == slot) return;
-                             out.index.push_back(cells_.pointAt(k));
-                             out.dx.push_back(dx), out.dy.push_back(dy), out.dz.push_back(dz), out.d2.push_back(d2);
-                           });
-    if (out.index.size() - begin > 1) out.sortFrom(begin);
-    const auto i = static_cast<std::size_t>(cells_.pointAt(slot));
-    start_[i + 1] = static_cast<std::uint32_t>(out.index.size() - begin);
-    listAt_[i] = static_cast<std::uint32_t>(begin);
+    const Index i = cells_.pointAt(slot);
+    cells_.forEachOwnedPair(slot, radius, [&](Index j, double dx, double dy, double dz, double d2) {
+      out.owner.push_back(i), out.index.push_back(j);
+      out.dx.push_back(dx), out.dy.push_back(dy), out.dz.push_back(dz), out.d2.push_back(d2);
+    });
+  }
+}
+
+// Counts per point, start_, then both entries of each pair at the lists'
+// cursors. The reverse entry's deltas are 0 - d: exactly p_j - p_i (also
+// +0 for equal coordinates, where -d would give -0), the same squares.
+void NeighbourLists::scatterPairs(std::size_t n) {
+  std::fill(start_.begin(), start_.end(), 0U);
+  for (const Block& block : blocks_) {
+    for (std::size_t p = 0; p < block.owner.size(); ++p) {
+      ++start_[static_cast<std::size_t>(block.owner[p]) + 1];
+      ++start_[static_cast<std::size_t>(block.index[p]) + 1];
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+  const std::size_t entries = start_[n];
+  index_.resize(entries), dx_.resize(entries), dy_.resize(entries), dz_.resize(entries), d2_.resize(entries);
+  cursor_.assign(start_.begin(), start_.end() - 1);
+  const auto put = [&](Index from, Index to, double dx, double dy, double dz, double d2) {
+    const std::uint32_t e = cursor_[static_cast<std::size_t>(from)]++;
+    index_[e] = to, dx_[e] = dx, dy_[e] = dy, dz_[e] = dz, d2_[e] = d2;
+  };
+  for (const Block& block : blocks_) {
+    for (std::size_t p = 0; p < block.owner.size(); ++p) {
+      const double dx = block.dx[p], dy = block.dy[p], dz = block.dz[p], d2 = block.d2[p];
+      put(block.owner[p], block.index[p], dx, dy, dz, d2);
+      put(block.index[p], block.owner[p], 0.0 - dx, 0.0 - dy, 0.0 - dz, d2);
+    }
   }
 }
 
 // Entries [first, end) by index: an insertion sort for the short lists of a
 // step (about one neighbour each at the paper's density: a call to std::sort
 // cost more than the sort), a permutation for long ones.
-void NeighbourLists::Block::sortFrom(std::size_t first) {
+void NeighbourLists::sortList(std::size_t first, std::size_t end, Block& scratch) {
   constexpr std::size_t kInsertionLimit = 16;
-  const std::size_t end = index.size();
   if (end - first <= kInsertionLimit) {
     for (std::size_t a = first + 1; a < end; ++a) {
-      const Index j = index[a];
-      const double x = dx[a], y = dy[a], z = dz[a], w = d2[a];
+      const Index j = index_[a];
+      const double x = dx_[a], y = dy_[a], z = dz_[a], w = d2_[a];
       std::size_t b = a;
-      for (; b > first && index[b - 1] > j; --b) {
-        index[b] = index[b - 1], dx[b] = dx[b - 1], dy[b] = dy[b - 1], dz[b] = dz[b - 1], d2[b] = d2[b - 1];
+      for (; b > first && index_[b - 1] > j; --b) {
+        index_[b] = index_[b - 1], dx_[b] = dx_[b - 1], dy_[b] = dy_[b - 1], dz_[b] = dz_[b - 1];
+        d2_[b] = d2_[b - 1];
       }
-      index[b] = j, dx[b] = x, dy[b] = y, dz[b] = z, d2[b] = w;
+      index_[b] = j, dx_[b] = x, dy_[b] = y, dz_[b] = z, d2_[b] = w;
     }
     return;
   }
+  std::vector<std::uint64_t>& permutation = scratch.permutation;
   permutation.clear();
   for (std::size_t e = first; e < end; ++e) {
-    permutation.push_back(static_cast<std::uint64_t>(index[e]) << 32 | (e - first));
+    permutation.push_back(static_cast<std::uint64_t>(index_[e]) << 32 | (e - first));
   }
   std::sort(permutation.begin(), permutation.end());  // the indices are distinct: by index alone
   const auto permute = [&](auto& column, auto& sorted) {
@@ -117,8 +133,8 @@ void NeighbourLists::Block::sortFrom(std::size_t first) {
     for (std::size_t e = 0; e < permutation.size(); ++e) sorted[e] = column[first + (permutation[e] & 0xffffffffU)];
     std::copy(sorted.begin(), sorted.end(), column.begin() + static_cast<std::ptrdiff_t>(first));
   };
-  permute(index, sortedIndex);
-  for (std::vector<double>* column : {&dx, &dy, &dz, &d2}) permute(*column, sortedValue);
+  permute(index_, scratch.sortedIndex);
+  for (std::vector<double>* column : {&dx_, &dy_, &dz_, &d2_}) permute(*column, scratch.sortedValue);
 }
 
 void NeighbourLists::keepWithin(const NeighbourLists& wider, double radius) {

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <limits>
 #include <set>
 #include <utility>
@@ -212,6 +214,66 @@ TEST(NeighbourLists, BlockedCellListIsTheSameOnOneAndTwoThreads) {
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     expectListsMatch(points, 5.0);
+  }
+  omp_set_num_threads(before);
+}
+
+// Every entry of every list as bits (a -0 where brute force gives +0 differs).
+using EntryBits = std::array<std::uint64_t, 6>;
+std::vector<EntryBits> listBits(const NeighbourLists& lists) {
+  std::vector<EntryBits> out;
+  for (Index i = 0; i < lists.size(); ++i) {
+    lists.forEachNeighbour(i, [&](Index j, double dx, double dy, double dz, double d2) {
+      out.push_back({static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j), std::bit_cast<std::uint64_t>(dx),
+                     std::bit_cast<std::uint64_t>(dy), std::bit_cast<std::uint64_t>(dz),
+                     std::bit_cast<std::uint64_t>(d2)});
+    });
+  }
+  return out;
+}
+
+// Brute force with the documented entries: dx = p_i - p_j, d2 its squared norm, d2 <= r^2, ascending j.
+std::vector<EntryBits> bruteListBits(const Points& p, double radius) {
+  std::vector<EntryBits> out;
+  const double r2 = radius * radius;
+  for (Index i = 0; i < static_cast<Index>(p.rows()); ++i) {
+    for (Index j = 0; j < static_cast<Index>(p.rows()); ++j) {
+      const double dx = p(i, 0) - p(j, 0), dy = p(i, 1) - p(j, 1), dz = p(i, 2) - p(j, 2);
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (j == i || d2 > r2) continue;
+      out.push_back({static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j), std::bit_cast<std::uint64_t>(dx),
+                     std::bit_cast<std::uint64_t>(dy), std::bit_cast<std::uint64_t>(dz),
+                     std::bit_cast<std::uint64_t>(d2)});
+    }
+  }
+  return out;
+}
+
+// The cell list's lists (each pair found once, both entries scattered, then
+// sorted) equal brute force bit for bit above kBlockLimit, on 1 and 2
+// threads: uniform points, dense clusters (lists longer than the insertion
+// sort's), a lattice (equal coordinates: +0 deltas both ways, points on cell
+// faces), several radii.
+TEST(NeighbourLists, CellListsEqualBruteForceBitForBitOnOneAndTwoThreads) {
+  SKIP_UNDER_SANITIZERS("6000 points against brute force at 7 (set, radius) cases");
+  Rng rng(17);
+  const int n = static_cast<int>(NeighbourLists::kBlockLimit) + 1904;
+  Points lattice(n, 3);
+  for (int i = 0; i < n; ++i) lattice.row(i) << 0.5 * (i % 20), 0.5 * ((i / 20) % 20), 1.0 * (i / 400);
+  const int before = omp_get_max_threads();
+  // Radii 5 m in the clusters and the lattice would make thousands of neighbours per point.
+  const std::vector<std::pair<Points, std::vector<double>>> cases{
+      {uniformSwarm(n, 150.0, rng), {0.5, 1.51, 5.0}}, {clusteredSwarm(n, rng), {0.5, 1.51}}, {lattice, {0.5, 1.51}}};
+  for (const auto& [points, radii] : cases) {
+    for (double radius : radii) {
+      const std::vector<EntryBits> expected = bruteListBits(points, radius);
+      for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        NeighbourLists lists;
+        lists.build(points, radius);
+        ASSERT_EQ(listBits(lists), expected) << "r " << radius << " threads " << threads;
+      }
+    }
   }
   omp_set_num_threads(before);
 }

@@ -2,9 +2,13 @@
 #include "swarmtrack/world/collisions.hpp"
 #include "swarmtrack/core/rng.hpp"
 
+#include "sanitizers.hpp"
+
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
+#include <vector>
 
 namespace swarmtrack {
 namespace {
@@ -78,6 +82,53 @@ TEST(Collisions, UavPairsEqualBruteForceOnARandomSwarm) {
     EXPECT_EQ(countCollisions(uavs, {}, Points(0, 3), 0.5, scratch, &perUav).uavUav, expected) << "n " << n;
     EXPECT_EQ(perUav, expectedPerUav) << "n " << n;
   }
+}
+
+// From 4096 UAVs the counts without per-UAV shares run on the OpenMP
+// threads: 1 and 2 threads, with and without perUav, give the brute-force
+// counts, with many jammers (queried against the UAVs' cells) and a box.
+TEST(Collisions, CellCountsEqualBruteForceOnOneAndTwoThreads) {
+  SKIP_UNDER_SANITIZERS("6000 UAVs against brute force");
+  const int n = 6000;
+  Rng rng(22);
+  const double side = 12.0 * std::cbrt(n / 400.0);
+  Points uavs(n, 3);
+  for (int i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) uavs(i, a) = rng.uniform(0.0, side);
+  }
+  Points jammers(100, 3);
+  for (int m = 0; m < 100; ++m) {
+    for (int a = 0; a < 3; ++a) jammers(m, a) = uavs(m * 7, a) + rng.uniform(-0.4, 0.4);
+  }
+  const Obstacles boxes(std::vector<Box>{Box{Vec3(2, 2, 2), Vec3(10, 10, 10)}});
+  const double r2 = 0.25;
+  CollisionCounts expected;
+  std::vector<int> expectedPerUav(static_cast<std::size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    for (int j = i + 1; j < n; ++j) {
+      if ((uavs.row(i) - uavs.row(j)).squaredNorm() < r2) {
+        ++expected.uavUav, ++expectedPerUav[ui], ++expectedPerUav[static_cast<std::size_t>(j)];
+      }
+    }
+    for (int m = 0; m < 100; ++m) {
+      if ((uavs.row(i) - jammers.row(m)).squaredNorm() < r2) ++expected.uavJammer, ++expectedPerUav[ui];
+    }
+    if (boxes[0].contains(uavs.row(i).transpose())) ++expected.uavObstacle, ++expectedPerUav[ui];
+  }
+  ASSERT_GT(expected.uavUav, 100);
+  ASSERT_GT(expected.uavJammer, 10);
+  ASSERT_GT(expected.uavObstacle, 10);
+  const int before = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    CellList scratch;
+    EXPECT_EQ(countCollisions(uavs, boxes, jammers, 0.5, scratch), expected) << "threads " << threads;
+    std::vector<int> perUav;
+    EXPECT_EQ(countCollisions(uavs, boxes, jammers, 0.5, scratch, &perUav), expected) << "threads " << threads;
+    EXPECT_EQ(perUav, expectedPerUav) << "threads " << threads;
+  }
+  omp_set_num_threads(before);
 }
 
 }  // namespace

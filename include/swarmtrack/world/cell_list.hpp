@@ -76,7 +76,7 @@ class CellList {
     });
   }
 
-  /// Calls f(j, d2) for the points j within radius of the point stored at
+  /// Calls f(j, dx, dy, dz, d2) (as forEachNear) for the points j within radius of the point stored at
   /// `slot` whose pair with it this slot owns: j's cell comes after the
   /// point's own cell in (x, y, z) order, or is that cell and j is stored
   /// after it. Each of two points within radius lies in the other's query
@@ -93,7 +93,9 @@ class CellList {
     const std::int64_t y0 = cellCoordinate(p.y() - radius), y1 = cellCoordinate(p.y() + radius);
     const std::int64_t z0 = cellCoordinate(p.z() - radius), z1 = cellCoordinate(p.z() + radius);
     const Index* order = order_.data();
-    const auto found = [&](std::uint32_t k, double, double, double, double d2) { f(order[k], d2); };
+    const auto found = [&](std::uint32_t k, double dx, double dy, double dz, double d2) {
+      f(order[k], dx, dy, dz, d2);
+    };
     const View v = view();
     for (std::int64_t cx = ox; cx <= x1; ++cx) {
       const std::uint64_t bx = v.spreadOf(0, cx);
@@ -126,7 +128,8 @@ class CellList {
   void forEachPair(double radius, F&& f) const {
     for (std::size_t k = 0; k < order_.size(); ++k) {
       const Index i = order_[k];
-      forEachOwnedPair(k, radius, [&](Index j, double d2) { i < j ? f(i, j, d2) : f(j, i, d2); });
+      forEachOwnedPair(k, radius,
+                       [&](Index j, double, double, double, double d2) { i < j ? f(i, j, d2) : f(j, i, d2); });
     }
   }
 

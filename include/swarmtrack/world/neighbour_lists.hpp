@@ -59,22 +59,22 @@ class NeighbourLists {
   std::vector<double> dx_, dy_, dz_, d2_;
   std::vector<double> row_;                            ///< scan: squared distances of one row
   std::vector<std::uint32_t> pairFirst_, pairSecond_;  ///< scan: the pairs within the radius, i < j
-  std::vector<std::uint32_t> cursor_;                  ///< scan: counts, then fill cursors
-  /// Cell list in blocks: each block's lists, one after another in its
-  /// storage order, as columns (no per-entry struct to copy apart later).
+  std::vector<std::uint32_t> cursor_;                  ///< counts, then fill cursors
+  /// Cell list in blocks: the pairs each block's points own, as columns,
+  /// and the block's scratch for sorting long lists.
   struct Block {
-    std::vector<Index> index;
+    std::vector<Index> owner, index;
     std::vector<double> dx, dy, dz, d2;
-    void clear() { index.clear(), dx.clear(), dy.clear(), dz.clear(), d2.clear(); }
-    /// Sorts the entries from `first` to the end by index.
-    void sortFrom(std::size_t first);
+    void clear() { owner.clear(), index.clear(), dx.clear(), dy.clear(), dz.clear(), d2.clear(); }
     std::vector<std::uint64_t> permutation;  ///< long lists: (index, entry) pairs to sort
     std::vector<Index> sortedIndex;          ///< long lists: a sorted column before it is copied back
     std::vector<double> sortedValue;
   };
-  void queryBlock(std::size_t first, std::size_t last, double radius, Block& out);
+  void findOwnedPairs(std::size_t first, std::size_t last, double radius, Block& out);
+  void scatterPairs(std::size_t n);
+  /// Sorts entries [first, end) by index.
+  void sortList(std::size_t first, std::size_t end, Block& scratch);
   std::vector<Block> blocks_;
-  std::vector<std::uint32_t> listAt_;  ///< cell list in blocks: where point i's list starts in its block
   CellList cells_;
 };
 
