@@ -26,40 +26,55 @@ void CellList::build(const Points& points, double cellSize) {
   z_.resize(n);
   cellKey_.resize(n);
   bucketOfPoint_.resize(n);
+  keyOfPoint_.resize(n);
 
   const double* p[3] = {points.col(0).data(), points.col(1).data(), points.col(2).data()};
-  std::int64_t low[3] = {0, 0, 0};
-  std::int64_t high[3] = {0, 0, 0};
+  // The lowest and highest cells are those of the lowest and highest
+  // coordinates (the cell of a coordinate never decreases with it).
+  double low[3] = {0.0, 0.0, 0.0};
+  double high[3] = {0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < n; ++i) {
     SWARMTRACK_CHECK(std::isfinite(p[0][i]) && std::isfinite(p[1][i]) && std::isfinite(p[2][i]),
                      "CellList: point " + std::to_string(i) + " is not finite");
     for (int a = 0; a < 3; ++a) {
-      const std::int64_t c = cellCoordinate(p[a][i]);
-      low[a] = i == 0 ? c : std::min(low[a], c);
-      high[a] = i == 0 ? c : std::max(high[a], c);
+      low[a] = i == 0 ? p[a][i] : std::min(low[a], p[a][i]);
+      high[a] = i == 0 ? p[a][i] : std::max(high[a], p[a][i]);
     }
   }
-  chooseBucketBits(low, high, std::countr_zero(buckets));
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::int64_t lowCell[3] = {cellCoordinate(low[0]), cellCoordinate(low[1]), cellCoordinate(low[2])};
+  const std::int64_t highCell[3] = {cellCoordinate(high[0]), cellCoordinate(high[1]), cellCoordinate(high[2])};
+  chooseBucketBits(lowCell, highCell, std::countr_zero(buckets));
+  placePoints(p, n, buckets);
+}
+
+// Each point's bucket and cell key (on the OpenMP threads for many points:
+// each point's own values), then a counting sort, stable by index: counts,
+// their running sums (bucket b's end), and the points from the last to the
+// first, each at the slot before its bucket's end, which leaves each
+// bucketStart_[b] at the bucket's start with no pass to shift them back.
+void CellList::placePoints(const double* const p[3], std::size_t n, std::uint64_t buckets) {
+  constexpr std::size_t kThreadedFrom = 1U << 15;
+  const auto points = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (n >= kThreadedFrom)
+  for (std::ptrdiff_t k = 0; k < points; ++k) {
+    const auto i = static_cast<std::size_t>(k);
     const std::int64_t cx = cellCoordinate(p[0][i]), cy = cellCoordinate(p[1][i]), cz = cellCoordinate(p[2][i]);
-    const std::uint64_t b = bucketOf(cx, cy, cz);
-    bucketOfPoint_[i] = b;
-    ++bucketStart_[b + 1];
+    bucketOfPoint_[i] = bucketOf(cx, cy, cz);
+    keyOfPoint_[i] = cellKey(cx, cy, cz);
   }
-  for (std::uint64_t b = 0; b < buckets; ++b) bucketStart_[b + 1] += bucketStart_[b];
-  // Counting sort, stable by index. bucketStart_[b] is used as the fill
-  // cursor of bucket b and ends at the start of bucket b + 1; shift back after.
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t slot = bucketStart_[bucketOfPoint_[i]]++;
+  std::uint32_t* start = bucketStart_.data();
+  for (std::size_t i = 0; i < n; ++i) ++start[bucketOfPoint_[i]];
+  for (std::uint64_t b = 1; b < buckets; ++b) start[b] += start[b - 1];
+  start[buckets] = static_cast<std::uint32_t>(n);
+  for (std::size_t i = n; i-- > 0;) {
+    const std::uint32_t slot = --start[bucketOfPoint_[i]];
     order_[slot] = static_cast<Index>(i);
     rank_[i] = slot;
     x_[slot] = p[0][i];
     y_[slot] = p[1][i];
     z_[slot] = p[2][i];
-    cellKey_[slot] = cellKey(cellCoordinate(p[0][i]), cellCoordinate(p[1][i]), cellCoordinate(p[2][i]));
+    cellKey_[slot] = keyOfPoint_[i];
   }
-  for (std::uint64_t b = buckets; b > 0; --b) bucketStart_[b] = bucketStart_[b - 1];
-  bucketStart_[0] = 0;
 }
 
 // Bits go to the axes round-robin from the lowest bucket bit up, each axis

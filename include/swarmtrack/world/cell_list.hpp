@@ -210,6 +210,8 @@ class CellList {
     }
   }
 
+  /// Sorts the points (columns p, n of them) into the buckets.
+  void placePoints(const double* const p[3], std::size_t n, std::uint64_t buckets);
   /// Chooses the bits per axis from the points' cell extent and fills the spread tables.
   void chooseBucketBits(const std::int64_t low[3], const std::int64_t high[3], int bits);
 
@@ -229,6 +231,7 @@ class CellList {
   std::vector<double> x_, y_, z_;             ///< coordinates by slot (SoA)
   std::vector<std::uint64_t> cellKey_;        ///< packed cell coordinates by slot
   std::vector<std::uint64_t> bucketOfPoint_;  ///< scratch of the build, by point index
+  std::vector<std::uint64_t> keyOfPoint_;     ///< scratch of the build, by point index
 };
 
 }  // namespace swarmtrack
