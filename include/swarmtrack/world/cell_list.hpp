@@ -97,14 +97,16 @@ class CellList {
       f(order[k], dx, dy, dz, d2);
     };
     const View v = view();
+    // The own cell first (the points stored after this one), then the later
+    // cells of its column, row and plane.
+    scanCell(v, v.spreadOf(0, ox) | v.spreadOf(1, oy) | v.spreadOf(2, oz), cellKey(ox, oy, oz),
+             static_cast<std::uint32_t>(slot + 1), p, r2, found);
     for (std::int64_t cx = ox; cx <= x1; ++cx) {
       const std::uint64_t bx = v.spreadOf(0, cx);
       for (std::int64_t cy = cx == ox ? oy : y0; cy <= y1; ++cy) {
         const std::uint64_t bxy = bx | v.spreadOf(1, cy);
-        const bool sameColumn = cx == ox && cy == oy;
-        for (std::int64_t cz = sameColumn ? oz : z0; cz <= z1; ++cz) {
-          const auto from = static_cast<std::uint32_t>(sameColumn && cz == oz ? slot + 1 : 0);
-          scanCell(v, bxy | v.spreadOf(2, cz), cellKey(cx, cy, cz), from, p, r2, found);
+        for (std::int64_t cz = cx == ox && cy == oy ? oz + 1 : z0; cz <= z1; ++cz) {
+          scanCell(v, bxy | v.spreadOf(2, cz), cellKey(cx, cy, cz), 0, p, r2, found);
         }
       }
     }
