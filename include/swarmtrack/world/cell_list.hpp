@@ -114,8 +114,6 @@ class CellList {
 
   /// The point stored at `slot` (0..size-1): storage order keeps nearby points together.
   [[nodiscard]] Index pointAt(std::size_t slot) const { return order_[slot]; }
-  /// The slot of point i of the last build.
-  [[nodiscard]] std::size_t slotOf(Index i) const { return rank_[static_cast<std::size_t>(i)]; }
   /// The position of the point stored at `slot`.
   [[nodiscard]] Vec3 positionAt(std::size_t slot) const { return Vec3(x_[slot], y_[slot], z_[slot]); }
 
