@@ -46,12 +46,6 @@ void receiverGroups(const SourceTree& tree, int groupSize, std::vector<int>& gro
   }
 }
 
-std::size_t totalLength(const std::vector<SourceRange>& ranges) {
-  std::size_t n = 0;
-  for (const SourceRange& r : ranges) n += static_cast<std::size_t>(r.end - r.begin);
-  return n;
-}
-
 // Sum over the gathered near sources of w h g at (rx, ry, rz) without entry
 // `skip` (-1: none), whose weight counts as zero; h from `draws` (null: h = 1).
 double sumNear(NearSourceBuffer& near, const double* draws, long skip, double rx, double ry, double rz,
@@ -217,6 +211,10 @@ void TreeChannel::evaluateLeaf(const ChannelSources& c, int leaf, const LinksByR
     Rng rng = base.derive(tj);  // the receiver's own stream
     Receiver r;
     r.x = uavs(j, 0), r.y = uavs(j, 1), r.z = uavs(j, 2), r.position = p;
+    if (fading) {  // the near UAVs' draws, then the near jammers', in one fill
+      s.draws.resize(s.uavNear.size() + s.jamNear.size());
+      fadingSampler_.fillBulkPaired(rng, s.draws);
+    }
     sumReceiver(p, fading, rng, s, r);
     sumJamming(r.x, r.y, r.z, fading, rng, s, r);
     for (int k = grouped.start[tj]; k < grouped.start[tj + 1]; ++k) {
@@ -226,12 +224,7 @@ void TreeChannel::evaluateLeaf(const ChannelSources& c, int leaf, const LinksByR
 }
 
 void TreeChannel::sumReceiver(int position, bool fading, Rng& rng, Scratch& s, Receiver& r) const {
-  const double* draws = nullptr;
-  if (fading) {
-    s.draws.resize(totalLength(s.uav.near));
-    fadingSampler_.fillBulk(rng, s.draws);
-    draws = s.draws.data();
-  }
+  const double* draws = fading ? s.draws.data() : nullptr;
   r.nearSum = sumNear(s.uavNear, draws, offsetIn(s.uav.near, position), r.x, r.y, r.z, params_);
   if (!fading) r.nearSum *= params_.nakagamiOmega;
   double s2 = 0.0;
@@ -240,12 +233,7 @@ void TreeChannel::sumReceiver(int position, bool fading, Rng& rng, Scratch& s, R
 }
 
 void TreeChannel::sumJamming(double rx, double ry, double rz, bool fading, Rng& rng, Scratch& s, Receiver& r) const {
-  const double* draws = nullptr;
-  if (fading) {
-    s.jamDraws.resize(totalLength(s.jam.near));
-    fadingSampler_.fillBulk(rng, s.jamDraws);
-    draws = s.jamDraws.data();
-  }
+  const double* draws = fading ? s.draws.data() + s.uavNear.size() : nullptr;
   double jam = sumNear(s.jamNear, draws, -1, rx, ry, rz, params_);
   if (!fading) jam *= params_.nakagamiOmega;
   double s1 = 0.0;

@@ -95,4 +95,30 @@ void GammaSampler::fillBulk(Rng& rng, std::span<double> out) const {
   scaledLogInPlace(data, n, -scale_);
 }
 
+void GammaSampler::fillBulkPaired(Rng& rng, std::span<double> out) const {
+  if (integerShape_ == 0) {
+    fill(rng, out);
+    return;
+  }
+  WideRng wide(rng());
+  double* data = out.data();
+  const std::size_t n = out.size();
+  constexpr std::size_t kChunk = 256;
+  double factor[kChunk];
+  if (integerShape_ % 2 == 1) {
+    wide.fillUniformPositive(data, n);
+  } else {
+    wide.fillUniformPairProducts(data, n);
+  }
+  // The remaining uniforms two at a time, in chunks, without allocating.
+  for (int k = integerShape_ % 2 == 1 ? 1 : 2; k < integerShape_; k += 2) {
+    for (std::size_t start = 0; start < n; start += kChunk) {
+      const std::size_t count = std::min(kChunk, n - start);
+      wide.fillUniformPairProducts(factor, count);
+      for (std::size_t i = 0; i < count; ++i) data[start + i] *= factor[i];
+    }
+  }
+  scaledLogInPlace(data, n, -scale_);
+}
+
 }  // namespace swarmtrack

@@ -42,12 +42,11 @@ struct Half {
     std::memcpy(s2, &c, sizeof(Lanes));
     std::memcpy(s3, &d, sizeof(Lanes));
   }
-  // One xoshiro256++ step of the four lanes; their outputs as uniforms in
-  // (0, 1]: 52 random bits under the exponent of 1 make a double u in [1, 2),
-  // and 2 - u is exact.
-  [[gnu::always_inline]] inline void next(double* out) {
+  // One xoshiro256++ step of the four lanes; its raw outputs (an out
+  // parameter: a returned vector would change the ABI between clones).
+  [[gnu::always_inline]] inline void step(Lanes& result) {
     const Lanes sum = a + d;
-    const Lanes result = ((sum << 23) | (sum >> 41)) + a;
+    result = ((sum << 23) | (sum >> 41)) + a;
     const Lanes t = b << 17;
     c ^= a;
     d ^= b;
@@ -55,6 +54,28 @@ struct Half {
     a ^= d;
     c ^= t;
     d = (d << 45) | (d >> 19);
+  }
+  // One step; each output's high and low 32 bits k as (k + 1/2) / 2^32
+  // (exact: k + 2^52 is a double's mantissa), multiplied.
+  [[gnu::always_inline]] inline void nextPairProduct(double* out) {
+    Lanes result;
+    step(result);
+    const Lanes high = (result >> 32) | 0x4330000000000000ULL;
+    const Lanes low = (result & 0xffffffffULL) | 0x4330000000000000ULL;
+    DoubleLanes u;
+    DoubleLanes v;
+    std::memcpy(&u, &high, sizeof(Lanes));
+    std::memcpy(&v, &low, sizeof(Lanes));
+    constexpr double kOffset = 4503599627370496.0 - 0.5;  // 2^52, less the half step
+    const DoubleLanes product = ((u - kOffset) * 0x1p-32) * ((v - kOffset) * 0x1p-32);
+    std::memcpy(out, &product, sizeof(DoubleLanes));
+  }
+  // One xoshiro256++ step of the four lanes; their outputs as uniforms in
+  // (0, 1]: 52 random bits under the exponent of 1 make a double u in [1, 2),
+  // and 2 - u is exact.
+  [[gnu::always_inline]] inline void next(double* out) {
+    Lanes result;
+    step(result);
     const Lanes pattern = (result >> 12) | 0x3ff0000000000000ULL;
     DoubleLanes u;
     std::memcpy(&u, &pattern, sizeof(Lanes));
@@ -62,6 +83,21 @@ struct Half {
     std::memcpy(out, &uniform, sizeof(DoubleLanes));
   }
 };
+
+// `blocks` steps of every lane; block b's pair products go to out[8b..8b+7].
+SWARMTRACK_CPU_CLONES void stepLanePairs(std::uint64_t* s0, std::uint64_t* s1, std::uint64_t* s2, std::uint64_t* s3,
+                                         double* out, std::size_t blocks) {
+  Half low;
+  Half high;
+  low.load(s0, s1, s2, s3);
+  high.load(s0 + kHalf, s1 + kHalf, s2 + kHalf, s3 + kHalf);
+  for (std::size_t block = 0; block < blocks; ++block) {
+    low.nextPairProduct(out + block * WideRng::kLanes);
+    high.nextPairProduct(out + block * WideRng::kLanes + kHalf);
+  }
+  low.store(s0, s1, s2, s3);
+  high.store(s0 + kHalf, s1 + kHalf, s2 + kHalf, s3 + kHalf);
+}
 
 // `blocks` steps of every lane; block b's outputs go to out[8b..8b+7] (lanes in order).
 SWARMTRACK_CPU_CLONES void stepLanes(std::uint64_t* s0, std::uint64_t* s1, std::uint64_t* s2, std::uint64_t* s3,
@@ -86,6 +122,16 @@ void WideRng::fillUniformPositive(double* out, std::size_t n) {
   if (whole * kLanes < n) {  // a partial last block: its first lanes
     double block[kLanes];
     stepLanes(s0_, s1_, s2_, s3_, block, 1);
+    std::memcpy(out + whole * kLanes, block, (n - whole * kLanes) * sizeof(double));
+  }
+}
+
+void WideRng::fillUniformPairProducts(double* out, std::size_t n) {
+  const std::size_t whole = n / kLanes;
+  stepLanePairs(s0_, s1_, s2_, s3_, out, whole);
+  if (whole * kLanes < n) {
+    double block[kLanes];
+    stepLanePairs(s0_, s1_, s2_, s3_, block, 1);
     std::memcpy(out + whole * kLanes, block, (n - whole * kLanes) * sizeof(double));
   }
 }

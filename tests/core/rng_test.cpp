@@ -119,6 +119,46 @@ TEST_P(NakagamiMoments, BulkDrawsHaveTheSameMoments) {
   expectNakagamiMoments(draws, m);
 }
 
+// The paired path (two 32-bit uniforms per 64-bit output) draws the same
+// distribution too, odd and even shapes.
+TEST_P(NakagamiMoments, PairedBulkDrawsHaveTheSameMoments) {
+  const double m = GetParam();
+  const GammaSampler sampler(m, 1.0 / m);
+  Rng rng = Rng::stream(2025, 0, "nakagami-paired-test");
+  std::vector<double> draws(400003);
+  sampler.fillBulkPaired(rng, draws);
+  expectNakagamiMoments(draws, m);
+}
+
+TEST(WideRng, PairProductsAreProductsOfTheOutputsHalves) {
+  // Lane l's output k as two 32-bit uniforms (h + 1/2) / 2^32, (l + 1/2) / 2^32.
+  constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
+  constexpr std::size_t kPerLane = 50;
+  WideRng wide(7);
+  std::vector<double> values(WideRng::kLanes * kPerLane);
+  wide.fillUniformPairProducts(values.data(), values.size());
+  for (std::size_t l = 0; l < WideRng::kLanes; ++l) {
+    Rng scalar(7 + 4 * l * kGolden);
+    for (std::size_t k = 0; k < kPerLane; ++k) {
+      const std::uint64_t r = scalar();
+      const double u = (static_cast<double>(r >> 32) + 0.5) * 0x1p-32;
+      const double v = (static_cast<double>(r & 0xffffffffULL) + 0.5) * 0x1p-32;
+      ASSERT_EQ(values[k * WideRng::kLanes + l], u * v) << "lane " << l << ", draw " << k;
+    }
+  }
+  std::vector<double> many(200003);
+  WideRng(9).fillUniformPairProducts(many.data(), many.size());
+  double sum = 0.0;
+  for (double x : many) {
+    ASSERT_GT(x, 0.0);
+    ASSERT_LT(x, 1.0);
+    sum += x;
+  }
+  // E[uv] = 1/4, Var[uv] = 1/9 - 1/16 = 7/144.
+  EXPECT_NEAR(sum / static_cast<double>(many.size()), 0.25,
+              5.0 * std::sqrt(7.0 / 144.0 / static_cast<double>(many.size())));
+}
+
 TEST(WideRng, SeededLanesAreDistinctUniformAndDeterministic) {
   WideRng a(7);
   WideRng b(7);

@@ -62,7 +62,7 @@ class TreeChannel {
     Interactions uav, jam;
     FarNodeBuffer uavFar, jamFar;       // the leaf's far lists, gathered
     NearSourceBuffer uavNear, jamNear;  // the leaf's near sources, gathered
-    std::vector<double> draws, jamDraws;
+    std::vector<double> draws;          // one receiver's near draws: its UAVs', then its jammers'
   };
   struct Receiver;  // one receiver's sums (tree_channel.cpp)
 

@@ -32,6 +32,13 @@ class GammaSampler {
   /// faster for long spans). A non-integer shape falls back to fill.
   void fillBulk(Rng& rng, std::span<double> out) const;
 
+  /// As fillBulk, with each pair of the product's uniforms taken from one
+  /// 64-bit output at 32 bits each (WideRng::fillUniformPairProducts): about
+  /// half the generator's work. The law differs from Gamma's only through
+  /// the 2^-32 resolution of the uniforms (its tail is cut beyond
+  /// 66 ln 2 = 45.7 times the scale per pair: probability below 1e-18).
+  void fillBulkPaired(Rng& rng, std::span<double> out) const;
+
   /// Always the general Marsaglia–Tsang method (for benchmarks and tests).
   double drawGeneral(Rng& rng) const;
 

@@ -21,6 +21,12 @@ class WideRng {
   /// partial block of eight uses its first lanes and discards the rest.
   void fillUniformPositive(double* out, std::size_t n);
 
+  /// out[i] = u v for independent uniforms u, v in (0, 1) of 32 bits each,
+  /// (k + 1/2) / 2^32, both from one 64-bit output: half the generator steps
+  /// of two fillUniformPositive values where a product is all that is used
+  /// (Gamma draws by the product method). Lanes and blocks as above.
+  void fillUniformPairProducts(double* out, std::size_t n);
+
  private:
   alignas(64) std::uint64_t s0_[kLanes];
   alignas(64) std::uint64_t s1_[kLanes];
