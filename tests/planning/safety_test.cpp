@@ -7,9 +7,11 @@
 #include "swarmtrack/planning/trajectory_metrics.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 using namespace swarmtrack;
@@ -95,6 +97,36 @@ TEST(Safety, KeepsJammersAndOtherUavsOutsideTheCollisionRadius) {
   EXPECT_GE((next.row(0) - next.row(1)).norm(), 0.5);
   EXPECT_GE((next.row(2) - jammers.row(0)).norm(), 0.5);
   for (Index i = 0; i < 3; ++i) EXPECT_LE((next.row(i) - current.row(i)).norm(), 0.5 + 1e-12);
+}
+
+TEST(Safety, CrowdedSwarmGivesTheSameEndsOnOneAndTwoThreads) {
+  // Above the threaded limit, with many moves changed: the speculative ends
+  // (computed in parallel) and the ones recomputed in order where a lower
+  // neighbour was moved must not depend on the thread count.
+  const SafetySettings settings{0.5, kClearance, 0.5};
+  constexpr Index kUavs = 6000;
+  Rng rng(31);
+  Points current(kUavs, 3);
+  Points proposed(kUavs, 3);
+  for (Index i = 0; i < kUavs; ++i) {
+    current.row(i) << 40.0 * rng.uniform01(), 40.0 * rng.uniform01(), 4.0 * rng.uniform01();
+    const Vec3 step(rng.uniform01() - 0.5, rng.uniform01() - 0.5, rng.uniform01() - 0.5);
+    proposed.row(i) = current.row(i) + 0.5 * step.normalized().transpose();
+  }
+  const Points jammers = rows({Vec3(20, 20, 2)});
+  std::vector<Points> ends;
+  std::vector<int> changed;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Points next = proposed;
+    SafetyScratch scratch;
+    changed.push_back(applySafety(current, next, {}, jammers, settings, scratch).changed);
+    ends.push_back(next);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_GT(changed[0], 100);  // the in-order recomputation is exercised
+  EXPECT_EQ(changed[0], changed[1]);
+  EXPECT_EQ(std::memcmp(ends[0].data(), ends[1].data(), sizeof(double) * 3 * kUavs), 0);
 }
 
 TEST(Safety, UavThatAJammerMovedIntoBacksOut) {
