@@ -13,6 +13,8 @@ namespace swarmtrack {
 namespace {
 
 constexpr int kLevels = 21;  // 21 bits per axis: a 63-bit Morton code
+// From this many sources the per-source loops of the build run on the OpenMP threads.
+constexpr std::ptrdiff_t kParallelLimit = 16384;
 constexpr std::uint64_t kCells = std::uint64_t{1} << kLevels;
 
 // Spreads the low 21 bits of v to every third bit.
@@ -73,7 +75,11 @@ void SourceTree::sortByMorton(const double* x, const double* y, const double* z,
   const double scale = static_cast<double>(kCells) / side_;
   code_.resize(count);
   order_.resize(count);
-  for (std::size_t i = 0; i < count; ++i) {
+  // Each point's code on its own: the same codes on any number of threads.
+  const auto points = static_cast<std::ptrdiff_t>(count);
+#pragma omp parallel for schedule(static) if (points >= kParallelLimit)
+  for (std::ptrdiff_t k = 0; k < points; ++k) {
+    const auto i = static_cast<std::size_t>(k);
     code_[i] = spread(quantize(x[i], originX_, scale)) << 2 | spread(quantize(y[i], originY_, scale)) << 1 |
                spread(quantize(z[i], originZ_, scale));
     order_[i] = static_cast<int>(i);
@@ -82,7 +88,9 @@ void SourceTree::sortByMorton(const double* x, const double* y, const double* z,
   x_.resize(count), y_.resize(count), z_.resize(count), w_.resize(count), positionOf_.resize(count);
   std::vector<std::uint64_t>& sorted = keyed_;
   sorted.resize(count);
-  for (std::size_t p = 0; p < count; ++p) {
+#pragma omp parallel for schedule(static) if (points >= kParallelLimit)
+  for (std::ptrdiff_t k = 0; k < points; ++k) {
+    const auto p = static_cast<std::size_t>(k);
     const auto i = static_cast<std::size_t>(order_[p]);
     x_[p] = x[i], y_[p] = y[i], z_[p] = z[i], w_[p] = w[i];
     sorted[p] = code_[i];
