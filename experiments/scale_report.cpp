@@ -193,8 +193,11 @@ void writeReportSection(const Result& r, const Checks& checks, const std::filesy
   if (std::filesystem::exists(out / "scale.png")) {
     const std::filesystem::path figures = reportFile.parent_path() / "results" / "scale";
     std::filesystem::create_directories(figures);
-    std::filesystem::copy_file(out / "scale.png", figures / "scale.png",
-                               std::filesystem::copy_options::overwrite_existing);
+    // --out may be the report's own figure folder: then the plot is already there.
+    if (!std::filesystem::equivalent(out / "scale.png", figures / "scale.png")) {
+      std::filesystem::copy_file(out / "scale.png", figures / "scale.png",
+                                 std::filesystem::copy_options::overwrite_existing);
+    }
   }
 }
 

@@ -285,9 +285,6 @@ Vec3 slideAlongBoxes(const Vec3& from, const Vec3& to, const Obstacles& boxes, d
 
 namespace {
 
-// From this many UAVs the speculative ends are computed on the OpenMP threads.
-constexpr Index kParallelLimit = 4096;
-
 bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0; }
 
 // Every UAV's end as if no other move had been changed: UAV i reads the
@@ -298,7 +295,7 @@ void speculativeEnds(const Points& current, const Obstacles& boxes, const Points
   const auto n = static_cast<Index>(current.rows());
   scratch.ends.resize(n, 3);
   scratch.endUnresolved.assign(static_cast<std::size_t>(n), 0);
-#pragma omp parallel for schedule(static) if (n >= kParallelLimit)
+#pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const Balls balls{current, scratch.proposed, jammers, settings, scratch, i};
     bool unresolved = false;
@@ -306,6 +303,24 @@ void speculativeEnds(const Points& current, const Obstacles& boxes, const Points
     scratch.ends.row(i) = q.transpose();
     scratch.endUnresolved[static_cast<std::size_t>(i)] = unresolved ? 1 : 0;
   }
+}
+
+// The layer as defined: UAV by UAV in index order, each against the final
+// moves of the UAVs before it.
+SafetyReport applyInOrder(const Points& current, Points& next, const Obstacles& boxes, const Points& jammers,
+                          const SafetySettings& settings, const SafetyScratch& scratch) {
+  SafetyReport report;
+  for (Index i = 0; i < current.rows(); ++i) {
+    const Balls balls{current, next, jammers, settings, scratch, i};
+    const Vec3 x = current.row(i).transpose();
+    const Vec3 proposed = next.row(i).transpose();
+    bool unresolved = false;
+    const Vec3 q = safeEnd(x, proposed, balls, boxes, unresolved);
+    report.changed += q != proposed ? 1 : 0;
+    report.unresolved += unresolved ? 1 : 0;
+    next.row(i) = q.transpose();
+  }
+  return report;
 }
 
 }  // namespace
@@ -321,6 +336,7 @@ SafetyReport applySafety(const Points& current, Points& next, const Obstacles& b
     scratch.neighbours.build(current, reachable);
   }
   scratch.jammerCells.build(jammers, 2.0 * ball);  // 2 r: a query of radius r spans at most 8 cells
+  if (current.rows() < settings.threadedFrom) return applyInOrder(current, next, boxes, jammers, settings, scratch);
   scratch.proposed = next;
   speculativeEnds(current, boxes, jammers, settings, scratch);
   // In index order, as the layer is defined: UAV i sees the final moves of

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <utility>
 #include <vector>
 
 using namespace swarmtrack;
@@ -99,11 +101,10 @@ TEST(Safety, KeepsJammersAndOtherUavsOutsideTheCollisionRadius) {
   for (Index i = 0; i < 3; ++i) EXPECT_LE((next.row(i) - current.row(i)).norm(), 0.5 + 1e-12);
 }
 
-TEST(Safety, CrowdedSwarmGivesTheSameEndsOnOneAndTwoThreads) {
-  // Above the threaded limit, with many moves changed: the speculative ends
-  // (computed in parallel) and the ones recomputed in order where a lower
-  // neighbour was moved must not depend on the thread count.
-  const SafetySettings settings{0.5, kClearance, 0.5};
+TEST(Safety, ThreadedEndsAreTheInOrderEnds) {
+  // A crowded swarm with many moves changed: the speculative ends (computed
+  // in parallel, recomputed in order where a lower neighbour was moved) on
+  // 1 and 2 threads, against the plain in-order pass, bit for bit.
   constexpr Index kUavs = 6000;
   Rng rng(31);
   Points current(kUavs, 3);
@@ -114,19 +115,24 @@ TEST(Safety, CrowdedSwarmGivesTheSameEndsOnOneAndTwoThreads) {
     proposed.row(i) = current.row(i) + 0.5 * step.normalized().transpose();
   }
   const Points jammers = rows({Vec3(20, 20, 2)});
-  std::vector<Points> ends;
-  std::vector<int> changed;
-  for (int threads : {1, 2}) {
+  auto run = [&](int threadedFrom, int threads, SafetyReport& report) {
+    SafetySettings settings{0.5, kClearance, 0.5};
+    settings.threadedFrom = threadedFrom;
     omp_set_num_threads(threads);
     Points next = proposed;
     SafetyScratch scratch;
-    changed.push_back(applySafety(current, next, {}, jammers, settings, scratch).changed);
-    ends.push_back(next);
+    report = applySafety(current, next, {}, jammers, settings, scratch);
+    omp_set_num_threads(omp_get_num_procs());
+    return next;
+  };
+  SafetyReport inOrder, one, two;
+  const Points reference = run(std::numeric_limits<int>::max(), 1, inOrder);
+  EXPECT_GT(inOrder.changed, 100);  // many recomputations
+  for (const auto& [ends, report] : {std::pair{run(0, 1, one), &one}, std::pair{run(0, 2, two), &two}}) {
+    EXPECT_EQ(report->changed, inOrder.changed);
+    EXPECT_EQ(report->unresolved, inOrder.unresolved);
+    EXPECT_EQ(std::memcmp(ends.data(), reference.data(), sizeof(double) * 3 * kUavs), 0);
   }
-  omp_set_num_threads(omp_get_num_procs());
-  EXPECT_GT(changed[0], 100);  // the in-order recomputation is exercised
-  EXPECT_EQ(changed[0], changed[1]);
-  EXPECT_EQ(std::memcmp(ends[0].data(), ends[1].data(), sizeof(double) * 3 * kUavs), 0);
 }
 
 TEST(Safety, UavThatAJammerMovedIntoBacksOut) {

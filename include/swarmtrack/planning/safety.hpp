@@ -39,6 +39,10 @@ struct SafetySettings {
   double collisionRadius = 0.5;  ///< r_collide, m
   double clearance = 0.01;       ///< kept from every box, and added to r_collide, m
   double maxStep = 0.5;          ///< L: no move is made longer, m
+  /// From this many UAVs the ends are first computed on the OpenMP threads
+  /// against the proposed moves, then kept or recomputed in index order
+  /// (the same ends as the plain in-order pass below it).
+  int threadedFrom = 4096;
 };
 
 /// What one call did.
