@@ -15,6 +15,20 @@ namespace {
 // Beyond this the product of uniforms risks underflow and costs more than
 // Marsaglia–Tsang anyway.
 constexpr int kMaxProductShape = 16;
+
+// data[i] times `rounds` further factors from wide.*draw, in chunks, without allocating.
+void multiplyFactors(WideRng& wide, void (WideRng::*draw)(double*, std::size_t), double* data, std::size_t n,
+                     int rounds) {
+  constexpr std::size_t kChunk = 256;
+  double factor[kChunk];
+  for (int k = 0; k < rounds; ++k) {
+    for (std::size_t start = 0; start < n; start += kChunk) {
+      const std::size_t count = std::min(kChunk, n - start);
+      (wide.*draw)(factor, count);
+      for (std::size_t i = 0; i < count; ++i) data[start + i] *= factor[i];
+    }
+  }
+}
 }  // namespace
 
 GammaSampler::GammaSampler(double shape, double scale) : shape_(shape), scale_(scale) {
@@ -73,29 +87,13 @@ void GammaSampler::fill(Rng& rng, std::span<double> out) const {
   scaledLogInPlace(data, n, -scale_);
 }
 
-void GammaSampler::fillBulk(Rng& rng, std::span<double> out) const {
-  if (integerShape_ == 0) {
-    fill(rng, out);
-    return;
-  }
-  WideRng wide(rng());
-  double* data = out.data();
-  const std::size_t n = out.size();
-  wide.fillUniformPositive(data, n);
-  // Further factors of the product in chunks, without allocating.
-  constexpr std::size_t kChunk = 256;
-  double factor[kChunk];
-  for (int k = 1; k < integerShape_; ++k) {
-    for (std::size_t start = 0; start < n; start += kChunk) {
-      const std::size_t count = std::min(kChunk, n - start);
-      wide.fillUniformPositive(factor, count);
-      for (std::size_t i = 0; i < count; ++i) data[start + i] *= factor[i];
-    }
-  }
-  scaledLogInPlace(data, n, -scale_);
-}
+void GammaSampler::fillBulk(Rng& rng, std::span<double> out) const { fillProducts(rng, out, false); }
 
-void GammaSampler::fillBulkPaired(Rng& rng, std::span<double> out) const {
+void GammaSampler::fillBulkPaired(Rng& rng, std::span<double> out) const { fillProducts(rng, out, true); }
+
+// The product of integerShape_ uniforms per entry, then its logarithm: the
+// first one or two uniforms, then the rest one (paired: two) at a time.
+void GammaSampler::fillProducts(Rng& rng, std::span<double> out, bool paired) const {
   if (integerShape_ == 0) {
     fill(rng, out);
     return;
@@ -103,20 +101,17 @@ void GammaSampler::fillBulkPaired(Rng& rng, std::span<double> out) const {
   WideRng wide(rng());
   double* data = out.data();
   const std::size_t n = out.size();
-  constexpr std::size_t kChunk = 256;
-  double factor[kChunk];
-  if (integerShape_ % 2 == 1) {
-    wide.fillUniformPositive(data, n);
-  } else {
+  const bool firstPair = paired && integerShape_ % 2 == 0;
+  if (firstPair) {
     wide.fillUniformPairProducts(data, n);
+  } else {
+    wide.fillUniformPositive(data, n);
   }
-  // The remaining uniforms two at a time, in chunks, without allocating.
-  for (int k = integerShape_ % 2 == 1 ? 1 : 2; k < integerShape_; k += 2) {
-    for (std::size_t start = 0; start < n; start += kChunk) {
-      const std::size_t count = std::min(kChunk, n - start);
-      wide.fillUniformPairProducts(factor, count);
-      for (std::size_t i = 0; i < count; ++i) data[start + i] *= factor[i];
-    }
+  const int rest = integerShape_ - (firstPair ? 2 : 1);
+  if (paired) {
+    multiplyFactors(wide, &WideRng::fillUniformPairProducts, data, n, rest / 2);
+  } else {
+    multiplyFactors(wide, &WideRng::fillUniformPositive, data, n, rest);
   }
   scaledLogInPlace(data, n, -scale_);
 }

@@ -84,56 +84,47 @@ struct Half {
   }
 };
 
-// `blocks` steps of every lane; block b's pair products go to out[8b..8b+7].
-SWARMTRACK_CPU_CLONES void stepLanePairs(std::uint64_t* s0, std::uint64_t* s1, std::uint64_t* s2, std::uint64_t* s3,
-                                         double* out, std::size_t blocks) {
+// `blocks` steps of every lane through `next` (a Half member); block b's
+// values go to out[8b..8b+7], lanes in order. Inlined into each clone below.
+template <class Next>
+[[gnu::always_inline]] inline void stepBoth(std::uint64_t* s0, std::uint64_t* s1, std::uint64_t* s2, std::uint64_t* s3,
+                                            double* out, std::size_t blocks, Next next) {
   Half low;
   Half high;
   low.load(s0, s1, s2, s3);
   high.load(s0 + kHalf, s1 + kHalf, s2 + kHalf, s3 + kHalf);
   for (std::size_t block = 0; block < blocks; ++block) {
-    low.nextPairProduct(out + block * WideRng::kLanes);
-    high.nextPairProduct(out + block * WideRng::kLanes + kHalf);
+    next(low, out + block * WideRng::kLanes);
+    next(high, out + block * WideRng::kLanes + kHalf);
   }
   low.store(s0, s1, s2, s3);
   high.store(s0 + kHalf, s1 + kHalf, s2 + kHalf, s3 + kHalf);
 }
 
-// `blocks` steps of every lane; block b's outputs go to out[8b..8b+7] (lanes in order).
 SWARMTRACK_CPU_CLONES void stepLanes(std::uint64_t* s0, std::uint64_t* s1, std::uint64_t* s2, std::uint64_t* s3,
                                      double* out, std::size_t blocks) {
-  Half low;
-  Half high;
-  low.load(s0, s1, s2, s3);
-  high.load(s0 + kHalf, s1 + kHalf, s2 + kHalf, s3 + kHalf);
-  for (std::size_t block = 0; block < blocks; ++block) {
-    low.next(out + block * WideRng::kLanes);
-    high.next(out + block * WideRng::kLanes + kHalf);
-  }
-  low.store(s0, s1, s2, s3);
-  high.store(s0 + kHalf, s1 + kHalf, s2 + kHalf, s3 + kHalf);
+  stepBoth(s0, s1, s2, s3, out, blocks, [](Half& h, double* o) { h.next(o); });
+}
+
+SWARMTRACK_CPU_CLONES void stepLanePairs(std::uint64_t* s0, std::uint64_t* s1, std::uint64_t* s2, std::uint64_t* s3,
+                                         double* out, std::size_t blocks) {
+  stepBoth(s0, s1, s2, s3, out, blocks, [](Half& h, double* o) { h.nextPairProduct(o); });
 }
 
 }  // namespace
 
-void WideRng::fillUniformPositive(double* out, std::size_t n) {
+void WideRng::fill(double* out, std::size_t n, StepLanes step) {
   const std::size_t whole = n / kLanes;
-  stepLanes(s0_, s1_, s2_, s3_, out, whole);
+  step(s0_, s1_, s2_, s3_, out, whole);
   if (whole * kLanes < n) {  // a partial last block: its first lanes
     double block[kLanes];
-    stepLanes(s0_, s1_, s2_, s3_, block, 1);
+    step(s0_, s1_, s2_, s3_, block, 1);
     std::memcpy(out + whole * kLanes, block, (n - whole * kLanes) * sizeof(double));
   }
 }
 
-void WideRng::fillUniformPairProducts(double* out, std::size_t n) {
-  const std::size_t whole = n / kLanes;
-  stepLanePairs(s0_, s1_, s2_, s3_, out, whole);
-  if (whole * kLanes < n) {
-    double block[kLanes];
-    stepLanePairs(s0_, s1_, s2_, s3_, block, 1);
-    std::memcpy(out + whole * kLanes, block, (n - whole * kLanes) * sizeof(double));
-  }
-}
+void WideRng::fillUniformPositive(double* out, std::size_t n) { fill(out, n, stepLanes); }
+
+void WideRng::fillUniformPairProducts(double* out, std::size_t n) { fill(out, n, stepLanePairs); }
 
 }  // namespace swarmtrack

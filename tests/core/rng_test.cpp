@@ -108,44 +108,52 @@ TEST_P(NakagamiMoments, MeanAndVarianceWithinStatisticalBound) {
 
 INSTANTIATE_TEST_SUITE_P(Shapes, NakagamiMoments, ::testing::Values(0.5, 1.0, 2.0, 5.0, 2.5));
 
-// The bulk path (eight xoshiro lanes) draws the same distribution: the same
-// moment bounds, on a span whose length is not a multiple of the lanes.
+// The bulk paths (eight xoshiro lanes; paired: two 32-bit uniforms per
+// 64-bit output) draw the same distribution: the same moment bounds, on a
+// span whose length is not a multiple of the lanes.
+void expectBulkMoments(double m, void (GammaSampler::*fill)(Rng&, std::span<double>) const, const char* purpose) {
+  const GammaSampler sampler(m, 1.0 / m);
+  Rng rng = Rng::stream(2025, 0, purpose);
+  std::vector<double> draws(400003);
+  (sampler.*fill)(rng, draws);
+  expectNakagamiMoments(draws, m);
+}
+
 TEST_P(NakagamiMoments, BulkDrawsHaveTheSameMoments) {
-  const double m = GetParam();
-  const GammaSampler sampler(m, 1.0 / m);
-  Rng rng = Rng::stream(2025, 0, "nakagami-bulk-test");
-  std::vector<double> draws(400003);
-  sampler.fillBulk(rng, draws);
-  expectNakagamiMoments(draws, m);
+  expectBulkMoments(GetParam(), &GammaSampler::fillBulk, "nakagami-bulk-test");
 }
 
-// The paired path (two 32-bit uniforms per 64-bit output) draws the same
-// distribution too, odd and even shapes.
 TEST_P(NakagamiMoments, PairedBulkDrawsHaveTheSameMoments) {
-  const double m = GetParam();
-  const GammaSampler sampler(m, 1.0 / m);
-  Rng rng = Rng::stream(2025, 0, "nakagami-paired-test");
-  std::vector<double> draws(400003);
-  sampler.fillBulkPaired(rng, draws);
-  expectNakagamiMoments(draws, m);
+  expectBulkMoments(GetParam(), &GammaSampler::fillBulkPaired, "nakagami-paired-test");
 }
 
-TEST(WideRng, PairProductsAreProductsOfTheOutputsHalves) {
-  // Lane l's output k as two 32-bit uniforms (h + 1/2) / 2^32, (l + 1/2) / 2^32.
+// Lane l of WideRng(7) is seeded by splitmix64 outputs 4l..4l+3 of the
+// seed, which is Rng(7 + 4 l golden): entry 8k + l of `fill` must be
+// value(the k-th output of that generator).
+template <class Fill, class Value>
+void expectLanesFollowTheScalarGenerator(Fill fill, Value value) {
   constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
   constexpr std::size_t kPerLane = 50;
   WideRng wide(7);
   std::vector<double> values(WideRng::kLanes * kPerLane);
-  wide.fillUniformPairProducts(values.data(), values.size());
+  fill(wide, values);
   for (std::size_t l = 0; l < WideRng::kLanes; ++l) {
     Rng scalar(7 + 4 * l * kGolden);
     for (std::size_t k = 0; k < kPerLane; ++k) {
-      const std::uint64_t r = scalar();
-      const double u = (static_cast<double>(r >> 32) + 0.5) * 0x1p-32;
-      const double v = (static_cast<double>(r & 0xffffffffULL) + 0.5) * 0x1p-32;
-      ASSERT_EQ(values[k * WideRng::kLanes + l], u * v) << "lane " << l << ", draw " << k;
+      ASSERT_EQ(values[k * WideRng::kLanes + l], value(scalar())) << "lane " << l << ", draw " << k;
     }
   }
+}
+
+TEST(WideRng, PairProductsAreProductsOfTheOutputsHalves) {
+  // Each output's high and low 32 bits h as (h + 1/2) / 2^32, multiplied.
+  expectLanesFollowTheScalarGenerator(
+      [](WideRng& w, std::vector<double>& v) { w.fillUniformPairProducts(v.data(), v.size()); },
+      [](std::uint64_t r) {
+        const double u = (static_cast<double>(r >> 32) + 0.5) * 0x1p-32;
+        const double v = (static_cast<double>(r & 0xffffffffULL) + 0.5) * 0x1p-32;
+        return u * v;
+      });
   std::vector<double> many(200003);
   WideRng(9).fillUniformPairProducts(many.data(), many.size());
   double sum = 0.0;
@@ -183,20 +191,10 @@ TEST(WideRng, SeededLanesAreDistinctUniformAndDeterministic) {
 }
 
 TEST(WideRng, EachLaneIsTheScalarGeneratorOfItsSeed) {
-  // Lane l is seeded by splitmix64 outputs 4l..4l+3 of the seed, which is
-  // Rng(seed + 4 l golden); its uniforms are 2 - u(52 high bits of the output).
-  constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
-  constexpr std::size_t kPerLane = 50;
-  WideRng wide(7);
-  std::vector<double> values(WideRng::kLanes * kPerLane);
-  wide.fillUniformPositive(values.data(), values.size());
-  for (std::size_t l = 0; l < WideRng::kLanes; ++l) {
-    Rng scalar(7 + 4 * l * kGolden);
-    for (std::size_t k = 0; k < kPerLane; ++k) {
-      const double expected = 2.0 - std::bit_cast<double>((scalar() >> 12) | 0x3ff0000000000000ULL);
-      ASSERT_EQ(values[k * WideRng::kLanes + l], expected) << "lane " << l << ", draw " << k;
-    }
-  }
+  // Its uniforms are 2 - u(52 high bits of the output).
+  expectLanesFollowTheScalarGenerator(
+      [](WideRng& w, std::vector<double>& v) { w.fillUniformPositive(v.data(), v.size()); },
+      [](std::uint64_t r) { return 2.0 - std::bit_cast<double>((r >> 12) | 0x3ff0000000000000ULL); });
 }
 
 TEST(GammaSampler, BulkTakesOneValueOfTheStream) {

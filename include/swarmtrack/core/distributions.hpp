@@ -43,6 +43,8 @@ class GammaSampler {
   double drawGeneral(Rng& rng) const;
 
  private:
+  void fillProducts(Rng& rng, std::span<double> out, bool paired) const;
+
   double shape_;
   double scale_;
   int integerShape_ = 0;  // > 0 when shape is a small integer

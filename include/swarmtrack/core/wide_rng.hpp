@@ -28,6 +28,10 @@ class WideRng {
   void fillUniformPairProducts(double* out, std::size_t n);
 
  private:
+  /// Steps every lane `blocks` times, writing eight values per step.
+  using StepLanes = void (*)(std::uint64_t*, std::uint64_t*, std::uint64_t*, std::uint64_t*, double*, std::size_t);
+  void fill(double* out, std::size_t n, StepLanes step);
+
   alignas(64) std::uint64_t s0_[kLanes];
   alignas(64) std::uint64_t s1_[kLanes];
   alignas(64) std::uint64_t s2_[kLanes];
