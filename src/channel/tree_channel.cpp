@@ -168,8 +168,11 @@ void TreeChannel::evaluateGroup(const ChannelSources& c, int group, const LinksB
   if (jammers_.size() > kExactJammers) {
     groupInteractions(box, leafSide, jammers_, jammerTree_, s.jamGroup);
     s.jamFar.gather(jammers_, s.jamGroup.far, 0);
-  } else {
-    s.jamFar.gather(jammers_, {}, 0);  // jammers summed one by one: no far nodes
+  } else {  // jammers summed one by one: the same lists for every leaf, no far nodes
+    s.jam.clear();
+    if (jammers_.size() > 0) s.jam.near.push_back({0, static_cast<int>(jammers_.size())});
+    s.jamNear.gather(jammers_, s.jam.near);
+    s.jamFar.gather(jammers_, {}, 0);
   }
   for (int p = range.begin; p < range.end;) {
     const int leaf = c.tree.leafAt(p);
@@ -183,13 +186,9 @@ void TreeChannel::prepareLeaf(const ChannelSources& c, int leaf, Scratch& s) con
   interactions(box, c.tree, tree_, s.uavGroup, s.uav);
   gatherLeafFar(c.tree, s.uavGroup, s.uav, s.uavFar);
   s.uavNear.gather(c.tree, s.uav.near);
-  s.jam.clear();
-  if (jammers_.size() <= kExactJammers) {
-    if (jammers_.size() > 0) s.jam.near.push_back({0, static_cast<int>(jammers_.size())});
-  } else {
-    interactions(box, jammers_, jammerTree_, s.jamGroup, s.jam);
-    gatherLeafFar(jammers_, s.jamGroup, s.jam, s.jamFar);
-  }
+  if (jammers_.size() <= kExactJammers) return;  // the group's lists (evaluateGroup)
+  interactions(box, jammers_, jammerTree_, s.jamGroup, s.jam);
+  gatherLeafFar(jammers_, s.jamGroup, s.jam, s.jamFar);
   s.jamNear.gather(jammers_, s.jam.near);
 }
 

@@ -288,34 +288,51 @@ namespace {
 bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0; }
 
 // Every UAV's end as if no other move had been changed: UAV i reads the
-// proposed moves of its neighbours j < i where the sequential pass reads
+// proposed moves of its neighbours j < i where the in-order pass reads
 // their final ones, so the two agree unless the layer moved one of those.
-void speculativeEnds(const Points& current, const Obstacles& boxes, const Points& jammers,
+void speculativeEnds(const Points& current, const Points& proposed, const Obstacles& boxes, const Points& jammers,
                      const SafetySettings& settings, SafetyScratch& scratch) {
   const auto n = static_cast<Index>(current.rows());
   scratch.ends.resize(n, 3);
   scratch.endUnresolved.assign(static_cast<std::size_t>(n), 0);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    const Balls balls{current, scratch.proposed, jammers, settings, scratch, i};
+    const Balls balls{current, proposed, jammers, settings, scratch, i};
     bool unresolved = false;
-    const Vec3 q = safeEnd(current.row(i).transpose(), scratch.proposed.row(i).transpose(), balls, boxes, unresolved);
+    const Vec3 q = safeEnd(current.row(i).transpose(), proposed.row(i).transpose(), balls, boxes, unresolved);
     scratch.ends.row(i) = q.transpose();
     scratch.endUnresolved[static_cast<std::size_t>(i)] = unresolved ? 1 : 0;
   }
 }
 
+bool lowerNeighbourMoved(const SafetyScratch& scratch, Index i) {
+  bool moved = false;
+  scratch.neighbours.forEachNeighbour(i, [&](Index j, double, double, double, double) {
+    moved = moved || (j < i && scratch.moved[static_cast<std::size_t>(j)] != 0);
+  });
+  return moved;
+}
+
 // The layer as defined: UAV by UAV in index order, each against the final
-// moves of the UAVs before it.
+// moves of the UAVs before it. With speculative ends (speculativeEnds), a
+// UAV none of whose lower-index neighbours was moved (bit for bit) keeps
+// its end, which read the same inputs; the others are computed again.
 SafetyReport applyInOrder(const Points& current, Points& next, const Obstacles& boxes, const Points& jammers,
-                          const SafetySettings& settings, const SafetyScratch& scratch) {
+                          const SafetySettings& settings, SafetyScratch& scratch, bool speculative) {
+  if (speculative) scratch.moved.assign(static_cast<std::size_t>(current.rows()), 0);
   SafetyReport report;
   for (Index i = 0; i < current.rows(); ++i) {
-    const Balls balls{current, next, jammers, settings, scratch, i};
-    const Vec3 x = current.row(i).transpose();
     const Vec3 proposed = next.row(i).transpose();
     bool unresolved = false;
-    const Vec3 q = safeEnd(x, proposed, balls, boxes, unresolved);
+    Vec3 q;
+    if (speculative && !lowerNeighbourMoved(scratch, i)) {
+      q = scratch.ends.row(i).transpose();
+      unresolved = scratch.endUnresolved[static_cast<std::size_t>(i)] != 0;
+    } else {
+      const Balls balls{current, next, jammers, settings, scratch, i};
+      q = safeEnd(current.row(i).transpose(), proposed, balls, boxes, unresolved);
+    }
+    if (speculative) scratch.moved[static_cast<std::size_t>(i)] = sameBits(q, proposed) ? 0 : 1;
     report.changed += q != proposed ? 1 : 0;
     report.unresolved += unresolved ? 1 : 0;
     next.row(i) = q.transpose();
@@ -336,33 +353,9 @@ SafetyReport applySafety(const Points& current, Points& next, const Obstacles& b
     scratch.neighbours.build(current, reachable);
   }
   scratch.jammerCells.build(jammers, 2.0 * ball);  // 2 r: a query of radius r spans at most 8 cells
-  if (current.rows() < settings.threadedFrom) return applyInOrder(current, next, boxes, jammers, settings, scratch);
-  scratch.proposed = next;
-  speculativeEnds(current, boxes, jammers, settings, scratch);
-  // In index order, as the layer is defined: UAV i sees the final moves of
-  // its neighbours j < i. Where none of those was moved (bit for bit), its
-  // speculative end is that answer; else it is computed again.
-  scratch.moved.assign(static_cast<std::size_t>(current.rows()), 0);
-  SafetyReport report;
-  for (Index i = 0; i < current.rows(); ++i) {
-    bool stale = false;
-    scratch.neighbours.forEachNeighbour(i, [&](Index j, double, double, double, double) {
-      stale = stale || (j < i && scratch.moved[static_cast<std::size_t>(j)] != 0);
-    });
-    const Vec3 proposed = scratch.proposed.row(i).transpose();
-    Vec3 q = scratch.ends.row(i).transpose();
-    bool unresolved = scratch.endUnresolved[static_cast<std::size_t>(i)] != 0;
-    if (stale) {
-      const Balls balls{current, next, jammers, settings, scratch, i};
-      unresolved = false;
-      q = safeEnd(current.row(i).transpose(), proposed, balls, boxes, unresolved);
-    }
-    scratch.moved[static_cast<std::size_t>(i)] = sameBits(q, proposed) ? 0 : 1;
-    report.changed += q != proposed ? 1 : 0;
-    report.unresolved += unresolved ? 1 : 0;
-    next.row(i) = q.transpose();
-  }
-  return report;
+  const bool speculative = current.rows() >= settings.threadedFrom;
+  if (speculative) speculativeEnds(current, next, boxes, jammers, settings, scratch);
+  return applyInOrder(current, next, boxes, jammers, settings, scratch, speculative);
 }
 
 }  // namespace swarmtrack::planning

@@ -55,7 +55,6 @@ struct SafetyReport {
 struct SafetyScratch {
   NeighbourLists neighbours;  ///< each UAV's candidates: current positions within r_collide + clearance + 2 L
   CellList jammerCells;       ///< the jammers
-  Points proposed;            ///< the planner's moves, as given
   Points ends;                ///< each UAV's end against the proposed moves of all others
   std::vector<unsigned char> endUnresolved, moved;
 };
