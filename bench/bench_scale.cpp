@@ -5,6 +5,7 @@
 // N = 1e4 < 10 ms, 1e5 < 100 ms, 1e6 < 1.5 s. `swarmtrack repro scale`
 // reports the same with the time per phase.
 #include "swarmtrack/channel/channel.hpp"
+#include "swarmtrack/channel/interference_tree.hpp"
 #include "swarmtrack/engine/engine.hpp"
 #include "swarmtrack/world/world.hpp"
 
@@ -82,6 +83,23 @@ void receivers(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * world.uavs.rows());  // UAVs per second
 }
 BENCHMARK(receivers)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+// The interference tree's build (Morton sort, nodes, sums and moments) over
+// the large scenario's initial UAVs, as each channel evaluation does it.
+void sourceTree(benchmark::State& state) {
+  const Scenario scenario(largeScenario(static_cast<int>(state.range(0)), 1));
+  const WorldState world = makeInitialState(scenario, 1, 0);
+  const std::vector<double> power(static_cast<std::size_t>(world.uavs.rows()), 0.05);
+  const TreeParams params;
+  SourceTree tree;
+  for (auto _ : state) {
+    tree.build(world.uavs.col(0).data(), world.uavs.col(1).data(), world.uavs.col(2).data(), power.data(), power.size(),
+               params.leafSize);
+    benchmark::DoNotOptimize(tree.sumW(0));
+  }
+  state.SetItemsProcessed(state.iterations() * world.uavs.rows());  // sources per second
+}
+BENCHMARK(sourceTree)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

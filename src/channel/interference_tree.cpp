@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 
+#include <omp.h>
+
 namespace swarmtrack {
 
 namespace {
@@ -37,35 +39,68 @@ std::uint64_t quantize(double value, double origin, double scale) {
 // Gap between intervals [a, a + sa] and [b, b + sb] (0 when they overlap).
 double gap(double a, double sa, double b, double sb) { return std::max({0.0, b - (a + sa), a - (b + sb)}); }
 
-// Stable LSD radix sort of `order` by `code` (8-bit digits, constant digits skipped):
-// equal codes keep their input order, so the result does not depend on anything but the codes.
-void radixSort(const std::vector<std::uint64_t>& code, std::vector<int>& order, std::vector<int>& scratch) {
-  const std::size_t n = order.size();
+// Stable LSD radix sort of the records by code, 11-bit digits (constant
+// digits skipped); from kParallelLimit records each thread counts and moves
+// one contiguous share. A stable sort's result is unique (equal codes keep
+// their input order), so it does not depend on the number of threads.
+void radixSort(std::vector<MortonRecord>& records, std::vector<MortonRecord>& scratch,
+               std::vector<std::size_t>& counts) {
+  constexpr int kDigitBits = 11;
+  constexpr std::uint64_t kBuckets = std::uint64_t{1} << kDigitBits;
+  const std::size_t n = records.size();
   scratch.resize(n);
   std::uint64_t varying = 0;
-  for (std::size_t k = 1; k < n; ++k) varying |= code[0] ^ code[k];
-  for (int shift = 0; shift < 64; shift += 8) {
-    if (((varying >> shift) & 0xff) == 0) continue;
-    std::array<std::size_t, 257> count{};
-    for (int i : order) ++count[((code[static_cast<std::size_t>(i)] >> shift) & 0xff) + 1];
-    for (std::size_t d = 0; d < 256; ++d) count[d + 1] += count[d];
-    for (int i : order) scratch[count[(code[static_cast<std::size_t>(i)] >> shift) & 0xff]++] = i;
-    order.swap(scratch);
+  for (std::size_t k = 1; k < n; ++k) varying |= records[0].code ^ records[k].code;
+  const bool threaded = static_cast<std::ptrdiff_t>(n) >= kParallelLimit;
+  counts.resize(kBuckets * static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
+  for (int shift = 0; shift < 64; shift += kDigitBits) {
+    if (((varying >> shift) & (kBuckets - 1)) == 0) continue;
+#pragma omp parallel if (threaded)
+    {
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t first = n * t / team;
+      const std::size_t last = n * (t + 1) / team;
+      std::size_t* count = counts.data() + t * kBuckets;
+      std::fill(count, count + kBuckets, std::size_t{0});
+      for (std::size_t k = first; k < last; ++k) ++count[(records[k].code >> shift) & (kBuckets - 1)];
+#pragma omp barrier
+#pragma omp single
+      {  // bucket by bucket, each share's records after the earlier shares'
+        std::size_t offset = 0;
+        for (std::size_t d = 0; d < kBuckets; ++d) {
+          for (std::size_t u = 0; u < team; ++u) {
+            const std::size_t c = counts[u * kBuckets + d];
+            counts[u * kBuckets + d] = offset;
+            offset += c;
+          }
+        }
+      }
+      for (std::size_t k = first; k < last; ++k)
+        scratch[count[(records[k].code >> shift) & (kBuckets - 1)]++] = records[k];
+    }
+    records.swap(scratch);
   }
 }
 
 }  // namespace
 
 void SourceTree::sortByMorton(const double* x, const double* y, const double* z, const double* w, std::size_t count) {
+  // The bounding box (min and max are exact: the same on any number of threads).
   double lo[3] = {x[0], y[0], z[0]};
   double hi[3] = {x[0], y[0], z[0]};
-  for (std::size_t i = 0; i < count; ++i) {
-    SWARMTRACK_CHECK(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i]),
-                     "SourceTree: a source is not at a finite position");
+  const auto points = static_cast<std::ptrdiff_t>(count);
+  bool finite = true;
+#pragma omp parallel for schedule(static) if (points >= kParallelLimit) reduction(min : lo[:3]) \
+    reduction(max : hi[:3]) reduction(&& : finite)
+  for (std::ptrdiff_t k = 0; k < points; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    finite = finite && std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i]);
     lo[0] = std::min(lo[0], x[i]), hi[0] = std::max(hi[0], x[i]);
     lo[1] = std::min(lo[1], y[i]), hi[1] = std::max(hi[1], y[i]);
     lo[2] = std::min(lo[2], z[i]), hi[2] = std::max(hi[2], z[i]);
   }
+  SWARMTRACK_CHECK(finite, "SourceTree: a source is not at a finite position");
   const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   side_ = std::max(extent * (1.0 + 1e-9), 1e-9);
   originX_ = lo[0], originY_ = lo[1], originZ_ = lo[2];
@@ -73,30 +108,27 @@ void SourceTree::sortByMorton(const double* x, const double* y, const double* z,
     levelSide_[level] = side_ / static_cast<double>(std::uint64_t{1} << level);
   }
   const double scale = static_cast<double>(kCells) / side_;
-  code_.resize(count);
-  order_.resize(count);
+  records_.resize(count);
   // Each point's code on its own: the same codes on any number of threads.
-  const auto points = static_cast<std::ptrdiff_t>(count);
 #pragma omp parallel for schedule(static) if (points >= kParallelLimit)
   for (std::ptrdiff_t k = 0; k < points; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    code_[i] = spread(quantize(x[i], originX_, scale)) << 2 | spread(quantize(y[i], originY_, scale)) << 1 |
-               spread(quantize(z[i], originZ_, scale));
-    order_[i] = static_cast<int>(i);
+    records_[i] = {spread(quantize(x[i], originX_, scale)) << 2 | spread(quantize(y[i], originY_, scale)) << 1 |
+                       spread(quantize(z[i], originZ_, scale)),
+                   static_cast<int>(i)};
   }
-  radixSort(code_, order_, leafOf_);
+  radixSort(records_, recordScratch_, radixCounts_);
+  code_.resize(count), order_.resize(count);
   x_.resize(count), y_.resize(count), z_.resize(count), w_.resize(count), positionOf_.resize(count);
-  std::vector<std::uint64_t>& sorted = keyed_;
-  sorted.resize(count);
 #pragma omp parallel for schedule(static) if (points >= kParallelLimit)
   for (std::ptrdiff_t k = 0; k < points; ++k) {
     const auto p = static_cast<std::size_t>(k);
-    const auto i = static_cast<std::size_t>(order_[p]);
+    const auto i = static_cast<std::size_t>(records_[p].source);
     x_[p] = x[i], y_[p] = y[i], z_[p] = z[i], w_[p] = w[i];
-    sorted[p] = code_[i];
+    code_[p] = records_[p].code;
+    order_[p] = records_[p].source;
     positionOf_[i] = static_cast<int>(p);
   }
-  code_.swap(sorted);
 }
 
 void SourceTree::build(const double* x, const double* y, const double* z, const double* w, std::size_t count,
@@ -106,8 +138,10 @@ void SourceTree::build(const double* x, const double* y, const double* z, const 
   for (auto* v : {&begin_, &end_, &firstChild_, &childCount_, &level_}) v->clear();
   for (auto* v : {&lowX_, &lowY_, &lowZ_, &sumW_, &sumW2_, &cx_, &cy_, &cz_}) v->clear();
   leaves_.clear();
-  x_.clear(), y_.clear(), z_.clear(), w_.clear();
-  if (count == 0) return;
+  if (count == 0) {
+    x_.clear(), y_.clear(), z_.clear(), w_.clear();
+    return;
+  }
   sortByMorton(x, y, z, w, count);
   buildNodes(leafSize);
   aggregate();
@@ -146,14 +180,37 @@ void SourceTree::buildNodes(int leafSize) {
     }
     childCount_.push_back(children);
   }
+  levelStart_.assign(1, 0);  // breadth first: each level is one run of nodes
+  for (std::size_t q = 1; q < level_.size(); ++q) {
+    if (level_[q] != level_[q - 1]) levelStart_.push_back(q);
+  }
+  levelStart_.push_back(level_.size());
 }
 
-// Children after parents: one backward pass sums leaves, then parents from their children.
+namespace {
+
+// Calls f(q) for every node, the deepest level first; a level's nodes (a
+// contiguous run in breadth-first order) are independent of each other and
+// run on the threads. Each node's arithmetic is the same on any number of threads.
+template <class F>
+void deepestLevelFirst(const std::vector<std::size_t>& levelStart, bool threaded, const F& f) {
+#pragma omp parallel if (threaded)
+  for (std::size_t l = levelStart.size() - 1; l-- > 0;) {
+    const auto first = static_cast<std::ptrdiff_t>(levelStart[l]);
+    const auto last = static_cast<std::ptrdiff_t>(levelStart[l + 1]);
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t q = first; q < last; ++q) f(static_cast<std::size_t>(q));
+  }
+}
+
+}  // namespace
+
+// Children before parents: leaves sum their sources, parents their children.
 void SourceTree::aggregate() {
   const std::size_t nodes = begin_.size();
-  sumW_.assign(nodes, 0.0), sumW2_.assign(nodes, 0.0), cx_.assign(nodes, 0.0), cy_.assign(nodes, 0.0),
-      cz_.assign(nodes, 0.0);
-  for (std::size_t q = nodes; q-- > 0;) {
+  sumW_.resize(nodes), sumW2_.resize(nodes), cx_.resize(nodes), cy_.resize(nodes), cz_.resize(nodes);
+  const bool threaded = static_cast<std::ptrdiff_t>(x_.size()) >= kParallelLimit;
+  deepestLevelFirst(levelStart_, threaded, [&](std::size_t q) {
     double s = 0.0, s2 = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
     if (firstChild_[q] < 0) {
       for (int p = begin_[q]; p < end_[q]; ++p) {
@@ -167,9 +224,12 @@ void SourceTree::aggregate() {
       }
     }
     sumW_[q] = s, sumW2_[q] = s2, cx_[q] = sx, cy_[q] = sy, cz_[q] = sz;
-  }
+  });
   // Sums to centroids; a node without weight sits at its cube's centre (it adds nothing).
-  for (std::size_t q = 0; q < nodes; ++q) {
+  const auto count = static_cast<std::ptrdiff_t>(nodes);
+#pragma omp parallel for schedule(static) if (threaded)
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
+    const auto q = static_cast<std::size_t>(k);
     const double half = 0.5 * levelSide_[static_cast<std::size_t>(level_[q])];
     const bool weighted = sumW_[q] > 0.0;
     cx_[q] = weighted ? cx_[q] / sumW_[q] : lowX_[q] + half;
@@ -182,27 +242,28 @@ void SourceTree::aggregate() {
 // Leaves from their sources; parents from their children shifted to the
 // parent's centroid (parallel axis), children first.
 void SourceTree::secondMoments() {
-  const std::size_t nodes = begin_.size();
-  moment_.assign(6 * nodes, 0.0);
+  moment_.resize(6 * begin_.size());
   auto add = [](double* m, double w, double dx, double dy, double dz) {
     m[0] += w * dx * dx, m[1] += w * dx * dy, m[2] += w * dx * dz;
     m[3] += w * dy * dy, m[4] += w * dy * dz, m[5] += w * dz * dz;
   };
-  for (std::size_t q = nodes; q-- > 0;) {
+  const bool threaded = static_cast<std::ptrdiff_t>(x_.size()) >= kParallelLimit;
+  deepestLevelFirst(levelStart_, threaded, [&](std::size_t q) {
     double* m = &moment_[6 * q];
+    std::fill(m, m + 6, 0.0);
     if (firstChild_[q] < 0) {
       for (int p = begin_[q]; p < end_[q]; ++p) {
         const auto k = static_cast<std::size_t>(p);
         add(m, w_[k], x_[k] - cx_[q], y_[k] - cy_[q], z_[k] - cz_[q]);
       }
-      continue;
+      return;
     }
     for (int c = firstChild_[q]; c < firstChild_[q] + childCount_[q]; ++c) {
       const auto k = static_cast<std::size_t>(c);
       for (int a = 0; a < 6; ++a) m[a] += moment_[6 * k + static_cast<std::size_t>(a)];
       add(m, sumW_[k], cx_[k] - cx_[q], cy_[k] - cy_[q], cz_[k] - cz_[q]);
     }
-  }
+  });
 }
 
 namespace {

@@ -97,17 +97,25 @@ void TreeChannel::gather(const Points& uavs, std::span<const double> power, std:
   const auto n = static_cast<std::size_t>(uavs.rows());
   const int count = n == 0 ? 0 : *std::max_element(channel.begin(), channel.end()) + 1;
   channels_.resize(static_cast<std::size_t>(count));
-  for (auto& c : channels_) {
-    c.members.clear(), c.x.clear(), c.y.clear(), c.z.clear(), c.power.clear();
+  // Each channel's members in index order: sizes first, then one pass filling them.
+  memberCount_.assign(static_cast<std::size_t>(count), 0);
+  for (std::size_t i = 0; i < n; ++i) ++memberCount_[static_cast<std::size_t>(channel[i])];
+  for (std::size_t k = 0; k < channels_.size(); ++k) {
+    auto& c = channels_[k];
+    const auto size = static_cast<std::size_t>(memberCount_[k]);
+    c.members.resize(size), c.x.resize(size), c.y.resize(size), c.z.resize(size), c.power.resize(size);
+    memberCount_[k] = 0;
   }
   slotInChannel_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    auto& c = channels_[static_cast<std::size_t>(channel[i])];
-    slotInChannel_[i] = static_cast<int>(c.members.size());
-    c.members.push_back(static_cast<Index>(i));
+    const auto label = static_cast<std::size_t>(channel[i]);
+    auto& c = channels_[label];
+    const auto slot = static_cast<std::size_t>(memberCount_[label]++);
+    slotInChannel_[i] = static_cast<int>(slot);
     const auto row = static_cast<Eigen::Index>(i);
-    c.x.push_back(uavs(row, 0)), c.y.push_back(uavs(row, 1)), c.z.push_back(uavs(row, 2));
-    c.power.push_back(power[i]);
+    c.members[slot] = static_cast<Index>(i);
+    c.x[slot] = uavs(row, 0), c.y[slot] = uavs(row, 1), c.z[slot] = uavs(row, 2);
+    c.power[slot] = power[i];
   }
   for (auto& c : channels_) {
     c.tree.build(c.x.data(), c.y.data(), c.z.data(), c.power.data(), c.x.size(), tree_.leafSize);

@@ -343,6 +343,33 @@ TEST(InterferenceTree, OneAndTwoThreadsGiveTheSameBits) {
   }
 }
 
+// Above the build's parallel limit (16384 sources) the sort, the sums and
+// the moments run on the threads: the same tree bit for bit. Sources at equal
+// positions (equal codes) keep their index order.
+TEST(InterferenceTree, BuildOnTwoThreadsIsTheBuildOnOne) {
+  Swarm s = clusteredSwarm(1500, 0, 41);
+  for (int i = 0; i < 300; ++i) s.uavs.row(29000 + i) = s.uavs.row(3 * i);
+  const auto build = [&s](int threads) {
+    omp_set_num_threads(threads);
+    SourceTree t;
+    t.build(s.uavs.col(0).data(), s.uavs.col(1).data(), s.uavs.col(2).data(), s.power.data(), s.power.size(), 16);
+    return t;
+  };
+  const SourceTree one = build(1);
+  const SourceTree two = build(2);
+  ASSERT_EQ(one.nodeCount(), two.nodeCount());
+  for (int p = 0; p < static_cast<int>(one.size()); ++p) ASSERT_EQ(one.sourceAt(p), two.sourceAt(p));
+  for (int q = 0; q < static_cast<int>(one.nodeCount()); ++q) {
+    ASSERT_EQ(one.range(q).begin, two.range(q).begin);
+    ASSERT_EQ(one.range(q).end, two.range(q).end);
+    const double a[] = {one.sumW(q), one.sumW2(q), one.centroidX(q), one.centroidY(q), one.centroidZ(q)};
+    const double b[] = {two.sumW(q), two.sumW2(q), two.centroidX(q), two.centroidY(q), two.centroidZ(q)};
+    ASSERT_EQ(std::memcmp(a, b, sizeof a), 0) << "node " << q;
+    ASSERT_EQ(std::memcmp(one.moment(q), two.moment(q), 6 * sizeof(double)), 0) << "node " << q;
+  }
+  for (int i = 0; i < 300; ++i) EXPECT_LT(one.positionOf(3 * i), one.positionOf(29000 + i));
+}
+
 TEST(FindReceivers, OneAndTwoThreadsGiveTheNearestOther) {
   // Above the scan limit the receivers come from a KD-tree queried in
   // parallel: the same receivers on 1 and 2 threads, each the nearest other

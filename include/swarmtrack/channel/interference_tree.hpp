@@ -46,6 +46,12 @@ struct Cube {
   double side = 0.0;                 ///< m
 };
 
+/// A source's Morton code and index, as the tree's build sorts them.
+struct MortonRecord {
+  std::uint64_t code = 0;
+  int source = 0;
+};
+
 class SourceTree {
  public:
   /// Builds over count sources. Weights may be zero. Reuses its storage.
@@ -91,15 +97,17 @@ class SourceTree {
 
   double originX_ = 0.0, originY_ = 0.0, originZ_ = 0.0, side_ = 0.0;
   std::array<double, 22> levelSide_{};  // side_ / 2^level, one per level
-  std::vector<std::uint64_t> code_;
-  std::vector<std::uint64_t> keyed_;  // scratch for the sort: (code, source) packed
+  std::vector<std::uint64_t> code_;     // Morton codes in tree order
+  std::vector<MortonRecord> records_, recordScratch_;
+  std::vector<std::size_t> radixCounts_;  // the sort's bucket counts, one row per thread
   std::vector<int> order_, positionOf_, leafOf_, leaves_;
   std::vector<double> x_, y_, z_, w_;
   // Nodes, structure of arrays; a node's children are contiguous.
   std::vector<int> begin_, end_, firstChild_, childCount_, level_;
   std::vector<double> lowX_, lowY_, lowZ_;
   std::vector<double> sumW_, sumW2_, cx_, cy_, cz_;
-  std::vector<double> moment_;  // 6 per node
+  std::vector<double> moment_;           // 6 per node
+  std::vector<std::size_t> levelStart_;  // level l's nodes are [levelStart_[l], levelStart_[l + 1])
 };
 
 /// A far node's term w g at distance vector (dx, dy, dz) from the receiver,

@@ -85,6 +85,7 @@ class TreeChannel {
   TreeParams jammerTree_;
   GammaSampler fadingSampler_;
   std::vector<ChannelSources> channels_;
+  std::vector<int> memberCount_;  // per channel: members, then the fill's cursor
   std::vector<int> slotInChannel_;
   SourceTree jammers_;
   std::vector<double> jammerWeight_;
