@@ -101,13 +101,17 @@ std::vector<int> spatialColours(const Points& uavs, std::span<const int> group, 
 }
 
 void MemberGrid::build(const double* x, const double* y, const double* z, std::size_t count) {
-  const double* axis[3] = {x, y, z};
-  double extent[3];
-  for (int k = 0; k < 3; ++k) {
-    const auto [mn, mx] = std::minmax_element(axis[k], axis[k] + count);
-    lo[k] = *mn;
-    extent[k] = *mx - *mn;
+  const auto points = static_cast<std::ptrdiff_t>(count);
+  const bool threaded = points >= kGridParallelLimit;
+  double hi[3] = {x[0], y[0], z[0]};
+  lo[0] = x[0], lo[1] = y[0], lo[2] = z[0];
+#pragma omp parallel for schedule(static) if (threaded) reduction(min : lo[:3]) reduction(max : hi[:3])
+  for (std::ptrdiff_t a = 0; a < points; ++a) {
+    lo[0] = std::min(lo[0], x[a]), hi[0] = std::max(hi[0], x[a]);
+    lo[1] = std::min(lo[1], y[a]), hi[1] = std::max(hi[1], y[a]);
+    lo[2] = std::min(lo[2], z[a]), hi[2] = std::max(hi[2], z[a]);
   }
+  const double extent[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
   // The smallest side (shrinking by 0.8 from the largest extent) with at most 2 count cells.
   auto cellsAt = [&](double h) {
     double total = 1.0;
@@ -118,19 +122,22 @@ void MemberGrid::build(const double* x, const double* y, const double* z, std::s
   while (cellsAt(0.8 * side) <= 2.0 * static_cast<double>(count) && side > 1e-9) side *= 0.8;
   for (int k = 0; k < 3; ++k) cells[k] = static_cast<long>(std::floor(extent[k] / side)) + 1;
   const auto total = static_cast<std::size_t>(cells[0] * cells[1] * cells[2]);
-  start.assign(total + 1, 0);
   cellOfSlot.resize(count);
-  for (std::size_t a = 0; a < count; ++a) {
-    cellOfSlot[a] =
+#pragma omp parallel for schedule(static) if (threaded)
+  for (std::ptrdiff_t a = 0; a < points; ++a) {
+    cellOfSlot[static_cast<std::size_t>(a)] =
         static_cast<std::size_t>((cellOf(x[a], 0) * cells[1] + cellOf(y[a], 1)) * cells[2] + cellOf(z[a], 2));
-    ++start[cellOfSlot[a] + 1];
   }
+  start.assign(total + 1, 0);
+  for (std::size_t a = 0; a < count; ++a) ++start[cellOfSlot[a] + 1];
   for (std::size_t k = 0; k < total; ++k) start[k + 1] += start[k];
   slot.resize(count);
   fill.assign(start.begin(), start.end() - 1);
   for (std::size_t a = 0; a < count; ++a) slot[static_cast<std::size_t>(fill[cellOfSlot[a]]++)] = static_cast<int>(a);
   px.resize(count), py.resize(count), pz.resize(count);
-  for (std::size_t q = 0; q < count; ++q) {
+#pragma omp parallel for schedule(static) if (threaded)
+  for (std::ptrdiff_t k = 0; k < points; ++k) {
+    const auto q = static_cast<std::size_t>(k);
     const auto a = static_cast<std::size_t>(slot[q]);
     px[q] = x[a], py[q] = y[a], pz[q] = z[a];
   }
@@ -347,7 +354,10 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
   std::vector<double>& y = scratch.y;
   std::vector<double>& z = scratch.z;
   x.resize(count), y.resize(count), z.resize(count);
-  for (std::size_t a = 0; a < count; ++a) {
+  const auto points = static_cast<std::ptrdiff_t>(count);
+#pragma omp parallel for schedule(static) if (points >= MemberGrid::kGridParallelLimit)
+  for (std::ptrdiff_t k = 0; k < points; ++k) {
+    const auto a = static_cast<std::size_t>(k);
     x[a] = uavs(members[a], 0);
     y[a] = uavs(members[a], 1);
     z[a] = uavs(members[a], 2);

@@ -371,13 +371,14 @@ TEST(InterferenceTree, BuildOnTwoThreadsIsTheBuildOnOne) {
 }
 
 TEST(FindReceivers, OneAndTwoThreadsGiveTheNearestOther) {
-  // Above the scan limit the receivers come from a KD-tree queried in
-  // parallel: the same receivers on 1 and 2 threads, each the nearest other
-  // UAV on its channel (lowest index on a tie), as a full scan finds it.
-  const Swarm s = clusteredSwarm(150, 0, 41);  // 3000 UAVs, 1500 per channel
+  // Above the scan limit the receivers come from a grid queried in
+  // parallel (and built on the threads from 16384 members): the same
+  // receivers on 1 and 2 threads, each the nearest other UAV on its channel
+  // (lowest index on a tie), as a full scan finds it.
+  const Swarm s = clusteredSwarm(1000, 0, 41);  // 20000 UAVs: 17000 on one channel, 3000 on the other
   const auto n = static_cast<std::size_t>(s.uavs.rows());
   std::vector<int> channel(n);
-  for (std::size_t i = 0; i < n; ++i) channel[i] = static_cast<int>(i % 2);
+  for (std::size_t i = 0; i < n; ++i) channel[i] = i % 20 < 17 ? 0 : 1;
   std::vector<Index> one;
   std::vector<Index> two;
   omp_set_num_threads(1);

@@ -86,6 +86,8 @@ struct MemberGrid {
     const double c = std::floor((v - lo[axis]) / side);
     return std::clamp(static_cast<long>(c > 0.0 ? c : 0.0), 0L, cells[axis] - 1);
   }
+  /// From this many members the build's per-member loops run on the OpenMP threads.
+  static constexpr std::ptrdiff_t kGridParallelLimit = 16384;
   void build(const double* x, const double* y, const double* z, std::size_t count);
 };
 
