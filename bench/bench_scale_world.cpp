@@ -43,6 +43,7 @@ void neighbourLists(benchmark::State& state) {
 }
 BENCHMARK(neighbourLists)
     ->Args({10000, 500})
+    ->Args({100000, 500})
     ->Args({1000000, 500})
     ->Args({10000, 151})
     ->Args({1000000, 151})
