@@ -264,6 +264,17 @@ void SourceTree::secondMoments() {
       add(m, sumW_[k], cx_[k] - cx_[q], cy_[k] - cy_[q], cz_[k] - cz_[q]);
     }
   });
+  farTerms_.resize(kFarValues * begin_.size());
+  const auto nodes = static_cast<std::ptrdiff_t>(begin_.size());
+#pragma omp parallel for schedule(static) if (threaded)
+  for (std::ptrdiff_t k = 0; k < nodes; ++k) {
+    const auto q = static_cast<std::size_t>(k);
+    const double* m = &moment_[6 * q];
+    double* f = &farTerms_[kFarValues * q];
+    f[0] = cx_[q], f[1] = cy_[q], f[2] = cz_[q], f[3] = sumW_[q], f[4] = sumW2_[q];
+    for (std::size_t a = 0; a < 6; ++a) f[5 + a] = m[a];
+    f[11] = m[0] + m[3] + m[5];
+  }
 }
 
 namespace {
@@ -375,11 +386,8 @@ void FarNodeBuffer::gather(const SourceTree& tree, std::span<const int> nodes, s
   for (auto& column : columns_) column.resize(total);
   std::size_t k = total - nodes.size();
   for (const int node : nodes) {
-    const double* m = tree.moment(node);
-    columns_[0][k] = tree.centroidX(node), columns_[1][k] = tree.centroidY(node), columns_[2][k] = tree.centroidZ(node);
-    columns_[3][k] = tree.sumW(node), columns_[4][k] = tree.sumW2(node);
-    for (std::size_t a = 0; a < 6; ++a) columns_[5 + a][k] = m[a];
-    columns_[11][k] = m[0] + m[3] + m[5];
+    const double* f = tree.farValues(node);
+    for (std::size_t a = 0; a < SourceTree::kFarValues; ++a) columns_[a][k] = f[a];
     ++k;
   }
 }

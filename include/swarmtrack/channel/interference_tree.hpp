@@ -86,6 +86,12 @@ class SourceTree {
   [[nodiscard]] double centroidZ(int node) const { return cz_[static_cast<std::size_t>(node)]; }
   /// Second moment Sum w (x - c)(x - c)^T about the centroid: xx, xy, xz, yy, yz, zz.
   [[nodiscard]] const double* moment(int node) const { return &moment_[6 * static_cast<std::size_t>(node)]; }
+  /// A far term's values, one record per node (gathered for the kernel in
+  /// one read): centroid x, y, z, Sum w, Sum w^2, the six moments, their trace.
+  static constexpr std::size_t kFarValues = 12;
+  [[nodiscard]] const double* farValues(int node) const {
+    return &farTerms_[kFarValues * static_cast<std::size_t>(node)];
+  }
   [[nodiscard]] int firstChild(int node) const { return firstChild_[static_cast<std::size_t>(node)]; }
   [[nodiscard]] int childCount(int node) const { return childCount_[static_cast<std::size_t>(node)]; }
 
@@ -107,6 +113,7 @@ class SourceTree {
   std::vector<double> lowX_, lowY_, lowZ_;
   std::vector<double> sumW_, sumW2_, cx_, cy_, cz_;
   std::vector<double> moment_;           // 6 per node
+  std::vector<double> farTerms_;         // kFarValues per node
   std::vector<std::size_t> levelStart_;  // level l's nodes are [levelStart_[l], levelStart_[l + 1])
 };
 
@@ -170,7 +177,7 @@ class FarNodeBuffer {
 
  private:
   // x, y, z, Sum w, Sum w^2, the six moments, their trace.
-  std::array<std::vector<double>, 12> columns_;
+  std::array<std::vector<double>, SourceTree::kFarValues> columns_;
 };
 
 /// A receiver leaf's near sources copied range after range (the layout of
