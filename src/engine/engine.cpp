@@ -109,10 +109,10 @@ RunStreams::RunStreams(std::uint64_t seed, std::uint64_t run)
       energyNoise(Rng::stream(seed, run, streams::kEnergyNoise)) {}
 
 void goalsOf(const Association& association, const Points& targets, Points& goals) {
-  goals.resize(static_cast<Eigen::Index>(association.targetOfUav.size()), 3);
-  for (std::size_t i = 0; i < association.targetOfUav.size(); ++i) {
-    goals.row(static_cast<Eigen::Index>(i)) = targets.row(association.targetOfUav[i]);
-  }
+  const auto n = static_cast<Eigen::Index>(association.targetOfUav.size());
+  goals.resize(n, 3);
+#pragma omp parallel for schedule(static) if (n >= kThreadedUavs)
+  for (Eigen::Index i = 0; i < n; ++i) goals.row(i) = targets.row(association.targetOfUav[static_cast<std::size_t>(i)]);
 }
 
 namespace {

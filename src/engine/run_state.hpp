@@ -109,6 +109,10 @@ class ScopedSeconds {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// From this many UAVs the step's per-UAV loops whose rows are independent
+/// (goals, transmit powers) run on the OpenMP threads.
+constexpr int kThreadedUavs = 16384;
+
 /// Each UAV's target position; `goals` keeps its storage between calls.
 void goalsOf(const Association& association, const Points& targets, Points& goals);
 

@@ -262,7 +262,9 @@ void SlotRunner::transmit(int y, StepRecord& record) {
   if (s_.stepOverride != nullptr && s_.stepOverride->powers) {
     s_.power = *s_.stepOverride->powers;
   } else {
-    for (int i = 0; i < c_.settings.uavs; ++i) s_.power[i] = transmitPower(i, y);
+    const int n = c_.settings.uavs;
+#pragma omp parallel for schedule(static) if (n >= kThreadedUavs)
+    for (int i = 0; i < n; ++i) s_.power[i] = transmitPower(i, y);  // each UAV's own value
   }
   s_.channelModel->evaluateWithReceivers(s_.world.uavs, s_.world.jammers, s_.power, s_.channel, c_.streams.fading,
                                          s_.links);

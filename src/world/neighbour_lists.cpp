@@ -31,14 +31,6 @@ SWARMTRACK_CPU_CLONES std::size_t squaredDistances(double xi, double yi, double 
 
 }  // namespace
 
-void NeighbourLists::append(Index j, double dx, double dy, double dz, double d2) {
-  index_.push_back(j);
-  dx_.push_back(dx);
-  dy_.push_back(dy);
-  dz_.push_back(dz);
-  d2_.push_back(d2);
-}
-
 // Each pair within the radius is found once, by the point that owns it
 // (CellList::forEachOwnedPair: about half the cells and candidates of a
 // query per point), in blocks of the cell list's storage order (nearby
@@ -137,20 +129,38 @@ void NeighbourLists::sortList(std::size_t first, std::size_t end, Block& scratch
   for (std::vector<double>* column : {&dx_, &dy_, &dz_, &d2_}) permute(*column, scratch.sortedValue);
 }
 
+// Each list's kept entries counted, their running sums, then each list
+// copied (both passes on the threads from kBlockLimit points: each list its own).
 void NeighbourLists::keepWithin(const NeighbourLists& wider, double radius) {
   SWARMTRACK_CHECK(radius > 0.0 && radius <= wider.radius_, "NeighbourLists: cutting to " + std::to_string(radius) +
                                                                 " from lists of " + std::to_string(wider.radius_));
   const double r2 = radius * radius;
   const std::size_t n = wider.start_.empty() ? 0 : wider.start_.size() - 1;
+  const auto points = static_cast<std::ptrdiff_t>(n);
+  const bool threaded = n >= kBlockLimit;
   radius_ = radius;
   start_.resize(n + 1);
   start_[0] = 0;
-  index_.clear(), dx_.clear(), dy_.clear(), dz_.clear(), d2_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static) if (threaded)
+  for (std::ptrdiff_t p = 0; p < points; ++p) {
+    const auto i = static_cast<std::size_t>(p);
+    std::uint32_t kept = 0;
+    for (std::uint32_t k = wider.start_[i]; k < wider.start_[i + 1]; ++k) kept += wider.d2_[k] <= r2 ? 1 : 0;
+    start_[i + 1] = kept;
+  }
+  for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+  const std::size_t entries = start_[n];
+  index_.resize(entries), dx_.resize(entries), dy_.resize(entries), dz_.resize(entries), d2_.resize(entries);
+#pragma omp parallel for schedule(static) if (threaded)
+  for (std::ptrdiff_t p = 0; p < points; ++p) {
+    const auto i = static_cast<std::size_t>(p);
+    std::uint32_t e = start_[i];
     for (std::uint32_t k = wider.start_[i]; k < wider.start_[i + 1]; ++k) {
-      if (wider.d2_[k] <= r2) append(wider.index_[k], wider.dx_[k], wider.dy_[k], wider.dz_[k], wider.d2_[k]);
+      if (!(wider.d2_[k] <= r2)) continue;
+      index_[e] = wider.index_[k], dx_[e] = wider.dx_[k], dy_[e] = wider.dy_[k], dz_[e] = wider.dz_[k];
+      d2_[e] = wider.d2_[k];
+      ++e;
     }
-    start_[i + 1] = static_cast<std::uint32_t>(index_.size());
   }
 }
 

@@ -279,7 +279,8 @@ TEST(NeighbourLists, CellListsEqualBruteForceBitForBitOnOneAndTwoThreads) {
 }
 
 // The safety layer cuts its lists from the planner's: the same entries, bit
-// for bit, as building them at the smaller radius (scan and cell list).
+// for bit, as building them at the smaller radius (scan and cell list; the
+// cut on 1 and 2 threads from NeighbourLists::kBlockLimit points).
 TEST(NeighbourLists, ListsCutToASmallerRadiusAreTheBuiltOnes) {
   Rng rng(16);
   const auto entries = [](const NeighbourLists& lists) {
@@ -291,22 +292,28 @@ TEST(NeighbourLists, ListsCutToASmallerRadiusAreTheBuiltOnes) {
     }
     return out;
   };
-  for (const Points& points : {uniformSwarm(300, 30.0, rng), clusteredSwarm(400, rng)}) {
+  const int before = omp_get_max_threads();
+  for (const Points& points :
+       {uniformSwarm(300, 30.0, rng), clusteredSwarm(400, rng), uniformSwarm(5000, 100.0, rng)}) {
     for (bool useCells : {false, true}) {
       NeighbourLists wide;
-      NeighbourLists cut;
       NeighbourLists built;
       wide.buildWith(points, 5.0, useCells);
-      cut.keepWithin(wide, 1.51);
       built.buildWith(points, 1.51, useCells);
-      EXPECT_EQ(cut.radius(), 1.51);
-      EXPECT_EQ(cut.size(), built.size());
-      const auto got = entries(cut);
-      EXPECT_FALSE(got.empty());
-      EXPECT_EQ(got, entries(built));
-      EXPECT_LT(got.size(), entries(wide).size());
+      for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        NeighbourLists cut;
+        cut.keepWithin(wide, 1.51);
+        EXPECT_EQ(cut.radius(), 1.51);
+        EXPECT_EQ(cut.size(), built.size());
+        const auto got = entries(cut);
+        EXPECT_FALSE(got.empty());
+        EXPECT_EQ(got, entries(built)) << points.rows() << " points, threads " << threads;
+        EXPECT_LT(got.size(), entries(wide).size());
+      }
     }
   }
+  omp_set_num_threads(before);
   NeighbourLists wide;
   NeighbourLists cut;
   wide.build(uniformSwarm(10, 5.0, rng), 1.0);

@@ -56,6 +56,7 @@ class PowerPolicy {
   /// UAVs at the slot start, the order of planSlot's `energies` (-1: a UAV
   /// that joined the channel since). The engine calls this one; the built-in
   /// variants ignore the rank, a per-UAV table (a Python policy) uses it.
+  /// From 16384 UAVs the engine calls it from several threads at once.
   [[nodiscard]] virtual double transmitPowerOf(int /*member*/, int subslot, double energy, double linkGain,
                                                double interferenceUav, double jamming) const {
     return transmitPower(subslot, energy, linkGain, interferenceUav, jamming);

@@ -49,7 +49,6 @@ class NeighbourLists {
   }
 
  private:
-  void append(Index j, double dx, double dy, double dz, double d2);
   void buildFromCellsInBlocks(std::size_t n, double radius);
   void buildByScan(const Points& points, double radius);
 
