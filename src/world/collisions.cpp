@@ -12,6 +12,8 @@ namespace {
 // Below this many UAVs an all-pairs scan of the coordinate columns is faster
 // than building the cell list (bench_planning BM_CountCollisions).
 constexpr Index kPairScanLimit = 512;
+// Cell side per r_collide of the collision cell list.
+constexpr double kCellsPerRadius = 8.0;
 
 // Pairs i < j closer than sqrt(r2), from the N x 3 column-major coordinates;
 // perUav (may be null) gets +1 for both UAVs of each pair. The inner count
@@ -128,9 +130,9 @@ void countPerUav(Index i, const Vec3& p, const Obstacles& obstacles, const Point
 CollisionCounts countWithCells(const Points& uavs, const Obstacles& obstacles, const Points& jammers, double rCollide,
                                CellList& cells, std::vector<int>* perUav) {
   CollisionCounts counts;
-  // Cells of 2 r: a query of radius r spans at most two cells per axis, 8 in
-  // all rather than 27 (the counts do not depend on the cells).
-  cells.build(uavs, 2.0 * rCollide);
+  // Cells of 8 r: a query of radius r mostly stays in one cell (of 2 r it
+  // spanned 8: twice the time at 10^5 UAVs); the counts do not depend on the cells.
+  cells.build(uavs, kCellsPerRadius * rCollide);
   counts.uavUav = countPairsInCells(cells, rCollide, perUav);
   const bool scanJammers = jammers.rows() <= kJammerScanLimit;
   if (!scanJammers) counts.uavJammer = countJammersInCells(cells, jammers, rCollide, perUav);
@@ -171,7 +173,7 @@ CollisionCounts countCollisions(const Points& uavs, const Obstacles& obstacles, 
   counts.uavUav = countClosePairs(uavs.col(0).data(), uavs.col(1).data(), uavs.col(2).data(), n, r2, perUav);
   const bool scanJammers = jammers.rows() <= kJammerScanLimit;
   if (!scanJammers) {
-    scratch.build(uavs, 2.0 * rCollide);
+    scratch.build(uavs, kCellsPerRadius * rCollide);
     counts.uavJammer = countJammersInCells(scratch, jammers, rCollide, perUav);
   }
   for (Index i = 0; i < n; ++i) {
