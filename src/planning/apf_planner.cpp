@@ -119,7 +119,7 @@ void ApfPlanner::step(const PlanningInput& input, PlannerState& plannerState, Po
   if (n > 1) state.neighbours_.build(uavs, params.d0Uav);
   state.neighboursFresh_ = n > 1;
   if (params.jammerTerms && jammers.rows() > ApfState::kJammerCellsAbove) {
-    state.jammerCells_.build(jammers, 2.0 * params.d0Jammer);  // 2 d0: a query spans at most 8 cells
+    state.jammerCells_.build(jammers, 8.0 * params.d0Jammer);  // 8 d0: a query mostly reads one cell (hits sorted)
   }
 
   state.prepareThreads(omp_get_max_threads());

@@ -352,7 +352,7 @@ SafetyReport applySafety(const Points& current, Points& next, const Obstacles& b
   } else {
     scratch.neighbours.build(current, reachable);
   }
-  scratch.jammerCells.build(jammers, 2.0 * ball);  // 2 r: a query of radius r spans at most 8 cells
+  scratch.jammerCells.build(jammers, 8.0 * ball);  // 8 r: a query of radius r mostly reads one cell
   const bool speculative = current.rows() >= settings.threadedFrom;
   if (speculative) speculativeEnds(current, next, boxes, jammers, settings, scratch);
   return applyInOrder(current, next, boxes, jammers, settings, scratch, speculative);
