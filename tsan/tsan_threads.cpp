@@ -4,7 +4,9 @@
 //   1. the sweep's worker threads (`sweep --threads 2`: runLocally's OpenMP
 //      loop over SweepExecutor::execute), paper.yaml, 4 runs of 120 steps;
 //   2. the interference tree's OpenMP step (channel.interference: tree),
-//      large-1e4.yaml for 12 steps with 2 OpenMP threads (the association trigger,
+//      large-1e4.yaml at 20 000 UAVs (above the 16 384 from which the tree's
+//      build, the receiver grid and the per-UAV loops of a step run on the
+//      threads) for 12 steps with 2 OpenMP threads (the association trigger,
 //      checked every 10th step from 5000 UAVs on, runs at step 10).
 // Exit 0 when both finish; a race is TSan's report (exit 66 with
 // TSAN_OPTIONS=exitcode=66, scripts/tsan.sh).
@@ -43,7 +45,8 @@ int sweepOnTwoThreads(const std::filesystem::path& out) {
 
 int treeStepOnTwoThreads() {
   omp_set_num_threads(2);
-  const Engine engine(Scenario(scenario("large-1e4.yaml", {"time.max_steps=12", "channel.interference=tree"})));
+  const Engine engine(
+      Scenario(scenario("large-1e4.yaml", {"time.max_steps=12", "channel.interference=tree", "world.uavs=20000"})));
   RunOptions options;
   options.recordTrajectories = false;
   const RunResult result = engine.run(options);
