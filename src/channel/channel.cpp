@@ -1,5 +1,6 @@
 #include "swarmtrack/channel/channel.hpp"
 
+#include "swarmtrack/core/bounds.hpp"
 #include "swarmtrack/core/check.hpp"
 #include "swarmtrack/core/cpu_clones.hpp"
 
@@ -7,6 +8,8 @@
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include <omp.h>
 
 namespace swarmtrack {
 
@@ -102,15 +105,9 @@ std::vector<int> spatialColours(const Points& uavs, std::span<const int> group, 
 
 void MemberGrid::build(const double* x, const double* y, const double* z, std::size_t count) {
   const auto points = static_cast<std::ptrdiff_t>(count);
-  const bool threaded = points >= kGridParallelLimit;
-  double hi[3] = {x[0], y[0], z[0]};
-  lo[0] = x[0], lo[1] = y[0], lo[2] = z[0];
-#pragma omp parallel for schedule(static) if (threaded) reduction(min : lo[:3]) reduction(max : hi[:3])
-  for (std::ptrdiff_t a = 0; a < points; ++a) {
-    lo[0] = std::min(lo[0], x[a]), hi[0] = std::max(hi[0], x[a]);
-    lo[1] = std::min(lo[1], y[a]), hi[1] = std::max(hi[1], y[a]);
-    lo[2] = std::min(lo[2], z[a]), hi[2] = std::max(hi[2], z[a]);
-  }
+  const bool threaded = count >= kThreadedLoopsFrom;
+  double hi[3];
+  boundingBox(x, y, z, count, lo, hi);  // findReceivers has checked the points
   const double extent[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
   // The smallest side (shrinking by 0.8 from the largest extent) with at most 2 count cells.
   auto cellsAt = [&](double h) {
@@ -202,14 +199,7 @@ std::size_t nearestInGrid(const MemberGrid& g, std::size_t own) {
   }
 }
 
-// The points of the block of cells within Chebyshev distance 1 of a cell, in cell order.
-struct BlockPoints {
-  std::vector<double> x, y, z, d2;
-  std::vector<int> slot;
-  std::size_t ownFirst = 0;  // where the centre cell's points start
-};
-
-void gatherBlock(const MemberGrid& g, const long c[3], BlockPoints& block) {
+void gatherBlock(const MemberGrid& g, const long c[3], ReceiverBlock& block) {
   block.x.clear(), block.y.clear(), block.z.clear(), block.slot.clear();
   for (long i = std::max(0L, c[0] - 1); i <= std::min(g.cells[0] - 1, c[0] + 1); ++i) {
     for (long j = std::max(0L, c[1] - 1); j <= std::min(g.cells[1] - 1, c[1] + 1); ++j) {
@@ -228,7 +218,7 @@ void gatherBlock(const MemberGrid& g, const long c[3], BlockPoints& block) {
 
 // The nearest of the block's points to its point `self` (not itself), the
 // lowest slot on a tie, and its squared distance; count when there is none.
-std::size_t nearestInBlock(BlockPoints& b, std::size_t self, double& best) {
+std::size_t nearestInBlock(ReceiverBlock& b, std::size_t self, double& best) {
   const std::size_t n = b.x.size();
   const double px = b.x[self], py = b.y[self], pz = b.z[self];
   for (std::size_t t = 0; t < n; ++t) {
@@ -257,7 +247,7 @@ std::size_t nearestInBlock(BlockPoints& b, std::size_t self, double& best) {
 // around it are gathered once for all of them; a member whose block does not
 // settle its search (a nearer point may lie beyond) takes the shell search.
 // Either way the answer is the exact nearest, the lowest slot on a tie.
-void nearestInCell(const MemberGrid& g, std::size_t cell, BlockPoints& block, const std::vector<Index>& members,
+void nearestInCell(const MemberGrid& g, std::size_t cell, ReceiverBlock& block, const std::vector<Index>& members,
                    std::vector<Index>& receiver) {
   const auto first = static_cast<std::size_t>(g.start[cell]);
   const auto end = static_cast<std::size_t>(g.start[cell + 1]);
@@ -355,7 +345,7 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
   std::vector<double>& z = scratch.z;
   x.resize(count), y.resize(count), z.resize(count);
   const auto points = static_cast<std::ptrdiff_t>(count);
-#pragma omp parallel for schedule(static) if (points >= MemberGrid::kGridParallelLimit)
+#pragma omp parallel for schedule(static) if (count >= kThreadedLoopsFrom)
   for (std::ptrdiff_t k = 0; k < points; ++k) {
     const auto a = static_cast<std::size_t>(k);
     x[a] = uavs(members[a], 0);
@@ -367,9 +357,10 @@ void nearestWithin(const Points& uavs, const std::vector<Index>& members, std::v
   // Each cell reads the grid and writes only its members' receivers: the same
   // receivers on any number of threads (test: FindReceivers.OneAndTwoThreads...).
   const auto cells = static_cast<std::ptrdiff_t>(grid.start.size() - 1);
+  scratch.blocks.resize(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
 #pragma omp parallel
   {
-    BlockPoints block;
+    ReceiverBlock& block = scratch.blocks[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 256)
     for (std::ptrdiff_t cell = 0; cell < cells; ++cell) {
       nearestInCell(grid, static_cast<std::size_t>(cell), block, members, receiver);

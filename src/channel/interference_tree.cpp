@@ -1,6 +1,7 @@
 #include "swarmtrack/channel/interference_tree.hpp"
 
 #include "swarmtrack/channel/gain.hpp"
+#include "swarmtrack/core/bounds.hpp"
 #include "swarmtrack/core/check.hpp"
 
 #include <algorithm>
@@ -15,8 +16,8 @@ namespace swarmtrack {
 namespace {
 
 constexpr int kLevels = 21;  // 21 bits per axis: a 63-bit Morton code
-// From this many sources the per-source loops of the build run on the OpenMP threads.
-constexpr std::ptrdiff_t kParallelLimit = 16384;
+// From this many sources the per-source and per-node loops of the build run on the OpenMP threads.
+constexpr auto kParallelLimit = static_cast<std::ptrdiff_t>(kThreadedLoopsFrom);
 constexpr std::uint64_t kCells = std::uint64_t{1} << kLevels;
 
 // Spreads the low 21 bits of v to every third bit.
@@ -86,21 +87,10 @@ void radixSort(std::vector<MortonRecord>& records, std::vector<MortonRecord>& sc
 }  // namespace
 
 void SourceTree::sortByMorton(const double* x, const double* y, const double* z, const double* w, std::size_t count) {
-  // The bounding box (min and max are exact: the same on any number of threads).
-  double lo[3] = {x[0], y[0], z[0]};
-  double hi[3] = {x[0], y[0], z[0]};
+  double lo[3];
+  double hi[3];
+  SWARMTRACK_CHECK(boundingBox(x, y, z, count, lo, hi), "SourceTree: a source is not at a finite position");
   const auto points = static_cast<std::ptrdiff_t>(count);
-  bool finite = true;
-#pragma omp parallel for schedule(static) if (points >= kParallelLimit) reduction(min : lo[:3]) \
-    reduction(max : hi[:3]) reduction(&& : finite)
-  for (std::ptrdiff_t k = 0; k < points; ++k) {
-    const auto i = static_cast<std::size_t>(k);
-    finite = finite && std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i]);
-    lo[0] = std::min(lo[0], x[i]), hi[0] = std::max(hi[0], x[i]);
-    lo[1] = std::min(lo[1], y[i]), hi[1] = std::max(hi[1], y[i]);
-    lo[2] = std::min(lo[2], z[i]), hi[2] = std::max(hi[2], z[i]);
-  }
-  SWARMTRACK_CHECK(finite, "SourceTree: a source is not at a finite position");
   const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   side_ = std::max(extent * (1.0 + 1e-9), 1e-9);
   originX_ = lo[0], originY_ = lo[1], originZ_ = lo[2];
@@ -240,41 +230,35 @@ void SourceTree::aggregate() {
 }
 
 // Leaves from their sources; parents from their children shifted to the
-// parent's centroid (parallel axis), children first.
+// parent's centroid (parallel axis), children first; each into the node's
+// far-term record, with the centroid, the weights and the trace.
 void SourceTree::secondMoments() {
-  moment_.resize(6 * begin_.size());
+  farTerms_.resize(kFarValues * begin_.size());
   auto add = [](double* m, double w, double dx, double dy, double dz) {
     m[0] += w * dx * dx, m[1] += w * dx * dy, m[2] += w * dx * dz;
     m[3] += w * dy * dy, m[4] += w * dy * dz, m[5] += w * dz * dz;
   };
   const bool threaded = static_cast<std::ptrdiff_t>(x_.size()) >= kParallelLimit;
   deepestLevelFirst(levelStart_, threaded, [&](std::size_t q) {
-    double* m = &moment_[6 * q];
+    double* f = &farTerms_[kFarValues * q];
+    f[0] = cx_[q], f[1] = cy_[q], f[2] = cz_[q], f[3] = sumW_[q], f[4] = sumW2_[q];
+    double* m = f + kMomentOffset;
     std::fill(m, m + 6, 0.0);
     if (firstChild_[q] < 0) {
       for (int p = begin_[q]; p < end_[q]; ++p) {
         const auto k = static_cast<std::size_t>(p);
         add(m, w_[k], x_[k] - cx_[q], y_[k] - cy_[q], z_[k] - cz_[q]);
       }
-      return;
+    } else {
+      for (int c = firstChild_[q]; c < firstChild_[q] + childCount_[q]; ++c) {
+        const auto k = static_cast<std::size_t>(c);
+        const double* child = &farTerms_[kFarValues * k + kMomentOffset];
+        for (int a = 0; a < 6; ++a) m[a] += child[a];
+        add(m, sumW_[k], cx_[k] - cx_[q], cy_[k] - cy_[q], cz_[k] - cz_[q]);
+      }
     }
-    for (int c = firstChild_[q]; c < firstChild_[q] + childCount_[q]; ++c) {
-      const auto k = static_cast<std::size_t>(c);
-      for (int a = 0; a < 6; ++a) m[a] += moment_[6 * k + static_cast<std::size_t>(a)];
-      add(m, sumW_[k], cx_[k] - cx_[q], cy_[k] - cy_[q], cz_[k] - cz_[q]);
-    }
-  });
-  farTerms_.resize(kFarValues * begin_.size());
-  const auto nodes = static_cast<std::ptrdiff_t>(begin_.size());
-#pragma omp parallel for schedule(static) if (threaded)
-  for (std::ptrdiff_t k = 0; k < nodes; ++k) {
-    const auto q = static_cast<std::size_t>(k);
-    const double* m = &moment_[6 * q];
-    double* f = &farTerms_[kFarValues * q];
-    f[0] = cx_[q], f[1] = cy_[q], f[2] = cz_[q], f[3] = sumW_[q], f[4] = sumW2_[q];
-    for (std::size_t a = 0; a < 6; ++a) f[5 + a] = m[a];
     f[11] = m[0] + m[3] + m[5];
-  }
+  });
 }
 
 namespace {

@@ -111,7 +111,7 @@ RunStreams::RunStreams(std::uint64_t seed, std::uint64_t run)
 void goalsOf(const Association& association, const Points& targets, Points& goals) {
   const auto n = static_cast<Eigen::Index>(association.targetOfUav.size());
   goals.resize(n, 3);
-#pragma omp parallel for schedule(static) if (n >= kThreadedUavs)
+#pragma omp parallel for schedule(static) if (static_cast <std::size_t>(n) >= kThreadedLoopsFrom)
   for (Eigen::Index i = 0; i < n; ++i) goals.row(i) = targets.row(association.targetOfUav[static_cast<std::size_t>(i)]);
 }
 

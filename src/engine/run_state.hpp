@@ -5,6 +5,7 @@
 #include "swarmtrack/association/clusterer.hpp"
 #include "swarmtrack/channel/channel.hpp"
 #include "swarmtrack/channel/mean_field.hpp"
+#include "swarmtrack/core/bounds.hpp"
 #include "swarmtrack/core/rng.hpp"
 #include "swarmtrack/engine/engine.hpp"
 #include "swarmtrack/engine/simulation.hpp"
@@ -109,11 +110,8 @@ class ScopedSeconds {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// From this many UAVs the step's per-UAV loops whose rows are independent
-/// (goals, transmit powers) run on the OpenMP threads.
-constexpr int kThreadedUavs = 16384;
-
-/// Each UAV's target position; `goals` keeps its storage between calls.
+/// Each UAV's target position; `goals` keeps its storage between calls (rows
+/// on the OpenMP threads from kThreadedLoopsFrom UAVs).
 void goalsOf(const Association& association, const Points& targets, Points& goals);
 
 }  // namespace swarmtrack::engine_detail

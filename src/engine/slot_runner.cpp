@@ -263,7 +263,7 @@ void SlotRunner::transmit(int y, StepRecord& record) {
     s_.power = *s_.stepOverride->powers;
   } else {
     const int n = c_.settings.uavs;
-#pragma omp parallel for schedule(static) if (n >= kThreadedUavs)
+#pragma omp parallel for schedule(static) if (static_cast <std::size_t>(n) >= kThreadedLoopsFrom)
     for (int i = 0; i < n; ++i) s_.power[i] = transmitPower(i, y);  // each UAV's own value
   }
   s_.channelModel->evaluateWithReceivers(s_.world.uavs, s_.world.jammers, s_.power, s_.channel, c_.streams.fading,

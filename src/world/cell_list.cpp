@@ -1,5 +1,6 @@
 #include "swarmtrack/world/cell_list.hpp"
 
+#include "swarmtrack/core/bounds.hpp"
 #include "swarmtrack/core/check.hpp"
 
 #include <algorithm>
@@ -33,12 +34,10 @@ void CellList::build(const Points& points, double cellSize) {
   // coordinates (the cell of a coordinate never decreases with it).
   double low[3] = {0.0, 0.0, 0.0};
   double high[3] = {0.0, 0.0, 0.0};
-  for (std::size_t i = 0; i < n; ++i) {
-    SWARMTRACK_CHECK(std::isfinite(p[0][i]) && std::isfinite(p[1][i]) && std::isfinite(p[2][i]),
-                     "CellList: point " + std::to_string(i) + " is not finite");
-    for (int a = 0; a < 3; ++a) {
-      low[a] = i == 0 ? p[a][i] : std::min(low[a], p[a][i]);
-      high[a] = i == 0 ? p[a][i] : std::max(high[a], p[a][i]);
+  if (n > 0 && !boundingBox(p[0], p[1], p[2], n, low, high)) {
+    for (std::size_t i = 0; i < n; ++i) {
+      SWARMTRACK_CHECK(std::isfinite(p[0][i]) && std::isfinite(p[1][i]) && std::isfinite(p[2][i]),
+                       "CellList: point " + std::to_string(i) + " is not finite");
     }
   }
   const std::int64_t lowCell[3] = {cellCoordinate(low[0]), cellCoordinate(low[1]), cellCoordinate(low[2])};

@@ -86,9 +86,17 @@ struct MemberGrid {
     const double c = std::floor((v - lo[axis]) / side);
     return std::clamp(static_cast<long>(c > 0.0 ? c : 0.0), 0L, cells[axis] - 1);
   }
-  /// From this many members the build's per-member loops run on the OpenMP threads.
-  static constexpr std::ptrdiff_t kGridParallelLimit = 16384;
+  /// The build's per-member loops run on the threads from kThreadedLoopsFrom members.
   void build(const double* x, const double* y, const double* z, std::size_t count);
+};
+
+/// The points of the block of cells within Chebyshev distance 1 of a grid
+/// cell, in cell order (one thread's scratch of findReceivers; a cache line
+/// of its own, since its vectors' ends change at every push).
+struct alignas(64) ReceiverBlock {
+  std::vector<double> x, y, z, d2;
+  std::vector<int> slot;
+  std::size_t ownFirst = 0;  ///< where the centre cell's points start
 };
 
 /// findReceivers' buffers: kept between calls, no allocation once sizes are stable.
@@ -96,6 +104,7 @@ struct ReceiverScratch {
   std::vector<std::vector<Index>> members;  ///< per channel, ascending
   std::vector<double> x, y, z;              ///< one channel's members
   MemberGrid grid;
+  std::vector<ReceiverBlock> blocks;  ///< one per OpenMP thread
 };
 
 /// The nearest UAV on the same channel for every UAV, the lower index on a tie

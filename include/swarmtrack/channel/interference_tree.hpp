@@ -84,14 +84,14 @@ class SourceTree {
   [[nodiscard]] double centroidX(int node) const { return cx_[static_cast<std::size_t>(node)]; }
   [[nodiscard]] double centroidY(int node) const { return cy_[static_cast<std::size_t>(node)]; }
   [[nodiscard]] double centroidZ(int node) const { return cz_[static_cast<std::size_t>(node)]; }
-  /// Second moment Sum w (x - c)(x - c)^T about the centroid: xx, xy, xz, yy, yz, zz.
-  [[nodiscard]] const double* moment(int node) const { return &moment_[6 * static_cast<std::size_t>(node)]; }
   /// A far term's values, one record per node (gathered for the kernel in
   /// one read): centroid x, y, z, Sum w, Sum w^2, the six moments, their trace.
   static constexpr std::size_t kFarValues = 12;
   [[nodiscard]] const double* farValues(int node) const {
     return &farTerms_[kFarValues * static_cast<std::size_t>(node)];
   }
+  /// Second moment Sum w (x - c)(x - c)^T about the centroid: xx, xy, xz, yy, yz, zz.
+  [[nodiscard]] const double* moment(int node) const { return farValues(node) + kMomentOffset; }
   [[nodiscard]] int firstChild(int node) const { return firstChild_[static_cast<std::size_t>(node)]; }
   [[nodiscard]] int childCount(int node) const { return childCount_[static_cast<std::size_t>(node)]; }
 
@@ -112,9 +112,9 @@ class SourceTree {
   std::vector<int> begin_, end_, firstChild_, childCount_, level_;
   std::vector<double> lowX_, lowY_, lowZ_;
   std::vector<double> sumW_, sumW2_, cx_, cy_, cz_;
-  std::vector<double> moment_;           // 6 per node
-  std::vector<double> farTerms_;         // kFarValues per node
-  std::vector<std::size_t> levelStart_;  // level l's nodes are [levelStart_[l], levelStart_[l + 1])
+  static constexpr std::size_t kMomentOffset = 5;  // where a far-term record's moments start
+  std::vector<double> farTerms_;                   // kFarValues per node
+  std::vector<std::size_t> levelStart_;            // level l's nodes are [levelStart_[l], levelStart_[l + 1])
 };
 
 /// A far node's term w g at distance vector (dx, dy, dz) from the receiver,
